@@ -1,0 +1,13 @@
+"""Stance-rooted kinematics: world positions, F-Jacobian / conventional row blocks, CoM Jacobian."""
+
+from qpgait.kinematics.stance import (
+    BLOCK_ROWS,
+    KINDS,
+    StanceKinematics,
+    WorldState,
+    other_side,
+    row_blocks,
+    world_state,
+)
+
+__all__ = ["BLOCK_ROWS", "KINDS", "StanceKinematics", "WorldState", "other_side", "row_blocks", "world_state"]

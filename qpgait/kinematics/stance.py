@@ -1,0 +1,344 @@
+r"""Stance-rooted kinematics: the robot re-rooted at its stance foot (the chapter's F-Jacobian).
+
+The robot's model is fixed-base, rooted at its base (pelvis) frame ``B``. While a foot is flat
+on the ground it is the root: the stance foot frame ``S`` is fixed in the world ``W``, and the base
+pose follows from the stance leg,
+
+.. math:: T_{WB}(q) = T_{WS}\, T_{BS}(q)^{-1}.
+
+A point ``x`` of any other limb is at :math:`p_W = T_{WB}\, p_B(q)`. Its Jacobian has two parts
+(ALGORITHMS.md §4, the chapter's eqs. 22–25 with errata 11, 12, 17 corrected):
+
+* columns of the joints that are not in the stance leg: :math:`R_{WB} J_x` — the ordinary
+  base-frame Jacobian rotated to the world (the diagonal blocks of eq. 25, torso columns included);
+* columns of stance-leg joint ``j`` (unit axis :math:`\omega_j` through point :math:`p_j`, in the
+  world): :math:`-\omega_j \times (x - p_j)` for linear rows and :math:`-\omega_j` for angular rows —
+  rotating a stance joint by +δ rotates everything on its base side by −δ, since the foot cannot
+  move (eqs. 23–24, with the lever arm :math:`x - p_j` that eqs. 20–21 omit).
+
+The CoM Jacobian (eqs. 28–35, without the spurious 1/n of eq. 28) is grouped the same way: for a
+stance joint the affected mass is the whole robot minus the links between ``j`` and the foot, so
+:math:`J_{COG,j} = -(M_{a,j}/M)\,\omega_j \times (c_{a,j} - p_j)`. Since
+:math:`M_{a,j} c_{a,j} = M c - M_{sub,j} c_{sub,j}`, that column equals
+:math:`J^{B}_{com,j} - \omega_j \times (c - p_j)`, i.e. the fixed-base CoM Jacobian column (subtree
+below ``j``) plus the re-rooting term of the point ``c``; this is how it is computed here, with
+pinocchio's subtree CoMs, and the tests check it against the literal grouped form.
+
+The conventional Jacobian of the chapter's eq. 18 is the same set of row blocks with the stance-leg
+columns of the swing foot, hands and head rows set to zero (the base orientation and CoM rows keep
+them: they are the stance leg's own task).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from qpgait.errors import UnknownNameError
+from qpgait.robot import Robot
+
+BLOCK_ROWS: dict[str, int] = {
+    "base_orientation": 3,
+    "swing_foot": 6,
+    "left_hand": 3,
+    "right_hand": 3,
+    "head": 3,
+    "com": 3,
+}
+"""Row blocks of the stacked Jacobian (chapter eq. 36, corrected) and their sizes."""
+
+KINDS = ("fjacobian", "conventional")
+_SIDES = ("left", "right")
+_EYE4 = np.eye(4)
+# Levi-Civita tensor as a (3, 9) matrix: (x @ _LEVI).reshape(3, 3) is the skew matrix [x]×
+_LEVI = np.zeros((3, 3, 3))
+_LEVI[0, 2, 1], _LEVI[0, 1, 2] = 1.0, -1.0
+_LEVI[1, 0, 2], _LEVI[1, 2, 0] = 1.0, -1.0
+_LEVI[2, 1, 0], _LEVI[2, 0, 1] = 1.0, -1.0
+_LEVI = _LEVI.reshape(3, 9)
+POINT_KEYS = ("left_hand", "right_hand", "head")
+
+
+def other_side(side: str) -> str:
+    """"left" → "right" and back."""
+    return "right" if side == "left" else "left"
+
+
+def _check_side(stance: str) -> None:
+    if stance not in ("left", "right"):
+        raise UnknownNameError(f"stance must be 'left' or 'right', got {stance!r}")
+
+
+def _check_kind(kind: str) -> None:
+    if kind not in KINDS:
+        raise UnknownNameError(f"unknown Jacobian kind {kind!r}; allowed: {', '.join(KINDS)}")
+
+
+@dataclass(frozen=True)
+class WorldState:
+    """World-frame quantities of one posture, the stance foot fixed at ``T_world_stance``.
+
+    All positions in m, rotations as 3×3 matrices, transforms 4×4 homogeneous.
+    """
+
+    stance: str
+    T_world_stance: np.ndarray
+    T_world_base: np.ndarray
+    T_world_swing: np.ndarray
+    p_world_com: np.ndarray
+    points: dict[str, np.ndarray]
+    """World positions of the hand and head frames that the robot has (keys of POINT_KEYS)."""
+
+    @property
+    def R_world_base(self) -> np.ndarray:
+        return self.T_world_base[:3, :3]
+
+    @property
+    def p_world_swing(self) -> np.ndarray:
+        return self.T_world_swing[:3, 3]
+
+    @property
+    def R_world_swing(self) -> np.ndarray:
+        return self.T_world_swing[:3, :3]
+
+
+class StanceKinematics:
+    """Stance-rooted forward kinematics and row-block Jacobians of one robot, reusable.
+
+    Holds its own ``pinocchio.Data`` and the index arrays that do not change between updates, so
+    that one :meth:`update` plus :meth:`row_blocks` costs a few tens of microseconds.
+
+    Example::
+
+        kin = StanceKinematics(robot)
+        kin.update(robot.q_home, "left")
+        J = kin.row_blocks("fjacobian")["swing_foot"]   # (6, nv)
+    """
+
+    def __init__(self, robot: Robot):
+        self.robot = robot
+        self.model = robot.model
+        self.data = robot.new_data()
+        nv = robot.nv
+        self._foot_id = {s: robot.frame_ids[f"{s}_foot"] for s in ("left", "right")}
+        self._leg_cols = {s: np.asarray(robot.limb_index[f"{s}_leg"], dtype=int) for s in ("left", "right")}
+        # every joint between the base and the stance foot is a stance joint (not only the limb list)
+        self._support_cols = {}
+        for s in ("left", "right"):
+            fid = self._foot_id[s]
+            jid = self.model.frames[fid].parentJoint
+            support = [self.model.idx_vs[j] for j in self.model.supports[jid] if j > 0]
+            self._support_cols[s] = np.array(sorted(support), dtype=int)
+        # A fixed-base pinocchio model hangs the root link's inertia on the universe joint, where
+        # centerOfMass ignores it: add it back (it is rigidly attached to the base).
+        root = self.model.inertias[0]
+        self._m_root = float(root.mass)
+        self._c_root = np.array(root.lever, dtype=float)
+        self._m_rest = float(sum(I.mass for I in self.model.inertias[1:]))
+        self._com_scale = self._m_rest / (self._m_rest + self._m_root)
+        self.point_keys = tuple(k for k in POINT_KEYS if k in robot.frame_ids)
+        self._point_ids = [robot.frame_ids[k] for k in self.point_keys]
+        self._mask_stance = {}
+        for s in ("left", "right"):
+            m = np.zeros(nv, dtype=bool)
+            m[self._support_cols[s]] = True
+            self._mask_stance[s] = m
+        # frames whose origin is a task point, per stance: swing foot first, then hands/head
+        self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
+        self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
+        self.stance = "left"
+        self.T_world_stance = np.eye(4)
+        self.q = None
+        self._valid = False
+
+    # ------------------------------------------------------------------ kinematics
+    def update(self, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None) -> None:
+        """Compute forward kinematics, joint Jacobians and CoM for posture ``q`` [rad].
+
+        Args:
+            q: joint positions, shape (nq,).
+            stance: the stance (root) foot, "left" or "right".
+            T_world_stance: world pose of the stance foot frame (4×4); identity if None, i.e. the
+                world is the stance foot's frame.
+        """
+        if stance not in _SIDES:
+            _check_side(stance)
+        model, data = self.model, self.data
+        self.q = q
+        self.stance = stance
+        if T_world_stance is None:
+            T_world_stance = _EYE4
+        self.T_world_stance = T_world_stance
+        pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
+        pin.updateFramePlacements(model, data)
+        pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
+        a = self._com_scale
+        self.p_base_com = a * data.com[0] + (1.0 - a) * self._c_root  # whole robot, root link included
+        self.T_world_base = T_world_stance @ data.oMf[self._foot_id[stance]].inverse().homogeneous
+        self._valid = True
+
+    def _require(self) -> None:
+        if not self._valid:
+            raise RuntimeError("call update(q, stance) first")
+
+    @property
+    def swing(self) -> str:
+        return other_side(self.stance)
+
+    def world_state(self) -> WorldState:
+        """World-frame poses and positions for the last :meth:`update`."""
+        self._require()
+        data = self.data
+        T_wb = self.T_world_base
+        R, p = T_wb[:3, :3], T_wb[:3, 3]
+        T_world_swing = T_wb @ data.oMf[self._foot_id[self.swing]].homogeneous
+        points = {k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)}
+        return WorldState(
+            stance=self.stance,
+            T_world_stance=T_wb @ data.oMf[self._foot_id[self.stance]].homogeneous,
+            T_world_base=T_wb.copy(),
+            T_world_swing=T_world_swing,
+            p_world_com=R @ self.p_base_com + p,
+            points=points,
+        )
+
+    def positions(self) -> np.ndarray:
+        """World positions of swing foot, hand/head points and CoM, shape (2 + len(point_keys), 3)."""
+        data = self.data
+        X = np.array([data.oMf[i].translation for i in self._pt_ids[self.stance]] + [self.p_base_com])
+        T_wb = self.T_world_base
+        return X @ T_wb[:3, :3].T + T_wb[:3, 3]
+
+    # ------------------------------------------------------------------ jacobians
+    def _coefficients(self, stance: str, kind: str) -> tuple[np.ndarray, np.ndarray]:
+        """Column coefficients (+1 own limb, −1 stance re-rooting, 0 none) of the stacked blocks.
+
+        Row groups: base orientation (angular), swing linear, swing angular, each hand/head
+        point, and the CoM re-rooting term (the CoM's own columns come from pinocchio's CoM
+        Jacobian). Returns (C, which) with C of shape (n_groups, nv) and ``which`` telling for each
+        group whether it multiplies ω (0) or a point-velocity column (index of the point + 1).
+        """
+        key = (stance, kind)
+        if key in self._coef_cache:
+            return self._coef_cache[key]
+        nv = self.model.nv
+        stance_mask = self._mask_stance[stance]
+        swing = other_side(stance)
+        rows = []
+
+        def own(frame_id: int) -> np.ndarray:
+            jid = self.model.frames[frame_id].parentJoint
+            m = np.zeros(nv)
+            m[[self.model.idx_vs[j] for j in self.model.supports[jid] if j > 0]] = 1.0
+            return m
+
+        reroot = -1.0 if kind == "fjacobian" else 0.0
+        rows.append(np.where(stance_mask, -1.0, 0.0))  # base orientation: -ω_j on stance columns
+        for fid in self._pt_ids[stance]:  # swing foot (linear), then hands/head
+            c = own(fid)
+            c[stance_mask] = reroot
+            rows.append(c)
+        c = own(self._foot_id[swing])
+        c[stance_mask] = reroot
+        rows.append(c)  # swing angular
+        rows.append(np.where(stance_mask, -1.0, 0.0))  # CoM re-rooting term (both kinds)
+        C = np.array(rows)
+        self._coef_cache[key] = C
+        return C
+
+    def stacked(self, kind: str = "fjacobian") -> np.ndarray:
+        """All row blocks for the last update as one array of shape (n_blocks, 3, nv).
+
+        Order: base_orientation, swing linear, hand/head points (``point_keys``), swing angular,
+        com. :meth:`row_blocks` gives the same data by name.
+        """
+        if kind not in KINDS:
+            _check_kind(kind)
+        self._require()
+        data = self.data
+        stance = self.stance
+        J = data.J  # 6×nv, WORLD convention in base coordinates: [v at base origin; ω]
+        J_lin, J_ang = J[:3], J[3:]
+        ids = self._pt_ids[stance]
+        X = np.empty((len(ids) + 1, 3))
+        for n, i in enumerate(ids):
+            X[n] = data.oMf[i].translation
+        X[-1] = self.p_base_com
+        # velocity of a point x rigidly moved by every joint: J_lin - x × ω  (shape (k, 3, nv));
+        # own-limb columns use it with +1, stance columns with -1: -ω_j × (x - p_j) (eq. 24).
+        Jp = J_lin - (X @ _LEVI).reshape(-1, 3, 3) @ J_ang
+        C = self._coefficients(stance, kind)
+        k = len(ids)
+        out = np.empty((k + 3, 3, J.shape[1]))
+        out[0] = J_ang
+        out[1 : k + 1] = Jp[:k]
+        out[k + 1] = J_ang
+        out[k + 2] = Jp[k]
+        out *= C[:, None, :]
+        out[k + 2] += self._com_scale * data.Jcom
+        return np.matmul(self.T_world_base[:3, :3], out)
+
+    def row_blocks(self, kind: str = "fjacobian") -> dict[str, np.ndarray]:
+        """The chapter's row blocks (world-frame Jacobians, each (rows, nv)) for the last update.
+
+        Keys: ``base_orientation`` (3, base angular velocity), ``swing_foot`` (6: linear then
+        angular velocity of the swing foot frame), ``left_hand``, ``right_hand``, ``head`` (3 each,
+        frame origin velocity; only those the robot has) and ``com`` (3).
+        """
+        S = self.stacked(kind)
+        k = len(self.point_keys)
+        blocks = {
+            "base_orientation": S[0],
+            "swing_foot": np.vstack([S[1], S[k + 2]]),
+        }
+        for n, key in enumerate(self.point_keys):
+            blocks[key] = S[2 + n]
+        blocks["com"] = S[k + 3]
+        return blocks
+
+
+# ---------------------------------------------------------------------- functional API
+_CACHE: dict[int, StanceKinematics] = {}
+
+
+def _kin(robot: Robot) -> StanceKinematics:
+    kin = _CACHE.get(id(robot))
+    if kin is None or kin.robot is not robot:
+        kin = StanceKinematics(robot)
+        _CACHE[id(robot)] = kin
+    return kin
+
+
+def row_blocks(
+    robot: Robot,
+    q: np.ndarray,
+    stance: str,
+    kind: str = "fjacobian",
+    T_world_stance: np.ndarray | None = None,
+) -> dict[str, np.ndarray]:
+    """Row-block Jacobians of world-frame quantities, the robot rooted at its ``stance`` foot.
+
+    Args:
+        robot: the robot.
+        q: joint positions [rad], shape (nq,).
+        stance: "left" or "right".
+        kind: "fjacobian" (the chapter's F-Jacobian) or "conventional" (its eq. 18 baseline).
+        T_world_stance: world pose of the stance foot (4×4); None = world is the stance foot frame.
+
+    Returns:
+        dict block name → array (rows, nv); see :data:`BLOCK_ROWS`.
+    """
+    kin = _kin(robot)
+    kin.update(np.asarray(q, dtype=float), stance, T_world_stance)
+    return kin.row_blocks(kind)
+
+
+def world_state(
+    robot: Robot, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None
+) -> WorldState:
+    """World poses of base, swing foot, hands, head and CoM with the stance foot held fixed."""
+    kin = _kin(robot)
+    kin.update(np.asarray(q, dtype=float), stance, T_world_stance)
+    return kin.world_state()

@@ -1,0 +1,126 @@
+"""Robot spec files: the small YAML that turns any humanoid URDF into a qpgait robot.
+
+Format (all keys but ``home``, ``locked`` and ``extra_frames`` required)::
+
+    name: talos
+    urdf: example-robot-data:talos_data/robots/talos_reduced.urdf   # or a path relative to the spec
+    limbs:                       # joint names, hip to ankle for legs; lists may be empty
+      left_leg: [...]
+      right_leg: [...]
+      left_arm: [...]
+      right_arm: [...]
+      torso: [...]
+      head: [...]
+    frames:                      # frame names of the URDF (or of extra_frames)
+      left_foot: left_sole_link
+      right_foot: right_sole_link
+      left_hand: gripper_left_base_link
+      right_hand: gripper_right_base_link
+      head: rgbd_link
+      base: base_link            # must be the URDF's root link
+    home: {leg_left_4_joint: 0.86, ...}   # rad; joints not named are 0
+    locked: [gripper_left_joint]         # held at home and removed from the model
+    extra_frames:                        # optional operational frames added to the model
+      head_point: {parent: head_link, xyz: [0.0, 0.0, 0.1], rpy: [0, 0, 0]}
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from qpgait.errors import RobotSpecError
+
+LIMB_KEYS = ("left_leg", "right_leg", "left_arm", "right_arm", "torso", "head")
+FRAME_KEYS = ("left_foot", "right_foot", "left_hand", "right_hand", "head", "base")
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Limbs(_Strict):
+    """Joint names of each limb (legs hip→ankle, 6 joints each)."""
+
+    left_leg: list[str]
+    right_leg: list[str]
+    left_arm: list[str] = Field(default_factory=list)
+    right_arm: list[str] = Field(default_factory=list)
+    torso: list[str] = Field(default_factory=list)
+    head: list[str] = Field(default_factory=list)
+
+    @field_validator("left_leg", "right_leg")
+    @classmethod
+    def _six(cls, v: list[str]) -> list[str]:
+        if len(v) < 3:
+            raise ValueError(f"a leg needs at least 3 joints (hip to ankle), got {len(v)}")
+        return v
+
+
+class Frames(_Strict):
+    """Operational frames: feet (sole or ankle), hands, head point, base."""
+
+    left_foot: str
+    right_foot: str
+    left_hand: str | None = None
+    right_hand: str | None = None
+    head: str | None = None
+    base: str
+
+
+class ExtraFrame(_Strict):
+    """A frame added to the model, rigidly attached to an existing frame."""
+
+    parent: str
+    xyz: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    rpy: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+
+class RobotSpec(_Strict):
+    """A validated robot spec (see the module docstring for the YAML format)."""
+
+    name: str
+    urdf: str
+    limbs: Limbs
+    frames: Frames
+    home: dict[str, float] = Field(default_factory=dict)
+    locked: list[str] = Field(default_factory=list)
+    extra_frames: dict[str, ExtraFrame] = Field(default_factory=dict)
+    description: str = ""
+
+
+def _format_validation_error(err: ValidationError, source: str) -> RobotSpecError:
+    first = err.errors()[0]
+    loc = ".".join(str(p) for p in first["loc"]) or "<document>"
+    msg = first["msg"]
+    if first["type"] == "extra_forbidden":
+        msg = "unknown field"
+    given = first.get("input")
+    given_txt = "" if isinstance(given, dict) else f" (given: {given!r})"
+    return RobotSpecError(f"{msg}{given_txt}", source=source, field=loc)
+
+
+def load_spec(path: str | Path) -> tuple[RobotSpec, Path]:
+    """Read and validate a robot spec YAML file; returns the spec and its resolved path."""
+    path = Path(path)
+    src = str(path)
+    if not path.is_file():
+        raise RobotSpecError("robot spec file not found", source=src)
+    try:
+        doc: Any = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise RobotSpecError(f"YAML syntax error{where}", source=src) from None
+    if not isinstance(doc, dict):
+        raise RobotSpecError(
+            f"the document must be a mapping, got {type(doc).__name__}", source=src
+        )
+    try:
+        spec = RobotSpec.model_validate(doc)
+    except ValidationError as exc:
+        raise _format_validation_error(exc, src) from None
+    return spec, path.resolve()

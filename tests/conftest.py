@@ -1,0 +1,31 @@
+"""Shared fixtures: robots are loaded once per test session."""
+
+from __future__ import annotations
+
+import functools
+
+import pytest
+
+import qpgait
+
+ROBOTS = ("paper24", "talos", "g1")
+
+
+@functools.lru_cache(maxsize=None)
+def robot_by_name(name: str) -> qpgait.Robot:
+    return qpgait.load_robot(name)
+
+
+@pytest.fixture(params=ROBOTS)
+def any_robot(request) -> qpgait.Robot:
+    return robot_by_name(request.param)
+
+
+@pytest.fixture
+def paper24() -> qpgait.Robot:
+    return robot_by_name("paper24")
+
+
+@pytest.fixture
+def talos() -> qpgait.Robot:
+    return robot_by_name("talos")

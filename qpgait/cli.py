@@ -22,7 +22,10 @@ def _cmd_robot(args: argparse.Namespace) -> int:
 
     robot = load_robot(args.robot)
     print(robot.summary())
-    print(f"  home posture (rad): " + ", ".join(f"{n}={v:+.3f}" for n, v in zip(robot.joint_names, robot.q_home) if v))
+    print(
+        "  home posture (rad): "
+        + ", ".join(f"{n}={v:+.3f}" for n, v in zip(robot.joint_names, robot.q_home) if v)
+    )
     return 0
 
 
@@ -33,11 +36,18 @@ def build_parser() -> argparse.ArgumentParser:
         "ZMP preview-control CoM and stance-rooted (F-Jacobian) IK, one QP per update.",
     )
     parser.add_argument("--version", action="version", version=f"qpgait {__version__}")
-    parser.add_argument("-v", "--verbose", action="count", default=0, help="more log output (-vv: debug)")
+    parser.add_argument(
+        "-v", "--verbose", action="count", default=0, help="more log output (-vv: debug)"
+    )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
 
     p = sub.add_parser("robot", help="load a robot and print its summary")
-    p.add_argument("robot", nargs="?", default="paper24", help="built-in name (paper24, talos, g1) or spec YAML")
+    p.add_argument(
+        "robot",
+        nargs="?",
+        default="paper24",
+        help="built-in name (paper24, talos, g1) or spec YAML",
+    )
     p.set_defaults(func=_cmd_robot)
 
     _add_optional_commands(sub)

@@ -76,11 +76,15 @@ def check_finite(name: str, value: Any, *, source: str | None = None) -> None:
     arr = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(arr)):
         raise ParameterError(
-            f"got {value!r}; must be a finite number (no NaN or infinity)", source=source, field=name
+            f"got {value!r}; must be a finite number (no NaN or infinity)",
+            source=source,
+            field=name,
         )
 
 
-def check_positive(name: str, value: float, *, source: str | None = None, allow_zero: bool = False) -> None:
+def check_positive(
+    name: str, value: float, *, source: str | None = None, allow_zero: bool = False
+) -> None:
     """Raise :class:`ParameterError` unless ``value`` is finite and > 0 (or >= 0)."""
     check_finite(name, value, source=source)
     if value < 0 or (value == 0 and not allow_zero):

@@ -11,7 +11,7 @@ import qpgait
 ROBOTS = ("paper24", "talos", "g1")
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def robot_by_name(name: str) -> qpgait.Robot:
     return qpgait.load_robot(name)
 

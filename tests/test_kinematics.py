@@ -24,7 +24,9 @@ def world_quantities(robot, q, stance, T_ws):
 
 def finite_difference_blocks(robot, q, stance, T_ws=None):
     """Central differences of world quantities with the stance foot held at T_ws."""
-    cols = {k: [] for k in ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head")}
+    cols = {
+        k: [] for k in ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head")
+    }
     for i in range(robot.nv):
         dq = np.zeros(robot.nv)
         dq[i] = EPS
@@ -51,7 +53,9 @@ def test_fjacobian_matches_finite_differences(name, stance):
     for trial in range(2):
         q = random_posture(robot, rng)
         # a non-trivial world pose of the stance foot too
-        T_ws = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, rng.uniform(-1, 1)), rng.uniform(-1, 1, 3)).homogeneous
+        T_ws = pin.SE3(
+            pin.rpy.rpyToMatrix(0.0, 0.0, rng.uniform(-1, 1)), rng.uniform(-1, 1, 3)
+        ).homogeneous
         T = None if trial == 0 else T_ws
         blocks = {k: v.copy() for k, v in row_blocks(robot, q, stance, "fjacobian", T).items()}
         fd = finite_difference_blocks(robot, q, stance, T)
@@ -72,7 +76,11 @@ def test_matches_floating_base_elimination(name):
     for name_, extra in robot.spec.extra_frames.items():
         parent = fb.frames[fb.getFrameId(extra.parent)]
         M = parent.placement * pin.SE3(pin.rpy.rpyToMatrix(*extra.rpy), np.array(extra.xyz))
-        fb.addFrame(pin.Frame(name_, parent.parentJoint, fb.getFrameId(extra.parent), M, pin.FrameType.OP_FRAME))
+        fb.addFrame(
+            pin.Frame(
+                name_, parent.parentJoint, fb.getFrameId(extra.parent), M, pin.FrameType.OP_FRAME
+            )
+        )
     data = fb.createData()
     rng = np.random.default_rng(7)
     q = random_posture(robot, rng)
@@ -83,20 +91,28 @@ def test_matches_floating_base_elimination(name):
     pin.updateFramePlacements(fb, data)
     Jc = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames[f"{stance}_foot"]), pin.LOCAL)
     # the stance foot is at the identity in this world
-    np.testing.assert_allclose(data.oMf[fb.getFrameId(robot.frames[f"{stance}_foot"])].homogeneous, np.eye(4), atol=1e-12)
+    np.testing.assert_allclose(
+        data.oMf[fb.getFrameId(robot.frames[f"{stance}_foot"])].homogeneous, np.eye(4), atol=1e-12
+    )
 
     def reduce(Jx):
         return Jx[:, 6:] - Jx[:, :6] @ np.linalg.solve(Jc[:, :6], Jc[:, 6:])
 
     blocks = row_blocks(robot, q, stance)
-    Jsw = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames[f"{swing}_foot"]), pin.LOCAL_WORLD_ALIGNED)
+    Jsw = pin.getFrameJacobian(
+        fb, data, fb.getFrameId(robot.frames[f"{swing}_foot"]), pin.LOCAL_WORLD_ALIGNED
+    )
     np.testing.assert_allclose(blocks["swing_foot"], reduce(Jsw), atol=1e-9)
     Jcom = pin.jacobianCenterOfMass(fb, data, q_fb)
     np.testing.assert_allclose(blocks["com"], reduce(Jcom), atol=1e-9)
-    Jb = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames["base"]), pin.LOCAL_WORLD_ALIGNED)
+    Jb = pin.getFrameJacobian(
+        fb, data, fb.getFrameId(robot.frames["base"]), pin.LOCAL_WORLD_ALIGNED
+    )
     np.testing.assert_allclose(blocks["base_orientation"], reduce(Jb)[3:], atol=1e-9)
     for key in ("left_hand", "right_hand", "head"):
-        Jp = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames[key]), pin.LOCAL_WORLD_ALIGNED)
+        Jp = pin.getFrameJacobian(
+            fb, data, fb.getFrameId(robot.frames[key]), pin.LOCAL_WORLD_ALIGNED
+        )
         np.testing.assert_allclose(blocks[key], reduce(Jp)[:3], atol=1e-9)
     # and the whole-robot CoM (root link included) agrees with the free-flyer model's
     np.testing.assert_allclose(ws.p_world_com, pin.centerOfMass(fb, data, q_fb), atol=1e-12)
@@ -124,12 +140,16 @@ def test_block_structure_zeros(paper24):
     robot = paper24
     b = row_blocks(robot, robot.q_home, "left")
     idx = robot.limb_index
-    assert np.all(b["swing_foot"][:, np.r_[idx["left_arm"], idx["right_arm"], idx["head"], idx["torso"]]] == 0)
+    assert np.all(
+        b["swing_foot"][:, np.r_[idx["left_arm"], idx["right_arm"], idx["head"], idx["torso"]]] == 0
+    )
     assert np.all(b["left_hand"][:, np.r_[idx["right_leg"], idx["right_arm"], idx["head"]]] == 0)
     assert np.abs(b["left_hand"][:, idx["torso"]]).max() > 1e-3  # torso columns (erratum 17)
     assert np.all(b["base_orientation"][:, np.setdiff1d(np.arange(robot.nv), idx["left_leg"])] == 0)
     # stance columns of the base orientation are the negated joint axes (eq. 23): unit norm
-    np.testing.assert_allclose(np.linalg.norm(b["base_orientation"][:, idx["left_leg"]], axis=0), 1.0)
+    np.testing.assert_allclose(
+        np.linalg.norm(b["base_orientation"][:, idx["left_leg"]], axis=0), 1.0
+    )
 
 
 def test_com_grouped_form_eq33_35(paper24):
@@ -146,14 +166,25 @@ def test_com_grouped_form_eq33_35(paper24):
     pin.forwardKinematics(model, data, q)
     # per-link masses/CoMs in the world, root link included
     masses = np.array([I.mass for I in model.inertias])
-    coms = np.array([R @ (data.oMi[i].act(model.inertias[i].lever)) + p for i in range(model.njoints)])
+    coms = np.array(
+        [R @ (data.oMi[i].act(model.inertias[i].lever)) + p for i in range(model.njoints)]
+    )
     M = masses.sum()
     stance_joints = [model.getJointId(j) for j in robot.limbs["left_leg"]]
     for col in range(robot.nv):
         j = col + 1  # one DOF per joint, joint index = column + 1
-        axis = R @ data.oMi[j].rotation @ np.array(model.joints[j].shortname()[-1] == "X" and [1, 0, 0]
-                                                    or model.joints[j].shortname()[-1] == "Y" and [0, 1, 0]
-                                                    or [0, 0, 1], dtype=float)
+        axis = (
+            R
+            @ data.oMi[j].rotation
+            @ np.array(
+                model.joints[j].shortname()[-1] == "X"
+                and [1, 0, 0]
+                or model.joints[j].shortname()[-1] == "Y"
+                and [0, 1, 0]
+                or [0, 0, 1],
+                dtype=float,
+            )
+        )
         p_j = R @ data.oMi[j].translation + p
         subtree = set(model.subtrees[j])
         if j in stance_joints:
@@ -185,8 +216,12 @@ def test_literal_eq20_without_lever_arm_fails(paper24):
     J_correct = kin.row_blocks()["swing_foot"][:3]
     data = kin.data
     R = kin.T_world_base[:3, :3]
-    J_sw = pin.getFrameJacobian(robot.model, data, robot.frame_ids["right_foot"], pin.LOCAL_WORLD_ALIGNED)
-    J_st = pin.getFrameJacobian(robot.model, data, robot.frame_ids["left_foot"], pin.LOCAL_WORLD_ALIGNED)
+    J_sw = pin.getFrameJacobian(
+        robot.model, data, robot.frame_ids["right_foot"], pin.LOCAL_WORLD_ALIGNED
+    )
+    J_st = pin.getFrameJacobian(
+        robot.model, data, robot.frame_ids["left_foot"], pin.LOCAL_WORLD_ALIGNED
+    )
     J_literal = R @ (J_sw[:3] - J_st[:3])  # V_world = V_local − V_fixed,local (eq. 20 as printed)
     fd = finite_difference_blocks(robot, q, "left")["swing_foot"][:3]
     assert np.abs(J_correct - fd).max() < 1e-6

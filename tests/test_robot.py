@@ -34,7 +34,14 @@ def test_builtin_robots(name, dof, leg):
 def test_paper24_layout():
     robot = load_robot("paper24")
     sizes = {k: len(v) for k, v in robot.limbs.items()}
-    assert sizes == {"left_leg": 6, "right_leg": 6, "left_arm": 4, "right_arm": 4, "torso": 2, "head": 2}
+    assert sizes == {
+        "left_leg": 6,
+        "right_leg": 6,
+        "left_arm": 4,
+        "right_arm": 4,
+        "torso": 2,
+        "head": 2,
+    }
     # 0.2 mm is 0.0712 % of the leg length, as in the chapter
     assert 0.0002 / robot.leg_length == pytest.approx(0.000712, rel=1e-3)
     assert 4.0 < robot.mass < 6.0
@@ -47,7 +54,11 @@ def test_unknown_name_lists_builtins():
 
 
 def _write_spec(tmp_path, **changes):
-    text = (DATA_DIR / "paper24.yaml").read_text().replace("urdf: paper24.urdf", f"urdf: {DATA_DIR / 'paper24.urdf'}")
+    text = (
+        (DATA_DIR / "paper24.yaml")
+        .read_text()
+        .replace("urdf: paper24.urdf", f"urdf: {DATA_DIR / 'paper24.urdf'}")
+    )
     for old, new in changes.items():
         assert old in text
         text = text.replace(old, new)
@@ -89,7 +100,13 @@ def test_spec_unknown_field_and_yaml_error(tmp_path):
 
 
 def test_locked_joints_are_removed(tmp_path):
-    path = _write_spec(tmp_path, **{"home:": "locked: [neck_yaw, neck_pitch]\nhome:", "head: [neck_yaw, neck_pitch]": "head: []"})
+    path = _write_spec(
+        tmp_path,
+        **{
+            "home:": "locked: [neck_yaw, neck_pitch]\nhome:",
+            "head: [neck_yaw, neck_pitch]": "head: []",
+        },
+    )
     robot = load_robot(path)
     assert robot.nq == 22
     assert "neck_yaw" not in robot.joint_names

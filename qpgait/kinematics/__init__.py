@@ -10,4 +10,12 @@ from qpgait.kinematics.stance import (
     world_state,
 )
 
-__all__ = ["BLOCK_ROWS", "KINDS", "StanceKinematics", "WorldState", "other_side", "row_blocks", "world_state"]
+__all__ = [
+    "BLOCK_ROWS",
+    "KINDS",
+    "StanceKinematics",
+    "WorldState",
+    "other_side",
+    "row_blocks",
+    "world_state",
+]

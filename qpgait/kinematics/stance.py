@@ -62,7 +62,7 @@ POINT_KEYS = ("left_hand", "right_hand", "head")
 
 
 def other_side(side: str) -> str:
-    """"left" → "right" and back."""
+    """ "left" → "right" and back."""
     return "right" if side == "left" else "left"
 
 
@@ -123,7 +123,9 @@ class StanceKinematics:
         self.data = robot.new_data()
         nv = robot.nv
         self._foot_id = {s: robot.frame_ids[f"{s}_foot"] for s in ("left", "right")}
-        self._leg_cols = {s: np.asarray(robot.limb_index[f"{s}_leg"], dtype=int) for s in ("left", "right")}
+        self._leg_cols = {
+            s: np.asarray(robot.limb_index[f"{s}_leg"], dtype=int) for s in ("left", "right")
+        }
         # every joint between the base and the stance foot is a stance joint (not only the limb list)
         self._support_cols = {}
         for s in ("left", "right"):
@@ -146,7 +148,9 @@ class StanceKinematics:
             m[self._support_cols[s]] = True
             self._mask_stance[s] = m
         # frames whose origin is a task point, per stance: swing foot first, then hands/head
-        self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
+        self._pt_ids = {
+            s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")
+        }
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -175,7 +179,9 @@ class StanceKinematics:
         pin.updateFramePlacements(model, data)
         pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         a = self._com_scale
-        self.p_base_com = a * data.com[0] + (1.0 - a) * self._c_root  # whole robot, root link included
+        self.p_base_com = (
+            a * data.com[0] + (1.0 - a) * self._c_root
+        )  # whole robot, root link included
         self.T_world_base = T_world_stance @ data.oMf[self._foot_id[stance]].inverse().homogeneous
         self._valid = True
 
@@ -194,7 +200,9 @@ class StanceKinematics:
         T_wb = self.T_world_base
         R, p = T_wb[:3, :3], T_wb[:3, 3]
         T_world_swing = T_wb @ data.oMf[self._foot_id[self.swing]].homogeneous
-        points = {k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)}
+        points = {
+            k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)
+        }
         return WorldState(
             stance=self.stance,
             T_world_stance=T_wb @ data.oMf[self._foot_id[self.stance]].homogeneous,
@@ -207,7 +215,9 @@ class StanceKinematics:
     def positions(self) -> np.ndarray:
         """World positions of swing foot, hand/head points and CoM, shape (2 + len(point_keys), 3)."""
         data = self.data
-        X = np.array([data.oMf[i].translation for i in self._pt_ids[self.stance]] + [self.p_base_com])
+        X = np.array(
+            [data.oMf[i].translation for i in self._pt_ids[self.stance]] + [self.p_base_com]
+        )
         T_wb = self.T_world_base
         return X @ T_wb[:3, :3].T + T_wb[:3, 3]
 

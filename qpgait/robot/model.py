@@ -84,7 +84,9 @@ class Robot:
             raise UnknownNameError(f"side must be 'left' or 'right', got {side!r}")
         return f"{side}_leg"
 
-    def with_limits(self, limits: Mapping[str, tuple[float, float]], *, source: str | None = None) -> Robot:
+    def with_limits(
+        self, limits: Mapping[str, tuple[float, float]], *, source: str | None = None
+    ) -> Robot:
         """Copy of this robot with some joint limits replaced ``{joint: (lo, hi)}`` [rad]."""
         q_min = self.q_min.copy()
         q_max = self.q_max.copy()
@@ -109,7 +111,10 @@ class Robot:
         """The URDF's visual geometry for ``model`` (meshes resolved to files where possible)."""
         full = pin.buildModelFromUrdf(str(self.urdf_path))
         geom = pin.buildGeomFromUrdf(
-            full, str(self.urdf_path), pin.GeometryType.VISUAL, package_dirs=package_dirs_for(self.urdf_path)
+            full,
+            str(self.urdf_path),
+            pin.GeometryType.VISUAL,
+            package_dirs=package_dirs_for(self.urdf_path),
         )
         if self.locked_joints:
             ids = [full.getJointId(j) for j in self.locked_joints]
@@ -155,11 +160,15 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
     try:
         full = pin.buildModelFromUrdf(str(urdf_path))
     except (RuntimeError, ValueError) as exc:
-        raise RobotSpecError(f"cannot parse URDF {urdf_path}: {exc}", source=src, field="urdf") from None
+        raise RobotSpecError(
+            f"cannot parse URDF {urdf_path}: {exc}", source=src, field="urdf"
+        ) from None
 
     def need_joint(joint: str, where: str) -> None:
         if not full.existJointName(joint):
-            raise RobotSpecError(f"joint {joint!r} is not in {urdf_path.name}", source=src, field=where)
+            raise RobotSpecError(
+                f"joint {joint!r} is not in {urdf_path.name}", source=src, field=where
+            )
 
     for key in LIMB_KEYS:
         for joint in getattr(spec.limbs, key):
@@ -171,7 +180,9 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
     in_limbs = {j for key in LIMB_KEYS for j in getattr(spec.limbs, key)}
     overlap = in_limbs.intersection(spec.locked)
     if overlap:
-        raise RobotSpecError(f"joints both in a limb and locked: {sorted(overlap)}", source=src, field="locked")
+        raise RobotSpecError(
+            f"joints both in a limb and locked: {sorted(overlap)}", source=src, field="locked"
+        )
 
     q_ref = _full_reference(full, spec)
     if spec.locked:
@@ -190,13 +201,21 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
     for name, extra in spec.extra_frames.items():
         if not model.existFrame(extra.parent):
             raise RobotSpecError(
-                f"parent frame {extra.parent!r} is not in {urdf_path.name}", source=src,
+                f"parent frame {extra.parent!r} is not in {urdf_path.name}",
+                source=src,
                 field=f"extra_frames.{name}.parent",
             )
         parent = model.frames[model.getFrameId(extra.parent)]
         placement = parent.placement * pin.SE3(pin.rpy.rpyToMatrix(*extra.rpy), np.array(extra.xyz))
-        model.addFrame(pin.Frame(name, parent.parentJoint, model.getFrameId(extra.parent), placement,
-                                 pin.FrameType.OP_FRAME))
+        model.addFrame(
+            pin.Frame(
+                name,
+                parent.parentJoint,
+                model.getFrameId(extra.parent),
+                placement,
+                pin.FrameType.OP_FRAME,
+            )
+        )
 
     frames: dict[str, str | None] = {}
     frame_ids: dict[str, int] = {}
@@ -206,14 +225,17 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
         if fname is None:
             continue
         if not model.existFrame(fname):
-            raise RobotSpecError(f"frame {fname!r} is not in {urdf_path.name}", source=src, field=f"frames.{key}")
+            raise RobotSpecError(
+                f"frame {fname!r} is not in {urdf_path.name}", source=src, field=f"frames.{key}"
+            )
         frame_ids[key] = model.getFrameId(fname)
     base_frame = model.frames[frame_ids["base"]]
     if base_frame.parentJoint != 0 or base_frame.type != pin.FrameType.BODY:
         raise RobotSpecError(
             f"base frame {frames['base']!r} must be the URDF's root link (the robot is re-rooted "
             "at its stance foot, and its base is the root of the fixed-base model)",
-            source=src, field="frames.base",
+            source=src,
+            field="frames.base",
         )
 
     joint_names = tuple(model.names[i] for i in range(1, model.njoints))
@@ -223,19 +245,32 @@ def build_robot(spec: RobotSpec, spec_path: Path | None = None) -> Robot:
             q_home[model.idx_qs[model.getJointId(joint)]] = value
     q_min = np.array(model.lowerPositionLimit, dtype=float)
     q_max = np.array(model.upperPositionLimit, dtype=float)
-    bad = [joint_names[i] for i in range(model.nq) if not (np.isfinite(q_min[i]) and np.isfinite(q_max[i]) and q_min[i] < q_max[i])]
+    bad = [
+        joint_names[i]
+        for i in range(model.nq)
+        if not (np.isfinite(q_min[i]) and np.isfinite(q_max[i]) and q_min[i] < q_max[i])
+    ]
     if bad:
         raise RobotSpecError(f"joints without finite limits lower < upper: {bad}", source=src)
     outside = [joint_names[i] for i in range(model.nq) if not (q_min[i] <= q_home[i] <= q_max[i])]
     if outside:
-        raise RobotSpecError(f"home posture outside the joint limits for {outside}", source=src, field="home")
+        raise RobotSpecError(
+            f"home posture outside the joint limits for {outside}", source=src, field="home"
+        )
 
     limbs = {key: tuple(getattr(spec.limbs, key)) for key in LIMB_KEYS}
     limb_index = {
         key: np.array([model.idx_qs[model.getJointId(j)] for j in joints], dtype=int)
         for key, joints in limbs.items()
     }
-    leg_length = float(np.mean([_leg_length(model, limbs[f"{s}_leg"], frame_ids[f"{s}_foot"]) for s in ("left", "right")]))
+    leg_length = float(
+        np.mean(
+            [
+                _leg_length(model, limbs[f"{s}_leg"], frame_ids[f"{s}_foot"])
+                for s in ("left", "right")
+            ]
+        )
+    )
     robot = Robot(
         name=spec.name,
         model=model,

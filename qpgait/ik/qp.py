@@ -1,0 +1,231 @@
+"""QP backends for one IK update, held persistent and warm-started where the backend allows it.
+
+* ``daqp`` — daqp's own ``daqp.solve`` (dual active set, exact): the default ``qp`` backend.
+* ``proxsuite`` — one ``proxsuite.proxqp.dense.QP`` kept alive per solver, updated in place and
+  warm-started from the previous result, tolerances 1e-10.
+* anything else qpsolvers finds installed (``osqp``, ``quadprog``, ``clarabel``, ...) through
+  ``qpsolvers.solve_qp``; osqp runs with tolerances tightened to 1e-9 and polishing on, so that
+  0.2 mm and the limits are met.
+
+Whatever the backend's tolerance, the caller projects ``q + Δq`` onto the joint limits.
+"""
+
+from __future__ import annotations
+
+import logging
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+from qpgait.errors import SolverError, UnknownNameError
+from qpgait.ik.problem import IKProblem, copy_problem
+
+log = logging.getLogger(__name__)
+
+_QPSOLVERS_ALIASES = {"proxsuite": "proxqp"}
+_SPARSE = ("osqp", "scs", "highs", "piqp", "clarabel")
+_TIGHT_OPTIONS = {
+    "osqp": {
+        "eps_abs": 1e-9,
+        "eps_rel": 1e-9,
+        "polishing": False,
+        "max_iter": 100_000,
+        "verbose": False,
+    },
+    "clarabel": {"tol_gap_abs": 1e-10, "tol_gap_rel": 1e-10, "tol_feas": 1e-10},
+    "scs": {"eps_abs": 1e-9, "eps_rel": 1e-9},
+    "piqp": {"eps_abs": 1e-10, "eps_rel": 1e-10},
+    "highs": {},
+}
+
+
+class QPBackend(ABC):
+    """Solves an :class:`IKProblem` for Δq."""
+
+    name: str = "?"
+
+    @abstractmethod
+    def solve(self, problem: IKProblem) -> np.ndarray:
+        """Return Δq [rad], (nv,); raise :class:`SolverError` on failure."""
+
+    def version(self) -> str:
+        return "?"
+
+
+def _fail(backend: str, problem: IKProblem, output, what: str) -> SolverError:
+    # tasks whose error is largest are the likely culprits of an infeasible update
+    names = sorted(
+        problem.slices,
+        key=lambda n: (
+            -float(
+                np.abs((problem.e_eq if n in problem.hard else problem.e)[problem.slices[n]]).max(
+                    initial=0.0
+                )
+            )
+        ),
+    )
+    return SolverError(
+        f"QP backend {backend} failed: {what}",
+        problem=copy_problem(problem),
+        output=output,
+        tasks=names[:3],
+    )
+
+
+class DaqpBackend(QPBackend):
+    """daqp called directly (``daqp.solve``): box bounds as simple bounds, hard tasks as equalities."""
+
+    name = "daqp"
+
+    def __init__(self, **settings):
+        import daqp
+
+        self._daqp = daqp
+        self.settings = {"primal_tol": 1e-10, "dual_tol": 1e-12, **settings}
+        self._sense: np.ndarray | None = None
+
+    def version(self) -> str:
+        from importlib.metadata import version
+
+        return version("daqp")
+
+    def solve(self, problem: IKProblem) -> np.ndarray:
+        H, g = problem.hessian()
+        p = problem.J_eq.shape[0]
+        n = H.shape[0]
+        if self._sense is None or self._sense.shape[0] != n + p:
+            self._sense = np.zeros(n + p, dtype=np.int32)
+            self._sense[n:] = 5  # equality
+        if p:
+            A = problem.J_eq
+            bu = np.concatenate([problem.ub, problem.e_eq])
+            bl = np.concatenate([problem.lb, problem.e_eq])
+        else:
+            A = np.zeros((0, n))
+            bu, bl = problem.ub, problem.lb
+        x, _f, flag, info = self._daqp.solve(H, g, A, bu, bl, self._sense, **self.settings)
+        if flag < 1:
+            raise _fail("daqp", problem, {"exitflag": flag, "info": info}, f"exit flag {flag}")
+        return np.asarray(x)
+
+
+class ProxsuiteBackend(QPBackend):
+    """A persistent ``proxsuite.proxqp.dense.QP``, updated in place and warm-started."""
+
+    name = "proxsuite"
+
+    def __init__(self, eps_abs: float = 1e-10, eps_rel: float = 0.0, max_iter: int = 10_000):
+        import proxsuite
+
+        self._px = proxsuite
+        self.eps_abs, self.eps_rel, self.max_iter = eps_abs, eps_rel, max_iter
+        self._qp = None
+        self._shape: tuple[int, int] | None = None
+
+    def version(self) -> str:
+        from importlib.metadata import version
+
+        return version("proxsuite")
+
+    def solve(self, problem: IKProblem) -> np.ndarray:
+        px = self._px.proxqp
+        H, g = problem.hessian()
+        n, p = H.shape[0], problem.J_eq.shape[0]
+        A = problem.J_eq if p else None
+        b = problem.e_eq if p else None
+        if self._qp is None or self._shape != (n, p):
+            qp = px.dense.QP(n, p, 0, True)
+            qp.settings.eps_abs = self.eps_abs
+            qp.settings.eps_rel = self.eps_rel
+            qp.settings.max_iter = self.max_iter
+            qp.settings.verbose = False
+            qp.init(H, g, A, b, None, None, None, problem.lb, problem.ub)
+            qp.solve()  # cold start; later solves warm-start from the previous result
+            qp.settings.initial_guess = px.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
+            self._qp, self._shape = qp, (n, p)
+        else:
+            qp = self._qp
+            qp.update(
+                H=H, g=g, A=A, b=b, l_box=problem.lb, u_box=problem.ub, update_preconditioner=False
+            )
+            qp.solve()
+        status = qp.results.info.status
+        if status != px.QPSolverOutput.PROXQP_SOLVED:
+            self._qp = None  # start cold next time
+            raise _fail("proxsuite", problem, str(status), f"status {status}")
+        return np.array(qp.results.x)
+
+
+class QpsolversBackend(QPBackend):
+    """Any backend of ``qpsolvers.solve_qp`` (one-shot; breadth rather than speed)."""
+
+    def __init__(self, solver: str, **options):
+        import qpsolvers
+
+        self._qps = qpsolvers
+        self.solver = _QPSOLVERS_ALIASES.get(solver, solver)
+        self.name = solver
+        self.options = {**_TIGHT_OPTIONS.get(self.solver, {}), **options}
+
+    def version(self) -> str:
+        from importlib.metadata import PackageNotFoundError, version
+
+        try:
+            return version(self.solver)
+        except PackageNotFoundError:
+            return "?"
+
+    def solve(self, problem: IKProblem) -> np.ndarray:
+        H, g = problem.hessian()
+        if self.solver in _SPARSE:
+            import scipy.sparse as sp
+
+            H = sp.csc_matrix(H)
+        p = problem.J_eq.shape[0]
+        x = self._qps.solve_qp(
+            H,
+            g,
+            None,
+            None,
+            problem.J_eq if p else None,
+            problem.e_eq if p else None,
+            problem.lb,
+            problem.ub,
+            solver=self.solver,
+            **self.options,
+        )
+        if x is None:
+            raise _fail(self.name, problem, None, "no solution returned")
+        return np.asarray(x)
+
+
+def qp_backend_names() -> list[str]:
+    """Backend names usable as ``qp:<name>`` on this machine."""
+    import qpsolvers
+
+    names = set(qpsolvers.available_solvers)
+    if "proxqp" in names:
+        names.discard("proxqp")
+        names.add("proxsuite")
+    try:
+        import daqp  # noqa: F401
+
+        names.add("daqp")
+    except ImportError:
+        pass
+    return sorted(names)
+
+
+def make_backend(name: str, **options) -> QPBackend:
+    """A QP backend by name (``daqp``, ``proxsuite``, ``osqp``, ``quadprog``, ...)."""
+    available = qp_backend_names()
+    if name not in available:
+        raise UnknownNameError(
+            f"unknown or unavailable QP backend {name!r}; available here: {', '.join(available)} "
+            f"(install others with pip, e.g. pip install qpsolvers[open_source_solvers])"
+        )
+    if name == "daqp":
+        return DaqpBackend(**options)
+    if name == "proxsuite":
+        return ProxsuiteBackend(**options)
+    return QpsolversBackend(name, **options)

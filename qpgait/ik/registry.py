@@ -1,0 +1,76 @@
+"""Solvers by name: ``qp``, ``qp:<backend>``, ``pinv``, ``dls``, ``rdls``, ``wln``, ``rwln``, ``placo``, ``pink``."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from qpgait.errors import UnknownNameError
+from qpgait.ik.base import WalkingIK
+from qpgait.ik.pinv import METHODS, PinvStep
+from qpgait.ik.qp import make_backend, qp_backend_names
+from qpgait.ik.stack import TaskStack
+from qpgait.robot import Robot
+
+DEFAULT_QP = "daqp"  # the fastest exact backend measured here (see docs/results.md)
+
+
+def _peer_available(module: str) -> bool:
+    try:
+        __import__(module)
+    except ImportError:
+        return False
+    return True
+
+
+def available_solvers() -> list[str]:
+    """Every solver name usable on this machine."""
+    names = ["qp"] + [f"qp:{b}" for b in qp_backend_names()] + list(METHODS)
+    if _peer_available("placo"):
+        names.append("placo")
+    if _peer_available("pink"):
+        names.append("pink")
+    return names
+
+
+def make_solver(
+    name: str, robot: Robot, stack: TaskStack, options: dict[str, Any] | None = None
+) -> WalkingIK:
+    """Build the walking IK solver called ``name`` for ``robot`` and ``stack``.
+
+    Args:
+        name: ``qp`` (= ``qp:daqp``), ``qp:<backend>``, a validation method, ``placo`` or ``pink``.
+        robot: the robot.
+        stack: the task stack (Jacobian kind inside; ignored by the floating-base peers).
+        options: solver options (backend settings; ``step_limit`` [rad]; RDLS ``alpha0``, ``h_s``,
+            ``schedule``; ...).
+    """
+    from qpgait.ik.solver import StanceIK
+
+    opts = dict(options or {})
+    step_limit = opts.pop("step_limit", None)
+    if name == "qp" or name.startswith("qp:"):
+        backend = DEFAULT_QP if name == "qp" else name.split(":", 1)[1]
+        if backend not in qp_backend_names():
+            raise UnknownNameError(
+                f"unknown solver {name!r}; available: {', '.join(available_solvers())}"
+            )
+        return StanceIK(
+            robot, stack, make_backend(backend, **opts), name=f"qp:{backend}", step_limit=step_limit
+        )
+    if name in METHODS:
+        return StanceIK(
+            robot,
+            stack,
+            PinvStep(name, robot.q_min, robot.q_max, **opts),
+            name=name,
+            step_limit=step_limit,
+        )
+    if name == "placo" and _peer_available("placo"):
+        from qpgait.ik.placo_peer import PlacoIK
+
+        return PlacoIK(robot, stack, **opts)
+    if name == "pink" and _peer_available("pink"):
+        from qpgait.ik.pink_peer import PinkIK
+
+        return PinkIK(robot, stack, **opts)
+    raise UnknownNameError(f"unknown solver {name!r}; available: {', '.join(available_solvers())}")

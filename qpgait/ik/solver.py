@@ -1,0 +1,136 @@
+"""qpgait's walking IK: stance-rooted kinematics + a task stack + a QP backend or pinv rule."""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.pinv import PinvStep
+from qpgait.ik.problem import IKProblem, ProblemBuilder
+from qpgait.ik.qp import QPBackend
+from qpgait.ik.stack import TaskStack
+from qpgait.ik.targets import Targets
+from qpgait.kinematics import StanceKinematics, other_side
+from qpgait.robot import Robot
+
+_clock = time.perf_counter
+
+
+class StanceIK(WalkingIK):
+    """IK rooted at the stance foot: one QP (or pseudo-inverse step) per update.
+
+    Args:
+        robot: the robot.
+        stack: the task stack (its ``jacobian`` field picks F-Jacobian or conventional).
+        step: a :class:`QPBackend` (QP mode) or a :class:`PinvStep` (validation mode).
+        name: solver name for reports (``qp:daqp``, ``rdls``, ...).
+        project: clip ``q + Δq`` onto the joint limits after each update (QP mode: always on, so
+            limits hold to round-off whatever the backend's tolerance).
+        step_limit: optional per-update bound on |Δq_i| [rad].
+
+    Example::
+
+        ik = StanceIK(robot, load_task_stack("fjacobian"), DaqpBackend(), name="qp:daqp")
+        ik.start(robot.q_home, "left", np.eye(4))
+        errors = ik.measure(targets)
+        ik.update(targets)
+    """
+
+    def __init__(
+        self,
+        robot: Robot,
+        stack: TaskStack,
+        step: QPBackend | PinvStep,
+        *,
+        name: str = "qp",
+        project: bool | None = None,
+        step_limit: float | np.ndarray | None = None,
+    ):
+        self.robot = robot
+        self.stack = stack
+        self.step = step
+        self.name = name
+        self.jacobian = stack.jacobian
+        self.kin = StanceKinematics(robot)
+        self.builder = ProblemBuilder(self.kin, stack, step_limit=step_limit)
+        self.project = isinstance(step, QPBackend) if project is None else project
+        self._q = robot.q_home.copy()
+        self.stance = "left"
+        self.T_world_stance = np.eye(4)
+        self._fresh = False  # kinematics computed at the current q?
+        self._errors: dict[str, np.ndarray] | None = None
+        self._errors_for: Targets | None = None  # errors are cached per (posture, targets object)
+        self.last_problem: IKProblem | None = None
+
+    # ------------------------------------------------------------------ state
+    @property
+    def q(self) -> np.ndarray:
+        return self._q
+
+    def _refresh(self) -> None:
+        if not self._fresh:
+            self.kin.update(self._q, self.stance, self.T_world_stance)
+            self._fresh = True
+            self._errors = None
+
+    def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
+        self._q = np.array(q0, dtype=float)
+        self.stance = stance
+        self.T_world_stance = np.array(T_world_stance, dtype=float)
+        self._fresh = False
+        if isinstance(self.step, PinvStep):
+            self.step.reset()
+
+    def set_stance(self, stance: str) -> None:
+        if stance == self.stance:
+            return
+        self._refresh()
+        data = self.kin.data
+        T_new = self.kin.T_world_base @ data.oMf[self.robot.frame_ids[f"{stance}_foot"]].homogeneous
+        self.stance = stance
+        self.T_world_stance = T_new
+        self._fresh = False
+
+    def pose(self) -> Pose:
+        self._refresh()
+        ws = self.kin.world_state()
+        return Pose(
+            q=self._q.copy(),
+            T_world_base=ws.T_world_base,
+            T_world_stance=ws.T_world_stance,
+            T_world_swing=ws.T_world_swing,
+            p_world_com=ws.p_world_com,
+        )
+
+    @property
+    def swing(self) -> str:
+        return other_side(self.stance)
+
+    # ------------------------------------------------------------------ IK
+    def measure(self, targets: Targets) -> dict[str, np.ndarray]:
+        self._refresh()
+        if self._errors is None or self._errors_for is not targets:
+            self._errors = self.builder.errors(targets)
+            self._errors_for = targets
+        return self._errors
+
+    def build(self, targets: Targets) -> IKProblem:
+        """The problem of the next update (inspectable; arrays reused by the next build)."""
+        self._refresh()
+        return self.builder.build(targets, self.measure(targets))
+
+    def update(self, targets: Targets) -> UpdateInfo:
+        t0 = _clock()
+        problem = self.build(targets)
+        t1 = _clock()
+        dq = self.step.solve(problem) if isinstance(self.step, QPBackend) else self.step(problem)
+        q = self._q + dq
+        if self.project:
+            np.clip(q, self.robot.q_min, self.robot.q_max, out=q)
+        self._q = q
+        self._fresh = False
+        self.last_problem = problem
+        t2 = _clock()
+        return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)

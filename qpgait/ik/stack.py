@@ -1,0 +1,136 @@
+"""Task stacks as data: which row blocks, their weights, priorities, masks and the Jacobian kind.
+
+A stack is read from YAML (the top-level ``tasks/`` folder ships ``fjacobian.yaml`` and
+``conventional.yaml``, the chapter's comparison)::
+
+    jacobian: fjacobian        # or conventional
+    regularization: 1.0e-6     # μ of the QP's μ‖Δq‖² term [dimensionless]
+    tasks:
+      base_orientation: {weight: 1000.0}
+      swing_foot: {weight: 100.0}
+      com: {weight: 1000.0, priority: soft}
+      left_hand: {weight: 1.0}
+      right_hand: {weight: 1.0}
+      head: {weight: 1.0, mask: [0, 1]}      # rows kept (here x and y)
+      posture: {weight: 1.0e-4}
+
+Weights multiply squared errors in SI units (m for positions, rad for angles).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+
+from qpgait.errors import InputError, UnknownNameError
+
+TASK_NAMES = ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head", "posture")
+TASK_ROWS = {
+    "base_orientation": 3,
+    "swing_foot": 6,
+    "com": 3,
+    "left_hand": 3,
+    "right_hand": 3,
+    "head": 3,
+}
+ANGULAR_TASKS = ("base_orientation",)
+TASKS_DIR = Path(__file__).resolve().parents[2] / "tasks"
+
+
+class TaskSpec(BaseModel):
+    """One task of the stack.
+
+    Attributes:
+        weight: cost weight w_k of ``w_k ‖J_k Δq − e_k‖²`` (> 0).
+        priority: ``soft`` (weighted term) or ``hard`` (equality constraint ``J_k Δq = e_k``).
+        mask: rows of the block that are kept (None = all).
+        converge: whether this task's error must be under the acceptable error for a knot to
+            count as solved (positions against the acceptable error, angles against the acceptable
+            error divided by the leg length).
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    weight: float = Field(1.0, gt=0, allow_inf_nan=False)
+    priority: Literal["soft", "hard"] = "soft"
+    mask: tuple[int, ...] | None = None
+    converge: bool = True
+
+
+class TaskStack(BaseModel):
+    """A validated task stack (see the module docstring)."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+    jacobian: Literal["fjacobian", "conventional"] = "fjacobian"
+    regularization: float = Field(1e-6, ge=0, allow_inf_nan=False)
+    tasks: dict[str, TaskSpec]
+    name: str = ""
+
+    @field_validator("tasks")
+    @classmethod
+    def _known(cls, tasks: dict[str, TaskSpec]) -> dict[str, TaskSpec]:
+        for name, spec in tasks.items():
+            if name not in TASK_NAMES:
+                raise ValueError(f"unknown task {name!r}; allowed: {', '.join(TASK_NAMES)}")
+            if spec.mask is not None and name in TASK_ROWS:
+                rows = TASK_ROWS[name]
+                if (
+                    not spec.mask
+                    or any(not 0 <= r < rows for r in spec.mask)
+                    or len(set(spec.mask)) != len(spec.mask)
+                ):
+                    raise ValueError(
+                        f"task {name}: mask must list distinct rows in 0..{rows - 1}, got {list(spec.mask)}"
+                    )
+        if not tasks:
+            raise ValueError("a task stack needs at least one task")
+        return tasks
+
+    def with_jacobian(self, kind: str) -> TaskStack:
+        """Same stack with another Jacobian kind."""
+        return self.model_copy(update={"jacobian": kind})
+
+
+def _fmt(err: ValidationError, source: str) -> InputError:
+    first = err.errors()[0]
+    loc = ".".join(str(p) for p in first["loc"]) or "<document>"
+    msg = "unknown field" if first["type"] == "extra_forbidden" else first["msg"]
+    given = first.get("input")
+    given_txt = "" if isinstance(given, dict) else f" (given: {given!r})"
+    return InputError(f"{msg}{given_txt}", source=source, field=loc)
+
+
+def parse_task_stack(doc: object, source: str = "<tasks>") -> TaskStack:
+    """Validate a task-stack mapping (already parsed from YAML)."""
+    if not isinstance(doc, dict):
+        raise InputError(f"a task stack must be a mapping, got {type(doc).__name__}", source=source)
+    try:
+        return TaskStack.model_validate(doc)
+    except ValidationError as exc:
+        raise _fmt(exc, source) from None
+
+
+def load_task_stack(name_or_path: str | Path) -> TaskStack:
+    """Load a task stack: a name of ``tasks/`` (``fjacobian``, ``conventional``) or a YAML path."""
+    path = Path(name_or_path)
+    if not path.suffix and (TASKS_DIR / f"{path}.yaml").is_file():
+        path = TASKS_DIR / f"{path}.yaml"
+    elif not path.is_file() and (TASKS_DIR / path.name).is_file() and not path.is_absolute():
+        path = TASKS_DIR / path.name
+    if not path.is_file():
+        shipped = sorted(p.stem for p in TASKS_DIR.glob("*.yaml"))
+        raise UnknownNameError(
+            f"task stack not found: {name_or_path} (shipped: {', '.join(shipped)})"
+        )
+    try:
+        doc = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}" if mark is not None else ""
+        raise InputError(f"YAML syntax error{where}", source=str(path)) from None
+    stack = parse_task_stack(doc, str(path))
+    return stack.model_copy(update={"name": stack.name or path.stem})

@@ -1,0 +1,287 @@
+"""The knot loop: walk a gait plan with any :class:`~qpgait.ik.WalkingIK` solver.
+
+For each knot: measure the task errors; while a checked error exceeds the acceptable error (the
+chapter's 0.2 mm by default; angles against acceptable error / leg length), do one IK update and
+count it; stop at ``max_updates_per_knot`` and mark the knot failed. The stance foot is the root:
+at a support switch the landed swing foot becomes the new root at its *actual* pose, and the next
+step's targets are re-expressed from it (relative input, eq. 15), so errors never accumulate.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from qpgait.errors import ParameterError, SolverError
+from qpgait.ik.base import WalkingIK
+from qpgait.ik.stack import TaskStack
+from qpgait.ik.targets import Targets
+from qpgait.kinematics import world_state
+from qpgait.robot import Robot
+from qpgait.walk.records import KnotRecord, WalkResult
+
+log = logging.getLogger(__name__)
+_clock = time.perf_counter
+
+
+@dataclass(frozen=True)
+class WalkSettings:
+    """Settings of the knot loop.
+
+    Attributes:
+        tolerance_m: acceptable position error [m] (0.2 mm in the chapter), > 0.
+        max_updates_per_knot: give up on a knot after this many updates (>= 1).
+        strict: stop the walk at the first failed knot (results so far are still returned).
+        angular_tolerance_rad: acceptable orientation error [rad]; None = tolerance / leg length.
+    """
+
+    tolerance_m: float = 2e-4
+    max_updates_per_knot: int = 50
+    strict: bool = False
+    angular_tolerance_rad: float | None = None
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.tolerance_m) and self.tolerance_m > 0):
+            raise ParameterError(
+                f"got {self.tolerance_m!r}; must be a finite number > 0", field="tolerance_m"
+            )
+        if int(self.max_updates_per_knot) < 1:
+            raise ParameterError(
+                f"got {self.max_updates_per_knot!r}; must be >= 1", field="max_updates_per_knot"
+            )
+
+
+class HomeReference:
+    """Hand and head targets that follow the CoM and base targets as they sit at home.
+
+    The chapter gives no arm or head motion; qpgait keeps each point where it is at the home
+    posture relative to the CoM, in the base frame: ``p* = p_com* + R_base* r_home``.
+    """
+
+    def __init__(self, robot: Robot, q_home: np.ndarray):
+        ws = world_state(robot, q_home, "left")
+        R = ws.R_world_base
+        self.offsets = {k: R.T @ (p - ws.p_world_com) for k, p in ws.points.items()}
+
+    def points(self, p_world_com: np.ndarray, R_world_base: np.ndarray) -> dict[str, np.ndarray]:
+        return {k: p_world_com + R_world_base @ r for k, r in self.offsets.items()}
+
+
+def knot_targets(
+    knot, T_correction: np.ndarray, home: HomeReference, q_posture: np.ndarray | None
+) -> Targets:
+    """Targets of a gait knot, re-expressed from the actual stance foot (relative input).
+
+    Args:
+        knot: a :class:`qpgait.gait.Knot`.
+        T_correction: actual stance pose × planned stance pose⁻¹ (identity when they agree).
+        home: hand/head references.
+        q_posture: posture target, or None.
+    """
+    R_c, p_c = T_correction[:3, :3], T_correction[:3, 3]
+    T_swing = T_correction @ knot.T_world_swing  # = T_world_stance_actual @ T_stance_swing
+    p_com = R_c @ knot.p_world_com + p_c
+    R_base = R_c @ knot.R_world_base
+    return Targets(
+        R_world_base=R_base,
+        T_world_swing=T_swing,
+        p_world_com=p_com,
+        points=home.points(p_com, R_base),
+        q_posture=q_posture,
+    )
+
+
+class _Checker:
+    """Which errors must be under the tolerance, with which threshold."""
+
+    def __init__(self, stack: TaskStack | None, tol: float, ang_tol: float):
+        names = None if stack is None else {n for n, s in stack.tasks.items() if s.converge}
+        self.names = names
+        self.tol, self.ang_tol = tol, ang_tol
+
+    def norms(self, errors: dict[str, np.ndarray]) -> dict[str, float]:
+        out = {}
+        for name, e in errors.items():
+            if name == "posture":
+                continue
+            if name == "swing_foot":
+                out["swing_foot"] = float(np.linalg.norm(e[:3]))
+                out["swing_foot_rot"] = float(np.linalg.norm(e[3:]))
+            else:
+                out[name] = float(np.linalg.norm(e))
+        return out
+
+    def check(self, norms: dict[str, float]) -> tuple[bool, float]:
+        """(all under tolerance, largest checked position error [m])."""
+        ok, worst = True, 0.0
+        for name, v in norms.items():
+            base = "swing_foot" if name == "swing_foot_rot" else name
+            if self.names is not None and base not in self.names:
+                continue
+            angular = name in ("base_orientation", "swing_foot_rot")
+            if angular:
+                ok = ok and v <= self.ang_tol
+            else:
+                ok = ok and v <= self.tol
+                worst = max(worst, v)
+        return ok, worst
+
+
+def walk(
+    plan,
+    ik: WalkingIK,
+    robot: Robot,
+    *,
+    stack: TaskStack | None = None,
+    settings: WalkSettings | None = None,
+    q0: np.ndarray | None = None,
+    posture: bool = False,
+    progress: Callable[[KnotRecord, int], None] | None = None,
+) -> WalkResult:
+    """Solve every knot of ``plan`` with ``ik``; always returns what was computed.
+
+    Args:
+        plan: a :class:`qpgait.gait.GaitPlan`.
+        ik: the solver (qpgait's :class:`~qpgait.ik.StanceIK`, placo, pink).
+        robot: the robot.
+        stack: the task stack (decides which errors are checked); None = all tasks.
+        settings: tolerance, update budget, strictness.
+        q0: starting posture [rad]; default the robot's home.
+        posture: give the posture task a target (``q0``).
+        progress: called after each knot with (record, number of planned knots).
+
+    Returns:
+        The :class:`WalkResult`; ``stopped`` says why it ended early (Ctrl-C, strict failure).
+    """
+    settings = settings or WalkSettings()
+    q0 = robot.q_home.copy() if q0 is None else np.asarray(q0, dtype=float)
+    ang_tol = settings.angular_tolerance_rad or settings.tolerance_m / robot.leg_length
+    checker = _Checker(stack, settings.tolerance_m, ang_tol)
+    home = HomeReference(robot, q0)
+    knots = list(plan)
+    result = WalkResult(
+        robot=robot.name,
+        dof=robot.nq,
+        solver=getattr(ik, "name", "?"),
+        jacobian=getattr(ik, "jacobian", "?"),
+        tolerance_m=settings.tolerance_m,
+        knots=[],
+        n_planned=len(knots),
+        steps=int(max((k.step for k in knots), default=-1)) + 1,
+        q0=q0.copy(),
+        leg_length=robot.leg_length,
+        max_updates_per_knot=settings.max_updates_per_knot,
+    )
+    if not knots:
+        return result
+    first = knots[0]
+    ik.start(q0, first.stance, first.T_world_stance)
+    T_corr = np.eye(4)
+    T_root = np.array(first.T_world_stance, dtype=float)
+    stance = first.stance
+    q_posture = q0 if posture else None
+    try:
+        for knot in knots:
+            if knot.stance != stance:
+                ik.set_stance(knot.stance)
+                stance = knot.stance
+                T_root = ik.pose().T_world_stance
+                T_corr = T_root @ np.linalg.inv(knot.T_world_stance)
+            targets = knot_targets(knot, T_corr, home, q_posture)
+            rec = KnotRecord(
+                index=knot.index,
+                step=knot.step,
+                knot_in_step=knot.knot_in_step,
+                time=knot.time,
+                stance=knot.stance,
+                stationary=knot.stationary,
+                p_world_swing_target=targets.T_world_swing[:3, 3].copy(),
+                p_world_com_target=targets.p_world_com.copy(),
+            )
+            try:
+                _solve_knot(ik, targets, checker, settings, rec)
+            finally:
+                pose = ik.pose()
+                rec.q = pose.q
+                rec.limit_violation_rad = float(
+                    max(0.0, np.max(robot.q_min - pose.q), np.max(pose.q - robot.q_max))
+                )
+                rec.p_world_swing = pose.T_world_swing[:3, 3].copy()
+                rec.p_world_com = pose.p_world_com.copy()
+                rec.stance_drift_m = float(
+                    np.linalg.norm(pose.T_world_stance[:3, 3] - T_root[:3, 3])
+                )
+                result.knots.append(rec)
+            if progress is not None:
+                progress(rec, len(knots))
+            if rec.failure and settings.strict:
+                result.stopped = f"strict: knot {rec.index} failed ({rec.failure})"
+                break
+    except KeyboardInterrupt:
+        result.stopped = "interrupted"
+        log.warning("walk interrupted after %d of %d knots", len(result.knots), len(knots))
+    return result
+
+
+def _solve_knot(
+    ik: WalkingIK, targets: Targets, checker: _Checker, settings: WalkSettings, rec: KnotRecord
+) -> None:
+    t0 = _clock()
+    norms = checker.norms(ik.measure(targets))
+    rec.measure_time_s += _clock() - t0
+    ok, worst = checker.check(norms)
+    rec.error_history.append(worst)
+    while not ok:
+        if rec.updates >= settings.max_updates_per_knot:
+            rec.failure = f"max updates ({settings.max_updates_per_knot}) reached"
+            break
+        try:
+            info = ik.update(targets)
+        except SolverError as exc:
+            rec.failure = f"solver error: {exc}"
+            log.warning("knot %d: %s", rec.index, exc)
+            break
+        rec.updates += 1
+        rec.build_time_s += info.build_time_s
+        rec.solve_time_s += info.solve_time_s
+        rec.update_times_s.append(info.build_time_s + info.solve_time_s)
+        t0 = _clock()
+        norms = checker.norms(ik.measure(targets))
+        rec.measure_time_s += _clock() - t0
+        ok, worst = checker.check(norms)
+        if not np.isfinite(worst):
+            rec.failure = "non-finite error (diverged)"
+            break
+        rec.error_history.append(worst)
+    rec.converged = ok
+    rec.errors = norms
+
+
+def initial_footholds(robot: Robot, q0: np.ndarray):
+    """Foot placements of posture ``q0`` on the ground, feet midpoint at the origin.
+
+    Returns:
+        ``(left0, right0)`` :class:`qpgait.gait.Foothold` s (yaw from the feet's headings).
+    """
+    from qpgait.gait import Foothold
+
+    ws = world_state(robot, q0, "left")
+    T_lr = ws.T_world_swing  # right foot in the left foot's frame
+    yaw_r = float(pin.rpy.matrixToRpy(T_lr[:3, :3])[2])
+    mid = 0.5 * T_lr[:2, 3]
+    left0 = Foothold("left", float(-mid[0]), float(-mid[1]), 0.0)
+    right0 = Foothold("right", float(T_lr[0, 3] - mid[0]), float(T_lr[1, 3] - mid[1]), yaw_r)
+    return left0, right0
+
+
+def home_com_offset(robot: Robot, q0: np.ndarray) -> tuple[np.ndarray, float]:
+    """CoM of posture ``q0`` relative to the feet midpoint: ((x, y) [m], height z_c [m])."""
+    ws = world_state(robot, q0, "left")
+    mid = 0.5 * ws.T_world_swing[:3, 3]
+    rel = ws.p_world_com - mid
+    return rel[:2].copy(), float(ws.p_world_com[2])

@@ -1,0 +1,13 @@
+# The same tasks with the conventional Jacobian of the chapter's eq. 18 (no stance-leg columns in the
+# swing, hand and head rows): base orientation,
+# swing foot (6-D: the chapter's 3-D position plus orientation, a recorded deviation), hands,
+# head and CoM. Weights follow ALGORITHMS.md §10 (CoM and base orientation highest).
+jacobian: conventional
+regularization: 1.0e-6
+tasks:
+  base_orientation: {weight: 1000.0}
+  com: {weight: 1000.0}
+  swing_foot: {weight: 100.0}
+  left_hand: {weight: 1.0}
+  right_hand: {weight: 1.0}
+  head: {weight: 1.0}

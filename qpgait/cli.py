@@ -55,12 +55,21 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _add_optional_commands(sub) -> None:
-    """Subcommands whose implementation lives in other modules (run, compare, bench, view)."""
-    try:
-        from qpgait.scenario import cli as scenario_cli
-    except ImportError:  # pragma: no cover - during bring-up
-        return
-    scenario_cli.add_commands(sub)
+    """Subcommands whose implementation lives in other modules (run, compare, bench, view).
+
+    Each of ``qpgait.scenario.cli``, ``qpgait.report.cli`` and ``qpgait.viewer.cli`` exposes
+    ``add_commands(subparsers)``; each command sets ``func(args) -> exit status``.
+    """
+    import importlib
+
+    for module in ("qpgait.scenario.cli", "qpgait.report.cli", "qpgait.viewer.cli"):
+        try:
+            mod = importlib.import_module(module)
+        except ModuleNotFoundError as exc:  # a layer not installed/built yet
+            if exc.name and module.startswith(exc.name):
+                continue
+            raise
+        mod.add_commands(sub)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,286 @@
+"""IK layer: QP backends keep hard limits, validation rules match their closed forms."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.optimize
+
+from qpgait.errors import InputError, SolverError, UnknownNameError
+from qpgait.ik import (
+    PinvStep,
+    Targets,
+    load_task_stack,
+    make_solver,
+    parse_task_stack,
+    qp_backend_names,
+    rdls_damping,
+)
+from qpgait.ik.pinv import joint_limit_criterion, joint_limit_gradient
+from qpgait.ik.problem import IKProblem
+from qpgait.kinematics import world_state
+from tests.conftest import robot_by_name
+
+QP_SOLVERS = ["qp"] + [f"qp:{b}" for b in qp_backend_names()]
+
+
+def shifted_targets(robot, dx=0.005, dcom=0.002, stance="left"):
+    ws = world_state(robot, robot.q_home, stance)
+    T = ws.T_world_swing.copy()
+    T[0, 3] += dx
+    return Targets(
+        R_world_base=ws.R_world_base,
+        T_world_swing=T,
+        p_world_com=ws.p_world_com + np.array([dcom, 0.0, 0.0]),
+        points=dict(ws.points),
+    )
+
+
+def max_position_error(errors):
+    return max(np.abs(errors["swing_foot"][:3]).max(), np.abs(errors["com"]).max())
+
+
+@pytest.mark.parametrize("solver", QP_SOLVERS + ["pinv", "rdls", "wln", "rwln"])
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_updates_converge_quadratically(name, solver):
+    robot = robot_by_name(name)
+    stack = load_task_stack("fjacobian")
+    ik = make_solver(solver, robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot)
+    errs = []
+    for _ in range(3):
+        errs.append(max_position_error(ik.measure(tg)))
+        ik.update(tg)
+    errs.append(max_position_error(ik.measure(tg)))
+    assert errs[0] == pytest.approx(0.005)
+    assert errs[1] < 1e-4  # one Newton step on the coupled system: second-order residual
+    assert errs[2] < 1e-7
+    assert errs[3] < 1e-9
+
+
+@pytest.mark.parametrize("solver", QP_SOLVERS)
+def test_hard_limits_never_exceeded(solver):
+    """A target far out of reach drives joints into their limits: they stay inside to 1e-9."""
+    robot = robot_by_name("paper24")
+    stack = load_task_stack("fjacobian")
+    ik = make_solver(solver, robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot, dx=0.3, dcom=0.1)
+    for _ in range(15):
+        ik.update(tg)
+        q = ik.q
+        assert np.all(q >= robot.q_min - 1e-9) and np.all(q <= robot.q_max + 1e-9)
+    # some joint is at a limit: the bound was active, not merely unreached
+    assert np.min(np.minimum(ik.q - robot.q_min, robot.q_max - ik.q)) < 1e-6
+
+
+def test_start_outside_limits_recovers():
+    robot = robot_by_name("paper24")
+    stack = load_task_stack("fjacobian")
+    ik = make_solver("qp", robot, stack)
+    q0 = robot.q_home.copy()
+    knee = robot.limb_index["left_leg"][3]
+    q0[knee] = robot.q_min[knee] - 0.05  # hyper-extended: outside
+    ik.start(q0, "left", np.eye(4))
+    ik.update(shifted_targets(robot, 0.0, 0.0))
+    assert robot.q_min[knee] - 1e-9 <= ik.q[knee]
+
+
+def test_step_limit_bounds_each_update():
+    robot = robot_by_name("paper24")
+    ik = make_solver("qp", robot, load_task_stack("fjacobian"), {"step_limit": 0.01})
+    ik.start(robot.q_home, "left", np.eye(4))
+    q_before = ik.q.copy()
+    ik.update(shifted_targets(robot, dx=0.05))
+    assert np.abs(ik.q - q_before).max() <= 0.01 + 1e-9
+
+
+def _problem(rng, m=12, n=20):
+    J = rng.normal(size=(m, n))
+    e = rng.normal(size=m)
+    return IKProblem(
+        q=np.zeros(n),
+        J=J,
+        e=e,
+        w=np.ones(m),
+        J_eq=np.zeros((0, n)),
+        e_eq=np.zeros(0),
+        lb=-np.full(n, 1e3),
+        ub=np.full(n, 1e3),
+        mu=0.0,
+        slices={"t": slice(0, m)},
+        hard=(),
+    )
+
+
+def test_pinv_is_minimum_norm():
+    rng = np.random.default_rng(0)
+    p = _problem(rng)
+    dq = PinvStep("pinv", -np.ones(20), np.ones(20))(p)
+    np.testing.assert_allclose(p.J @ dq, p.e, atol=1e-12)
+    np.testing.assert_allclose(dq, np.linalg.pinv(p.J) @ p.e, atol=1e-12)
+    # any null-space perturbation is longer
+    N = np.linalg.svd(p.J)[2][12:].T
+    for _ in range(5):
+        assert np.linalg.norm(dq + N @ rng.normal(size=8)) > np.linalg.norm(dq)
+
+
+def test_wln_is_weighted_least_norm_and_corrected_eq12():
+    rng = np.random.default_rng(1)
+    p = _problem(rng)
+    q_min, q_max = -np.ones(20), np.ones(20)
+    step = PinvStep("wln", q_min, q_max)
+    p.q = rng.uniform(-0.9, 0.9, 20)
+    step.weights(p.q - 0.01 * np.sign(p.q))  # previous posture: moving towards the limits
+    W = None
+    dq = step(p)
+    W = 1.0 + np.abs(joint_limit_gradient(p.q, q_min, q_max))  # all joints moved outwards
+    np.testing.assert_allclose(p.J @ dq, p.e, atol=1e-10)
+    Winv = np.diag(1.0 / W)
+    np.testing.assert_allclose(dq, Winv @ p.J.T @ np.linalg.solve(p.J @ Winv @ p.J.T, p.e), atol=1e-10)
+    # corrected eq. 12: the homogeneous term lies in the null space of J
+    Jp = np.linalg.pinv(p.J)
+    Wh = np.diag(W**-0.5)
+    homogeneous = (Wh @ np.linalg.pinv(p.J @ Wh) - Jp) @ p.e
+    assert np.abs(p.J @ homogeneous).max() < 1e-12
+    np.testing.assert_allclose(Jp @ p.e + homogeneous, dq, atol=1e-10)
+    # no random null-space perturbation has a smaller weighted norm
+    N = np.linalg.svd(p.J)[2][12:].T
+    for _ in range(5):
+        d2 = dq + N @ rng.normal(size=8) * 0.1
+        assert d2 @ (W * d2) > dq @ (W * dq)
+
+
+def test_wln_weight_rule_only_when_moving_towards_limit():
+    q_min, q_max = -np.ones(3), np.ones(3)
+    step = PinvStep("wln", q_min, q_max)
+    step.weights(np.array([0.5, 0.5, 0.0]))
+    w = step.weights(np.array([0.6, 0.4, 0.0]))  # joint 0 towards its limit, joint 1 away
+    assert w[0] > 1.0 and w[1] == 1.0
+
+
+def test_joint_limit_gradient_matches_finite_differences():
+    rng = np.random.default_rng(2)
+    q_min, q_max = -rng.uniform(0.5, 2, 6), rng.uniform(0.5, 2, 6)
+    q = rng.uniform(q_min * 0.9, q_max * 0.9)
+    g = joint_limit_gradient(q, q_min, q_max)
+    for i in range(6):
+        d = np.zeros(6)
+        d[i] = 1e-7
+        fd = (joint_limit_criterion(q + d, q_min, q_max) - joint_limit_criterion(q - d, q_min, q_max)) / 2e-7
+        assert g[i] == pytest.approx(fd, rel=1e-5, abs=1e-7)
+    mid = 0.5 * (q_min + q_max)
+    assert joint_limit_criterion(mid, q_min, q_max) == pytest.approx(6.0)
+    np.testing.assert_allclose(joint_limit_gradient(mid, q_min, q_max), 0.0, atol=1e-12)
+
+
+def test_rdls_schedule():
+    assert rdls_damping(2.0, 1.0, 1e-3) == 0.0
+    assert rdls_damping(0.0, 1.0, 1e-3) == 1e-3
+    eps = 1e-6  # squared schedule: zero slope at h_s
+    assert (rdls_damping(1.0 - eps, 1.0, 1e-3) - rdls_damping(1.0, 1.0, 1e-3)) / eps < 1e-8
+    assert rdls_damping(0.5, 1.0, 1e-3, "linear") == pytest.approx(5e-4)
+
+
+@pytest.mark.parametrize("backend", QP_SOLVERS)
+def test_qp_with_unit_weights_equals_rwln_step(backend):
+    """ALGORITHMS §5: unit weights, no active bound → QP step = (JᵀJ + α W)⁻¹ Jᵀ d (RWLN)."""
+    robot = robot_by_name("paper24")
+    doc = {
+        "jacobian": "fjacobian",
+        "regularization": 1e-4,
+        "tasks": {
+            k: {"weight": 1.0}
+            for k in ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head")
+        },
+    }
+    stack = parse_task_stack(doc)
+    ik = make_solver(backend, robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot)
+    p = ik.build(tg)
+    J, e = p.J.copy(), p.e.copy()
+    ik.update(tg)
+    dq_qp = ik.q - robot.q_home
+    dq_closed = np.linalg.solve(J.T @ J + 1e-4 * np.eye(robot.nv), J.T @ e)
+    # exact active-set backends to round-off; iterative ones to their tolerance / μ
+    atol = 1e-10 if backend in ("qp", "qp:daqp", "qp:quadprog") else 1e-6
+    np.testing.assert_allclose(dq_qp, dq_closed, atol=atol)
+    dq_lsq = scipy.optimize.lsq_linear(
+        np.vstack([J, 1e-2 * np.eye(robot.nv)]), np.r_[e, np.zeros(robot.nv)]
+    ).x
+    np.testing.assert_allclose(dq_closed, dq_lsq, atol=1e-8)
+    # and the RWLN closed form with W = I and α_W = μ: W⁻¹Jᵀ(JW⁻¹Jᵀ + αI)⁻¹ d
+    np.testing.assert_allclose(
+        dq_closed, J.T @ np.linalg.solve(J @ J.T + 1e-4 * np.eye(J.shape[0]), e), atol=1e-8
+    )
+
+
+def test_hard_task_is_met_exactly():
+    robot = robot_by_name("paper24")
+    doc = {
+        "tasks": {
+            "com": {"weight": 1.0, "priority": "hard"},
+            "swing_foot": {"weight": 1.0},
+            "base_orientation": {"weight": 1.0},
+        }
+    }
+    ik = make_solver("qp:daqp", robot, parse_task_stack(doc))
+    ik.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot)
+    p = ik.build(tg)
+    J_eq, e_eq = p.J_eq.copy(), p.e_eq.copy()
+    q0 = ik.q.copy()
+    ik.update(tg)
+    np.testing.assert_allclose(J_eq @ (ik.q - q0), e_eq, atol=1e-9)
+
+
+def test_failed_qp_raises_solver_error_with_evidence():
+    robot = robot_by_name("paper24")
+    doc = {
+        "tasks": {
+            "com": {"weight": 1.0, "priority": "hard"},
+            "swing_foot": {"weight": 1.0, "priority": "hard"},
+        }
+    }
+    ik = make_solver("qp:daqp", robot, parse_task_stack(doc))
+    ik.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot, dx=0.4, dcom=0.2)  # hard tasks beyond the joint limits' reach
+    with pytest.raises(SolverError) as exc:
+        for _ in range(20):
+            ik.update(tg)
+    assert exc.value.problem is not None and exc.value.tasks
+
+
+def test_unknown_solver_lists_available():
+    robot = robot_by_name("paper24")
+    with pytest.raises(UnknownNameError, match="qp:daqp"):
+        make_solver("qp:gurobi9", robot, load_task_stack("fjacobian"))
+    with pytest.raises(UnknownNameError, match="rdls"):
+        make_solver("newton", robot, load_task_stack("fjacobian"))
+
+
+def test_task_stack_validation(tmp_path):
+    with pytest.raises(InputError, match="unknown task"):
+        parse_task_stack({"tasks": {"left_elbow": {"weight": 1}}})
+    with pytest.raises(InputError, match="weight"):
+        parse_task_stack({"tasks": {"com": {"weight": -1}}})
+    with pytest.raises(InputError, match="mask"):
+        parse_task_stack({"tasks": {"head": {"mask": [0, 5]}}})
+    with pytest.raises(UnknownNameError, match="fjacobian"):
+        load_task_stack("nonexistent_stack")
+    bad = tmp_path / "s.yaml"
+    bad.write_text("tasks: {com: {weight: 1}\n")
+    with pytest.raises(InputError, match="line"):
+        load_task_stack(bad)
+    assert load_task_stack("conventional").jacobian == "conventional"
+
+
+def test_masked_task_uses_only_its_rows():
+    robot = robot_by_name("paper24")
+    stack = parse_task_stack({"tasks": {"com": {"weight": 1.0, "mask": [0, 1]}, "base_orientation": {}}})
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    p = ik.build(shifted_targets(robot, 0.0, 0.002))
+    assert p.J.shape == (5, robot.nv)

@@ -1,0 +1,155 @@
+"""The knot loop on real robots: the chapter's 1-vs-3 updates per knot, limits, failures."""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import pytest
+
+from qpgait.gait import GaitParameters, PreviewController, build_gait_plan, plan_footsteps
+from qpgait.ik import load_task_stack, make_solver
+from qpgait.walk import WalkSettings, home_com_offset, initial_footholds, walk
+from tests.conftest import robot_by_name
+
+
+@functools.lru_cache(maxsize=None)
+def plan_for(name: str, steps: int = 9, scale_step: float = 1.0):
+    robot = robot_by_name(name)
+    l0, r0 = initial_footholds(robot, robot.q_home)
+    offset, z_c = home_com_offset(robot, robot.q_home)
+    s = robot.leg_length / 0.281
+    slow = 1.0 if name == "paper24" else 1.8
+    params = GaitParameters(
+        steps=steps,
+        step_length=-0.05 * s * scale_step,
+        step_width=abs(l0.y - r0.y),
+        lift=0.02 * s,
+        single_support=0.42 * slow,
+        double_support=0.12 * slow,
+        knots_per_step=27 if name == "paper24" else 45,
+        hold_knots=3 if name == "paper24" else 5,
+    )
+    return build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
+
+
+def run(name, solver, kind, steps=9, **settings):
+    robot = robot_by_name(name)
+    stack = load_task_stack(kind if name == "paper24" else "humanoid").with_jacobian(kind)
+    plan = plan_for(name, steps)
+    return walk(
+        plan, make_solver(solver, robot, stack), robot, stack=stack, settings=WalkSettings(**settings)
+    )
+
+
+@pytest.mark.parametrize("solver", ["rdls", "qp"])
+def test_chapter_experiment_fjacobian_one_update_per_knot(solver):
+    fj = run("paper24", solver, "fjacobian").summary()
+    cv = run("paper24", solver, "conventional").summary()
+    assert fj["knots"] == 9 * 27 and fj["moving_knots"] == 9 * 21
+    assert fj["failed_knots"] == [] and cv["failed_knots"] == []
+    assert fj["iterations_per_moving_knot"] <= 1.1
+    assert cv["iterations_per_moving_knot"] >= 2 * fj["iterations_per_moving_knot"]
+    assert 1 - fj["iterations_total"] / cv["iterations_total"] >= 0.55  # chapter: 65.7 % fewer
+    assert fj["joint_limit_violations"] == 0
+    assert fj["stance_drift_max_m"] < 1e-9  # the stance foot is the root: it cannot drift
+    # every knot met 0.2 mm
+    assert fj["max_error_m"]["swing_foot"] <= 2e-4 and fj["max_error_m"]["com"] <= 2e-4
+    # the walk went from x = 0 to about -0.4 m
+    assert fj["com_distance_walked_m"][0] == pytest.approx(-0.4, abs=0.03)
+
+
+def test_tighter_tolerance_costs_conventional_more():
+    """Fig. 15 shape: conventional totals grow with log(1/ε), F-Jacobian's stay near the knot count."""
+    fj = [run("paper24", "qp", "fjacobian", steps=3, tolerance_m=t).iterations_total for t in (2e-4, 2e-6)]
+    cv = [run("paper24", "qp", "conventional", steps=3, tolerance_m=t).iterations_total for t in (2e-4, 2e-6)]
+    knots = 3 * 27
+    assert fj[1] <= 2.2 * knots
+    assert cv[1] - cv[0] > fj[1] - fj[0]
+
+
+@pytest.mark.parametrize("name", ["talos", "g1"])
+def test_real_robots_reach_tolerance(name):
+    s = run(name, "qp", "fjacobian", steps=3).summary()
+    assert s["failed_knots"] == []
+    assert s["joint_limit_violations"] == 0
+    assert s["iterations_per_moving_knot"] <= 1.3
+    assert max(s["max_error_m"]["swing_foot"], s["max_error_m"]["com"]) <= 2e-4
+
+
+def test_error_history_decreases_and_records_per_knot():
+    res = run("paper24", "qp", "conventional", steps=2)
+    rec = next(k for k in res.knots if k.updates >= 2)
+    assert len(rec.error_history) == rec.updates + 1
+    assert rec.error_history[-1] <= 2e-4 < rec.error_history[0]
+    assert rec.q.shape == (24,) and len(rec.update_times_s) == rec.updates
+    assert res.summary()["iterations_per_step"] == [
+        sum(k.updates for k in res.knots if k.step == s) for s in range(2)
+    ]
+
+
+def test_unreachable_walk_marks_failures_and_continues():
+    robot = robot_by_name("paper24")
+    l0, r0 = initial_footholds(robot, robot.q_home)
+    offset, z_c = home_com_offset(robot, robot.q_home)
+    params = GaitParameters(steps=2, step_length=-0.6, step_width=0.08)
+    plan = build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
+    stack = load_task_stack("fjacobian")
+    res = walk(
+        plan,
+        make_solver("qp", robot, stack),
+        robot,
+        stack=stack,
+        settings=WalkSettings(max_updates_per_knot=5),
+    )
+    assert len(res.knots) == len(plan)  # ran to the end
+    assert res.failed_knots and not res.ok
+    failed = res.knots[res.failed_knots[0]]
+    assert failed.updates == 5 and "max updates" in failed.failure
+    assert res.summary()["joint_limit_violations"] == 0  # QP limits hold even when failing
+
+
+def test_strict_stops_at_first_failure_and_keeps_results():
+    robot = robot_by_name("paper24")
+    l0, r0 = initial_footholds(robot, robot.q_home)
+    offset, z_c = home_com_offset(robot, robot.q_home)
+    plan = build_gait_plan(
+        plan_footsteps(GaitParameters(steps=2, step_length=-0.6, step_width=0.08), l0, r0),
+        PreviewController(0.005, z_c),
+        com_offset=offset,
+    )
+    stack = load_task_stack("fjacobian")
+    res = walk(
+        plan,
+        make_solver("qp", robot, stack),
+        robot,
+        stack=stack,
+        settings=WalkSettings(max_updates_per_knot=3, strict=True),
+    )
+    assert res.stopped and res.stopped.startswith("strict")
+    assert 0 < len(res.knots) < len(plan)
+    assert res.knots[-1].failure
+
+
+def test_interrupt_returns_partial_results():
+    robot = robot_by_name("paper24")
+    stack = load_task_stack("fjacobian")
+
+    def progress(rec, n):
+        if rec.index == 10:
+            raise KeyboardInterrupt
+
+    res = walk(plan_for("paper24", 2), make_solver("qp", robot, stack), robot, stack=stack, progress=progress)
+    assert res.stopped == "interrupted"
+    assert len(res.knots) == 11
+    assert res.summary()["knots_solved"] == 11
+
+
+def test_settings_validation():
+    from qpgait.errors import ParameterError
+
+    with pytest.raises(ParameterError, match="tolerance_m"):
+        WalkSettings(tolerance_m=-1.0)
+    with pytest.raises(ParameterError, match="max_updates"):
+        WalkSettings(max_updates_per_knot=0)
+    assert np.isfinite(WalkSettings().tolerance_m)

@@ -13,7 +13,7 @@ from qpgait.walk import WalkSettings, home_com_offset, initial_footholds, walk
 from tests.conftest import robot_by_name
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def plan_for(name: str, steps: int = 9, scale_step: float = 1.0):
     robot = robot_by_name(name)
     l0, r0 = initial_footholds(robot, robot.q_home)

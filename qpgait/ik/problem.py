@@ -112,22 +112,11 @@ class ProblemBuilder:
         self.skipped = [
             name for name in stack.tasks if name != "posture" and name not in self._layout
         ]
-        soft = [(n, s) for n, s in self.tasks if s.priority == "soft"]
-        hard = [(n, s) for n, s in self.tasks if s.priority == "hard"]
-        self.soft_slices, m = self._slices(soft)
-        self.hard_slices, p = self._slices(hard)
-        self.J = np.zeros((m, nv))
-        self.e = np.zeros(m)
-        self.w = np.zeros(m)
-        for name, spec in soft:
-            self.w[self.soft_slices[name]] = spec.weight
-        self.J_eq = np.zeros((p, nv))
-        self.e_eq = np.zeros(p)
-        self.hard = tuple(n for n, _ in hard)
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
+        self._prepare()
         h_tasks = [n for n in ("base_orientation", "com") if n in self.soft_slices]
         self._h_rows = (
-            np.concatenate([np.arange(m)[self.soft_slices[n]] for n in h_tasks])
+            np.concatenate([np.arange(self.J.shape[0])[self.soft_slices[n]] for n in h_tasks])
             if h_tasks
             else None
         )
@@ -178,33 +167,83 @@ class ProblemBuilder:
                     out[name] = target - (R_wb @ data.oMf[fid].translation + p_wb)
         return out
 
+    def _gather_plan(self, names: list[str]) -> tuple[np.ndarray, list[tuple[str, np.ndarray, np.ndarray]]]:
+        """Row indices into the flattened ``kin.stacked()`` array for ``names`` (in order), and
+        for each task the (name, stacked rows, its own rows) used to lay out its error."""
+        src, lay = [], []
+        for name in names:
+            blocks = self._layout[name]
+            flat = np.concatenate([np.arange(3) + 3 * b for b in blocks])
+            rows = self._rows[name]
+            src.append(flat[rows])
+            lay.append((name, flat[rows], rows))
+        return (np.concatenate(src) if src else np.zeros(0, dtype=int)), lay
+
+    def _prepare(self) -> None:
+        nv = self.robot.nv
+        k = len(self.kin.point_keys)
+        self._n_blocks = k + 4
+        soft_names = [n for n, s in self.tasks if s.priority == "soft" and n != "posture"]
+        hard_names = [n for n, s in self.tasks if s.priority == "hard" and n != "posture"]
+        # posture rows are constant (identity): put them after the block rows, written once
+        self._soft_src, self._soft_lay = self._gather_plan(soft_names)
+        self._hard_src, self._hard_lay = self._gather_plan(hard_names)
+        order = soft_names + [n for n, s in self.tasks if s.priority == "soft" and n == "posture"]
+        horder = hard_names + [n for n, s in self.tasks if s.priority == "hard" and n == "posture"]
+        self.soft_slices, m = self._slices([(n, self.stack.tasks[n]) for n in order])
+        self.hard_slices, p = self._slices([(n, self.stack.tasks[n]) for n in horder])
+        self.J = np.zeros((m, nv))
+        self.e = np.zeros(m)
+        self.w = np.zeros(m)
+        for name in order:
+            self.w[self.soft_slices[name]] = self.stack.tasks[name].weight
+        self.J_eq = np.zeros((p, nv))
+        self.e_eq = np.zeros(p)
+        for name, target in (("posture", self.J), ("posture", self.J_eq)):
+            sl = (self.soft_slices if target is self.J else self.hard_slices).get(name)
+            if sl is not None:
+                target[sl] = np.eye(nv)[self._rows[name]]
+        self.hard = tuple(horder)
+        self._E = np.zeros(3 * self._n_blocks)  # errors laid out like the stacked Jacobian rows
+
     def build(self, targets: Targets, errors: dict[str, np.ndarray] | None = None) -> IKProblem:
-        """Build the problem at the kinematics' current posture (call ``kin.update`` first)."""
+        """Build the problem at the kinematics' current posture (call ``kin.update`` first).
+
+        The arrays of the returned problem are the builder's own, refilled by the next build
+        (use :func:`copy_problem` to keep one).
+        """
         kin = self.kin
-        S = kin.stacked(self.stack.jacobian)
+        S = kin.stacked(self.stack.jacobian).reshape(-1, self.robot.nv)
         if errors is None:
             errors = self.errors(targets)
         q = kin.q
-        for name, _spec in self.tasks:
-            hard = name in self.hard_slices
-            sl = self.hard_slices[name] if hard else self.soft_slices[name]
-            Jt, et = (self.J_eq, self.e_eq) if hard else (self.J, self.e)
-            rows = self._rows[name]
-            err = errors.get(name)
-            if name == "posture":
-                Jt[sl] = np.eye(self.robot.nv)[rows]
-            else:
-                blocks = self._layout[name]
-                full = (
-                    S[blocks[0]]
-                    if len(blocks) == 1
-                    else np.concatenate([S[blocks[0]], S[blocks[1]]])
-                )
-                Jt[sl] = full[rows]
-            if err is None:  # no target: the task asks to keep its quantity still
-                et[sl] = 0.0
-            else:
-                et[sl] = err[rows]
+        E = self._E
+        E[:] = 0.0  # a task without a target asks to keep its quantity still
+        k = len(kin.point_keys)
+        if "base_orientation" in errors:
+            E[0:3] = errors["base_orientation"]
+        sw = errors.get("swing_foot")
+        if sw is not None:
+            E[3:6] = sw[:3]
+            E[3 * (k + 2) : 3 * (k + 3)] = sw[3:]
+        for n, key in enumerate(kin.point_keys):
+            if key in errors:
+                E[3 * (2 + n) : 3 * (3 + n)] = errors[key]
+        if "com" in errors:
+            E[3 * (k + 3) :] = errors["com"]
+        ns = self._soft_src.size
+        if ns:
+            np.take(S, self._soft_src, axis=0, out=self.J[:ns])
+            np.take(E, self._soft_src, out=self.e[:ns])
+        nh = self._hard_src.size
+        if nh:
+            np.take(S, self._hard_src, axis=0, out=self.J_eq[:nh])
+            np.take(E, self._hard_src, out=self.e_eq[:nh])
+        post = errors.get("posture")
+        for table, vec in ((self.soft_slices, self.e), (self.hard_slices, self.e_eq)):
+            sl = table.get("posture")
+            if sl is not None:
+                vec[sl] = 0.0 if post is None else post[self._rows["posture"]]
         lb = self.robot.q_min - q
         ub = self.robot.q_max - q
         if self.step_limit is not None:
@@ -229,9 +268,7 @@ class ProblemBuilder:
             mu=self.stack.regularization,
             slices={**self.soft_slices, **self.hard_slices},
             hard=self.hard,
-            h_block=(self._h_rows, kin._support_cols[kin.stance])
-            if self._h_rows is not None
-            else None,
+            h_block=(self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None,
         )
 
 

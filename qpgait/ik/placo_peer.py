@@ -1,0 +1,526 @@
+r"""The placo peer: the same walking targets solved by placo's floating-base kinematics solver.
+
+qpgait roots the robot at its stance foot; placo (Rhoban) keeps a free-flyer base and holds the
+stance foot with a task. :class:`PlacoIK` drives a ``placo.KinematicsSolver`` through qpgait's
+:class:`~qpgait.ik.base.WalkingIK` interface, so that both solve the same targets knot by knot.
+
+How the stack maps onto placo (one placo task per stack task, same name):
+
+=====================  =====================================================================
+qpgait                 placo
+=====================  =====================================================================
+stance foot            position + orientation task on the stance foot frame (a frame task),
+                       ``stance_priority`` "hard" (6 equalities) or "soft" with ``stance_weight``
+``base_orientation``   orientation task on the base frame
+``swing_foot``         position + orientation task on the swing foot frame (one weight)
+``com``                CoM task
+hands, ``head``        position tasks on their frames
+``posture``            joints task (targets ``q_posture``)
+``regularization`` μ   ``solver.problem.regularization`` (placo's built-in Tikhonov term)
+joint limits           ``enable_joint_limits(True)`` with ``robot.q_min/q_max`` written into
+                       placo's model (``RobotWrapper.set_joint_limits``)
+locked joints          turned into fixed joints of the URDF at their home value (as
+                       ``pinocchio.buildReducedModel`` does for qpgait's model)
+masks                  ``task.mask.set_axises(..., "world")`` (world axes, as qpgait's rows)
+=====================  =====================================================================
+
+Weights: placo's QP adds ``w AᵀA`` and ``w Aᵀb`` per soft task and ``regularization · I``, i.e. it
+minimises ``½(Σ w‖A Δq − b‖² + μ‖Δq‖²)`` — qpgait's objective up to the factor ½, so the same
+numbers give the same minimiser. Errors are placo's own (``log3(R* Rᵀ)`` world-frame orientation
+errors, ``p* − p`` positions), the ones qpgait uses.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+import xml.etree.ElementTree as ET
+from typing import Any
+
+import numpy as np
+import pinocchio as pin
+
+from qpgait.errors import (
+    ParameterError,
+    RobotSpecError,
+    SolverError,
+    UnknownNameError,
+    check_finite,
+)
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.stack import TaskSpec, TaskStack
+from qpgait.ik.targets import Targets
+from qpgait.robot import Robot
+
+log = logging.getLogger(__name__)
+
+POINT_KEYS = ("left_hand", "right_hand", "head")
+_SIDES = ("left", "right")
+_AXES = "xyz"
+
+
+def placo_available() -> bool:
+    """Whether ``placo`` can be imported here."""
+    try:
+        import placo  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _import_placo() -> Any:
+    try:
+        import placo
+    except ImportError as exc:
+        raise UnknownNameError(
+            f"IK solver 'placo' is not available: the package placo cannot be imported ({exc}); "
+            "install it with pip install placo (it pins pin==3.8.0)"
+        ) from None
+    return placo
+
+
+# ---------------------------------------------------------------------- URDF for the peers
+def _origin(joint: ET.Element) -> pin.SE3:
+    el = joint.find("origin")
+    xyz = np.zeros(3)
+    rpy = np.zeros(3)
+    if el is not None:
+        if el.get("xyz"):
+            xyz = np.array([float(v) for v in el.get("xyz").split()])
+        if el.get("rpy"):
+            rpy = np.array([float(v) for v in el.get("rpy").split()])
+    return pin.SE3(pin.rpy.rpyToMatrix(*rpy), xyz)
+
+
+def _set_origin(joint: ET.Element, placement: pin.SE3) -> None:
+    el = joint.find("origin")
+    if el is None:
+        el = ET.SubElement(joint, "origin")
+    el.set("xyz", " ".join(repr(float(v)) for v in placement.translation))
+    el.set("rpy", " ".join(repr(float(v)) for v in pin.rpy.matrixToRpy(placement.rotation)))
+
+
+def _lock(joint: ET.Element, value: float, *, source: str) -> None:
+    """Turn a 1-DOF URDF joint into a fixed joint at position ``value`` [rad or m]."""
+    kind = joint.get("type")
+    name = joint.get("name")
+    axis_el = joint.find("axis")
+    axis = np.array([1.0, 0.0, 0.0])
+    if axis_el is not None and axis_el.get("xyz"):
+        axis = np.array([float(v) for v in axis_el.get("xyz").split()])
+        axis = axis / np.linalg.norm(axis)
+    if kind in ("revolute", "continuous"):
+        motion = pin.SE3(pin.exp3(axis * value), np.zeros(3))
+    elif kind == "prismatic":
+        motion = pin.SE3(np.eye(3), axis * value)
+    elif kind == "fixed":
+        return
+    else:
+        raise RobotSpecError(
+            f"cannot lock joint {name!r} of type {kind!r} (1-DOF joints only)",
+            source=source,
+            field="locked",
+        )
+    _set_origin(joint, _origin(joint) * motion)
+    joint.set("type", "fixed")
+    for tag in ("axis", "limit", "dynamics", "mimic", "safety_controller", "calibration"):
+        for el in joint.findall(tag):
+            joint.remove(el)
+
+
+def kinematic_urdf(robot: Robot) -> str:
+    """URDF text of ``robot`` for a floating-base peer: kinematics and inertias only.
+
+    * ``<visual>`` and ``<collision>`` elements are removed (no meshes to resolve);
+    * locked joints (``robot.locked_joints``) become fixed joints at their home value, so the
+      peer's joints are exactly ``robot.joint_names``;
+    * the spec's extra frames become massless links on fixed joints (placo and pink look frames up
+      by name in the URDF's links).
+
+    Raises:
+        RobotSpecError: a locked joint that is not 1-DOF, or an extra frame whose parent is neither
+            a link nor a joint of the URDF.
+    """
+    src = str(robot.urdf_path)
+    root = ET.fromstring(robot.urdf_path.read_text())
+    for link in root.iter("link"):
+        for tag in ("visual", "collision"):
+            for el in link.findall(tag):
+                link.remove(el)
+    joints = {j.get("name"): j for j in root.findall("joint")}
+    links = {link.get("name") for link in root.findall("link")}
+    for name in robot.locked_joints:
+        if name not in joints:
+            raise RobotSpecError(
+                f"locked joint {name!r} is not in {robot.urdf_path.name}",
+                source=src,
+                field="locked",
+            )
+        _lock(joints[name], float(robot.spec.home.get(name, 0.0)), source=src)
+    for name, extra in robot.spec.extra_frames.items():
+        parent = extra.parent
+        if parent not in links and parent in joints:
+            # a joint's frame is its child link's frame
+            parent = joints[parent].find("child").get("link")
+        if parent not in links:
+            raise RobotSpecError(
+                f"parent frame {extra.parent!r} is neither a link nor a joint of "
+                f"{robot.urdf_path.name}",
+                source=src,
+                field=f"extra_frames.{name}.parent",
+            )
+        ET.SubElement(root, "link", name=name)
+        joint = ET.SubElement(root, "joint", name=f"{name}_fixed_joint", type="fixed")
+        ET.SubElement(joint, "parent", link=parent)
+        ET.SubElement(joint, "child", link=name)
+        ET.SubElement(
+            joint,
+            "origin",
+            xyz=" ".join(repr(float(v)) for v in extra.xyz),
+            rpy=" ".join(repr(float(v)) for v in extra.rpy),
+        )
+        links.add(name)
+    return ET.tostring(root, encoding="unicode")
+
+
+def _check_stance(stance: str) -> None:
+    if stance not in _SIDES:
+        raise UnknownNameError(f"stance must be 'left' or 'right', got {stance!r}")
+
+
+def _other(side: str) -> str:
+    return "right" if side == "left" else "left"
+
+
+def _check_stance_args(priority: str, weight: float) -> None:
+    if priority not in ("hard", "soft"):
+        raise ParameterError(f"got {priority!r}; allowed: 'hard', 'soft'", field="stance_priority")
+    check_finite("stance_weight", weight)
+    if weight <= 0:
+        raise ParameterError(f"got {weight!r}; must be > 0", field="stance_weight")
+
+
+def _split_mask(spec: TaskSpec | None, rows: int) -> tuple[str, str]:
+    """Axes kept ("xyz" letters) of the linear and angular parts of a task with ``rows`` rows."""
+    if spec is None or spec.mask is None:
+        return ("xyz", "xyz") if rows == 6 else ("xyz", "")
+    lin = "".join(_AXES[r] for r in sorted(spec.mask) if r < 3)
+    ang = "".join(_AXES[r - 3] for r in sorted(spec.mask) if r >= 3)
+    return lin, ang
+
+
+# ---------------------------------------------------------------------- the peer
+class PlacoIK(WalkingIK):
+    """qpgait's walking IK interface on top of ``placo.KinematicsSolver`` (floating base).
+
+    Args:
+        robot: the robot (its URDF is loaded again by placo, with a free-flyer base).
+        stack: the task stack to mirror (weights, priorities, masks, regularisation μ).
+        stance_priority: "hard" (the stance foot pose is an equality, placo's usual choice) or
+            "soft" (a weighted task).
+        stance_weight: weight of the soft stance foot task [1/m², 1/rad²] (> 0).
+        dt: placo's ``solver.dt`` [s] (only stored; no velocity limit is enabled). None keeps
+            placo's default.
+
+    Example::
+
+        ik = PlacoIK(robot, load_task_stack("fjacobian"))
+        ik.start(robot.q_home, "left", np.eye(4))
+        info = ik.update(targets)
+    """
+
+    name = "placo"
+    jacobian = "floating"
+
+    def __init__(
+        self,
+        robot: Robot,
+        stack: TaskStack,
+        *,
+        stance_priority: str = "hard",
+        stance_weight: float = 1e3,
+        dt: float | None = None,
+    ):
+        placo = _import_placo()
+        _check_stance_args(stance_priority, stance_weight)
+        if dt is not None:
+            check_finite("dt", dt)
+            if dt <= 0:
+                raise ParameterError(f"got {dt!r}; must be > 0", field="dt")
+        self.robot = robot
+        self.stack = stack
+        self.stance_priority = stance_priority
+        self.stance_weight = float(stance_weight)
+        self._placo = placo
+        self.wrapper = placo.RobotWrapper(
+            str(robot.urdf_path), placo.Flags.ignore_collisions, kinematic_urdf(robot)
+        )
+        self.solver = placo.KinematicsSolver(self.wrapper)
+        self.solver.enable_joint_limits(True)
+        self.solver.problem.regularization = float(stack.regularization)
+        if dt is not None:
+            self.solver.dt = float(dt)
+
+        w = self.wrapper
+        names = list(w.joint_names())
+        missing = [j for j in robot.joint_names if j not in names]
+        extra = [j for j in names if j not in robot.joint_names]
+        if missing or extra:
+            raise RobotSpecError(
+                f"placo's model of {robot.name} does not have qpgait's joints "
+                f"(missing {missing}, extra {extra})",
+                source=str(robot.urdf_path),
+            )
+        self._iq = np.array([w.get_joint_offset(j) for j in robot.joint_names], dtype=int)
+        contiguous = np.array_equal(self._iq, np.arange(7, 7 + robot.nq))
+        self._q_index: slice | np.ndarray = slice(7, 7 + robot.nq) if contiguous else self._iq
+        for j, lo, hi in zip(robot.joint_names, robot.q_min, robot.q_max):
+            w.set_joint_limits(j, float(lo), float(hi))
+
+        self._foot = {s: robot.frames[f"{s}_foot"] for s in _SIDES}
+        self._base_frame = robot.frames["base"]
+        self._point_frames = {k: robot.frames[k] for k in POINT_KEYS if robot.frames.get(k)}
+        self.skipped = [k for k in stack.tasks if k in POINT_KEYS and k not in self._point_frames]
+        if self.skipped:
+            log.info(
+                "placo peer: robot %s has no frame for tasks %s; skipped", robot.name, self.skipped
+            )
+
+        # tasks of the stack, created once (feet are created at each support switch)
+        self._tasks: dict[str, Any] = {}
+        specs = stack.tasks
+        if "base_orientation" in specs:
+            t = self.solver.add_orientation_task(self._base_frame, np.eye(3))
+            self._configure(t, "base_orientation", specs["base_orientation"])
+            self._tasks["base_orientation"] = t
+        if "com" in specs:
+            t = self.solver.add_com_task(np.zeros(3))
+            self._configure(t, "com", specs["com"])
+            self._tasks["com"] = t
+        for key, frame in self._point_frames.items():
+            if key in specs:
+                t = self.solver.add_position_task(frame, np.zeros(3))
+                self._configure(t, key, specs[key])
+                self._tasks[key] = t
+        self._posture_joints: tuple[str, ...] = ()
+        if "posture" in specs:
+            spec = specs["posture"]
+            rows = range(robot.nq) if spec.mask is None else sorted(spec.mask)
+            self._posture_joints = tuple(robot.joint_names[i] for i in rows)
+            self._posture_rows = np.array(list(rows), dtype=int)
+            t = self.solver.add_joints_task()
+            t.configure("posture", spec.priority, spec.weight)
+            self._tasks["posture"] = t
+        self._swing_spec = specs.get("swing_foot")
+        self._foot_tasks: list[Any] = []
+        self._stance_pos = self._stance_ori = self._swing_pos = self._swing_ori = None
+        self.stance = "left"
+        self.T_stance_ref = np.eye(4)
+        self._started = False
+        self._dirty = True
+
+    # ------------------------------------------------------------------ setup helpers
+    @staticmethod
+    def _configure(task: Any, name: str, spec: TaskSpec) -> None:
+        task.configure(name, spec.priority, spec.weight)
+        if spec.mask is not None:
+            task.mask.set_axises("".join(_AXES[r] for r in sorted(spec.mask)), "world")
+
+    def _kinematics(self) -> None:
+        if self._dirty:
+            self.wrapper.update_kinematics()
+            self._dirty = False
+
+    def _make_foot_tasks(self) -> None:
+        """(Re)create the stance and swing foot tasks for ``self.stance``."""
+        solver = self.solver
+        for t in self._foot_tasks:
+            solver.remove_task(t)
+        self._foot_tasks = []
+        stance_frame = self._foot[self.stance]
+        swing_frame = self._foot[_other(self.stance)]
+        T = self.T_stance_ref
+        pos = solver.add_position_task(stance_frame, T[:3, 3])
+        ori = solver.add_orientation_task(stance_frame, T[:3, :3])
+        pos.configure("stance_foot_position", self.stance_priority, self.stance_weight)
+        ori.configure("stance_foot_orientation", self.stance_priority, self.stance_weight)
+        self._stance_pos, self._stance_ori = pos, ori
+        self._foot_tasks += [pos, ori]
+        self._swing_pos = self._swing_ori = None
+        spec = self._swing_spec
+        if spec is not None:
+            lin, ang = _split_mask(spec, 6)
+            T_sw = self.wrapper.get_T_world_frame(swing_frame)
+            if lin:
+                self._swing_pos = solver.add_position_task(swing_frame, T_sw[:3, 3])
+                self._swing_pos.configure("swing_foot_position", spec.priority, spec.weight)
+                if lin != "xyz":
+                    self._swing_pos.mask.set_axises(lin, "world")
+                self._foot_tasks.append(self._swing_pos)
+            if ang:
+                self._swing_ori = solver.add_orientation_task(swing_frame, T_sw[:3, :3])
+                self._swing_ori.configure("swing_foot_orientation", spec.priority, spec.weight)
+                if ang != "xyz":
+                    self._swing_ori.mask.set_axises(ang, "world")
+                self._foot_tasks.append(self._swing_ori)
+
+    def _require(self) -> None:
+        if not self._started:
+            raise RuntimeError("call start(q0, stance, T_world_stance) first")
+
+    # ------------------------------------------------------------------ WalkingIK
+    def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
+        """Place the robot at ``q0`` [rad] with the ``stance`` foot frame at ``T_world_stance``.
+
+        The floating base is set to :math:`T_{WB} = T_{WS}\\, T_{BS}(q_0)^{-1}` (``T_BS`` from
+        qpgait's fixed-base model), and the stance task's target is ``T_world_stance``.
+        """
+        _check_stance(stance)
+        q0 = np.asarray(q0, dtype=float)
+        if q0.shape != (self.robot.nq,):
+            raise ParameterError(f"got shape {q0.shape}; must be ({self.robot.nq},)", field="q0")
+        check_finite("q0", q0)
+        T_ws = np.asarray(T_world_stance, dtype=float)
+        if T_ws.shape != (4, 4):
+            raise ParameterError(f"got shape {T_ws.shape}; must be (4, 4)", field="T_world_stance")
+        check_finite("T_world_stance", T_ws)
+        model = self.robot.model
+        data = model.createData()
+        pin.framesForwardKinematics(model, data, q0)
+        T_bs = data.oMf[self.robot.frame_ids[f"{stance}_foot"]]
+        T_wb = T_ws @ T_bs.inverse().homogeneous
+        w = self.wrapper
+        w.state.q[self._q_index] = q0
+        w.state.qd[:] = 0.0
+        w.set_T_world_fbase(T_wb)
+        w.update_kinematics()
+        self._dirty = False
+        self.stance = stance
+        self.T_stance_ref = T_ws.copy()
+        self._make_foot_tasks()
+        self._started = True
+
+    def set_stance(self, stance: str) -> None:
+        """Make ``stance`` the stance foot at its actual world pose; the other foot swings."""
+        _check_stance(stance)
+        self._require()
+        self._kinematics()
+        self.stance = stance
+        self.T_stance_ref = np.array(self.wrapper.get_T_world_frame(self._foot[stance]))
+        self._make_foot_tasks()
+
+    def measure(self, targets: Targets) -> dict[str, np.ndarray]:
+        """Errors ``target − current`` (world frame) of the stack's tasks that have a target.
+
+        ``base_orientation`` and the angular part of ``swing_foot`` are ``log3(R* Rᵀ)`` [rad];
+        positions in m; ``posture`` in rad. Errors are full (masks are not applied).
+        """
+        self._require()
+        self._kinematics()
+        w = self.wrapper
+        out: dict[str, np.ndarray] = {}
+        specs = self.stack.tasks
+        if "base_orientation" in specs and targets.R_world_base is not None:
+            R = w.get_T_world_frame(self._base_frame)[:3, :3]
+            out["base_orientation"] = pin.log3(targets.R_world_base @ R.T)
+        if "swing_foot" in specs and targets.T_world_swing is not None:
+            T = w.get_T_world_frame(self._foot[_other(self.stance)])
+            Ts = targets.T_world_swing
+            out["swing_foot"] = np.concatenate(
+                [Ts[:3, 3] - T[:3, 3], pin.log3(Ts[:3, :3] @ T[:3, :3].T)]
+            )
+        if "com" in specs and targets.p_world_com is not None:
+            out["com"] = targets.p_world_com - w.com_world()
+        for key, frame in self._point_frames.items():
+            if key in specs:
+                target = targets.points.get(key)
+                if target is not None:
+                    out[key] = target - w.get_T_world_frame(frame)[:3, 3]
+        if "posture" in specs and targets.q_posture is not None:
+            out["posture"] = targets.q_posture - self.q
+        return out
+
+    def update(self, targets: Targets) -> UpdateInfo:
+        """Set the targets, update placo's kinematics, solve and integrate (one placo tick).
+
+        A task whose target is None keeps its current value (its target is the current pose).
+
+        Raises:
+            SolverError: placo failed (infeasible hard constraints, NaN, ...).
+        """
+        self._require()
+        t0 = time.perf_counter()
+        w = self.wrapper
+        w.update_kinematics()
+        tasks = self._tasks
+        t = tasks.get("base_orientation")
+        if t is not None:
+            R = targets.R_world_base
+            t.R_world_frame = R if R is not None else w.get_T_world_frame(self._base_frame)[:3, :3]
+        if self._swing_pos is not None or self._swing_ori is not None:
+            T = targets.T_world_swing
+            if T is None:
+                T = w.get_T_world_frame(self._foot[_other(self.stance)])
+            if self._swing_pos is not None:
+                self._swing_pos.target_world = T[:3, 3]
+            if self._swing_ori is not None:
+                self._swing_ori.R_world_frame = T[:3, :3]
+        t = tasks.get("com")
+        if t is not None:
+            p = targets.p_world_com
+            t.target_world = p if p is not None else w.com_world()
+        for key, frame in self._point_frames.items():
+            t = tasks.get(key)
+            if t is not None:
+                p = targets.points.get(key)
+                t.target_world = p if p is not None else w.get_T_world_frame(frame)[:3, 3]
+        t = tasks.get("posture")
+        if t is not None:
+            qp = targets.q_posture if targets.q_posture is not None else self.q
+            t.set_joints(
+                {j: float(qp[i]) for j, i in zip(self._posture_joints, self._posture_rows)}
+            )
+        t1 = time.perf_counter()
+        try:
+            self.solver.solve(True)
+        except Exception as exc:  # placo raises RuntimeError (QPError) from C++
+            self._dirty = True
+            hard = [n for n, sp in self.stack.tasks.items() if sp.priority == "hard"]
+            if self.stance_priority == "hard":
+                hard.insert(0, "stance_foot")
+            raise SolverError(
+                f"placo failed: {exc}", problem=self.solver.problem, output=str(exc), tasks=hard
+            ) from None
+        t2 = time.perf_counter()
+        self._dirty = True
+        return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)
+
+    def pose(self) -> Pose:
+        """Actual world poses after the last update (placo's floating-base kinematics)."""
+        self._require()
+        self._kinematics()
+        w = self.wrapper
+        return Pose(
+            q=self.q,
+            T_world_base=np.array(w.get_T_world_fbase()),
+            T_world_stance=np.array(w.get_T_world_frame(self._foot[self.stance])),
+            T_world_swing=np.array(w.get_T_world_frame(self._foot[_other(self.stance)])),
+            p_world_com=np.array(w.com_world()),
+        )
+
+    @property
+    def q(self) -> np.ndarray:
+        """Current joint positions [rad] in ``robot.joint_names`` order, (nq,) (a copy)."""
+        return np.array(self.wrapper.state.q[self._q_index])
+
+    def stance_drift(self) -> float:
+        """Distance [m] of the stance foot from where it was at the last start / set_stance."""
+        self._require()
+        self._kinematics()
+        p = self.wrapper.get_T_world_frame(self._foot[self.stance])[:3, 3]
+        return float(np.linalg.norm(p - self.T_stance_ref[:3, 3]))
+
+    def dump_status(self) -> None:
+        """placo's own status dump (each task's name, priority, weight and error)."""
+        self._kinematics()
+        self.solver.dump_status()

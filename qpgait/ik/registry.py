@@ -1,4 +1,4 @@
-"""Solvers by name: ``qp``, ``qp:<backend>``, ``pinv``, ``dls``, ``rdls``, ``wln``, ``rwln``, ``placo``, ``pink``."""
+"""Solvers by name: ``qp``, ``qp:<backend>``, the pinv family, ``placo`` and ``pink``."""
 
 from __future__ import annotations
 

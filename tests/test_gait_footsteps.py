@@ -156,7 +156,8 @@ def test_zmp_reference_values():
     # first DS from the midpoint to the first stance foot
     s0 = plan.steps[0]
     np.testing.assert_allclose(
-        at(0.5 * (s0.t_start + s0.t_liftoff)), 0.5 * (plan.initial_midpoint + [0.0, 0.04]),
+        at(0.5 * (s0.t_start + s0.t_liftoff)),
+        0.5 * (plan.initial_midpoint + [0.0, 0.04]),
         atol=1e-9,
     )
     # last DS to the final midpoint, then held

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
@@ -75,16 +73,17 @@ def test_integral_and_state_gains_are_the_lqr_gain(pc):
 
 
 @pytest.mark.parametrize(
-    "dt, zc, g, GI, Gx",
+    "dt, zc, g, gi, gx",
     [
         (0.005, 0.814, 9.8, 618.56, [72738.1, 21565.6, 177.09]),
         (0.010, 0.80, 9.81, 500.28, [29441.0, 8810.0, 118.53]),
     ],
 )
-def test_reference_gains(dt, zc, g, GI, Gx):
+def test_reference_gains(dt, zc, g, gi, gx):
     c = PreviewController(dt, zc, g)
-    assert c.G_I == pytest.approx(GI, rel=1e-4)
-    np.testing.assert_allclose(c.G_x, Gx, rtol=1e-4)
+    integral_gain = c.G_I
+    assert integral_gain == pytest.approx(gi, rel=1e-4)
+    np.testing.assert_allclose(c.G_x, gx, rtol=1e-4)
     assert c.G_x.shape == (3,) and isinstance(c.G_I, float)
 
 
@@ -230,21 +229,7 @@ def test_sample_is_the_exact_continuous_trajectory(pc):
     assert res.sample(2.0).shape == (2,)
 
 
-def test_track_is_fast():
-    steps, period = 10, 0.54
-    T = int((2.0 + steps * period) / DT)
-    t = np.arange(T) * DT
-    ref = np.column_stack([0.05 * np.floor(np.clip(t - 1, 0, None) / period), np.zeros(T)])
-    c = PreviewController(DT, 0.25)
-    c.track(ref)  # warm-up (caches the impulse response)
-    best = min(_timed(lambda: c.track(ref)) for _ in range(5))
-    assert best < 0.015, f"track took {best * 1e3:.1f} ms for {T} samples"
-
-
-def _timed(f) -> float:
-    t0 = time.perf_counter()
-    f()
-    return time.perf_counter() - t0
+# Speed is measured in benchmarks/bench_gait.py, not asserted in tests.
 
 
 # --------------------------------------------------------------------------- validation

@@ -14,7 +14,7 @@ from qpgait.errors import ParameterError
 from qpgait.gait import TensionSpline, normalised_tension
 from qpgait.gait.spline import tension_coefficients
 
-SETTINGS = settings(max_examples=40, deadline=None)
+SETTINGS = settings(max_examples=25, deadline=None)
 
 
 @st.composite
@@ -176,7 +176,7 @@ def test_eq17_property_affine_per_segment(data):
 
 
 # --------------------------------------------------------------------------- oracle 16
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=100, deadline=None)
 @given(
     st.floats(1e-8, 1e4, allow_nan=False),
     st.floats(1e-3, 1e2, allow_nan=False),

@@ -94,6 +94,7 @@ def plot_swing_ankle(plan: GaitPlan, path: str | Path) -> Path:
         top = fig.add_subplot(grid[1, 0])
         rel = fig.add_subplot(grid[1, 1])
         tim = fig.add_subplot(grid[2, :])
+        tim_z = tim.twinx()
         seen = set()
         for sp in plan.swing_plans:
             st = sp.step
@@ -115,15 +116,16 @@ def plot_swing_ankle(plan: GaitPlan, path: str | Path) -> Path:
             rel.plot(phase, r[:, 0], color=c, alpha=0.7)
             rel.plot(phase, r[:, 2], color=c, ls="--", alpha=0.7)
             tim.plot(ts, p[:, 0], color="k")
-            tim.plot(ts, p[:, 1], color="0.45")
-            tim.plot(ts, p[:, 2] * 5, color=c)
+            tim.plot(ts, p[:, 1], color="0.55")
+            tim_z.plot(ts, p[:, 2], color=c)
             kt = plan.times[sel]
-            tim.plot(kt[mov], k[mov, 2] * 5, "o", ms=2, color=c)
+            tim_z.plot(kt[mov], k[mov, 2], "o", ms=2, color=c)
         _draw_footholds(top, plan)
         side.set(xlabel="x [mm]", ylabel="z [mm]", title="Swing ankle, side view")
+        side.set_ylim(-0.05 * plan.footsteps.params.lift * _MM, 1.45 * plan.footsteps.params.lift * _MM)
         side.plot([], [], "o", ms=2.5, color="0.3", label="moving knot")
         side.plot([], [], "s", ms=3, mfc="none", color="0.3", label="stationary knot")
-        side.legend(loc="upper right", ncols=4)
+        side.legend(loc="upper center", ncols=4, frameon=False)
         top.set(xlabel="x [mm]", ylabel="y [mm]", title="Top view")
         top.set_aspect("equal", adjustable="datalim")
         rel.set(
@@ -131,11 +133,9 @@ def plot_swing_ankle(plan: GaitPlan, path: str | Path) -> Path:
             ylabel="offset in stance frame [mm]",
             title="Relative input: x (solid), z (dashed)",
         )
-        tim.set(xlabel="t [s]", ylabel="position [mm]", title="Swing ankle vs time")
-        tim.plot([], [], color="k", label="x")
-        tim.plot([], [], color="0.45", label="y")
-        tim.plot([], [], color="0.2", ls="-", lw=2, alpha=0.3, label="z × 5 (by swing side)")
-        tim.legend(loc="lower left", ncols=3)
+        tim.set(xlabel="t [s]", ylabel="x (black), y (grey) [mm]", title="Swing ankle vs time")
+        tim_z.set_ylabel("z [mm]")
+        tim_z.set_ylim(-0.05 * plan.footsteps.params.lift * _MM, 4.0 * plan.footsteps.params.lift * _MM)
         for ax in (side, top, rel, tim):
             ax.grid(True, lw=0.3, alpha=0.5)
         return _save(fig, path)
@@ -159,10 +159,10 @@ def plot_com_zmp(plan: GaitPlan, path: str | Path) -> Path:
     res = plan.preview_result
     offset_world = plan.p_world_com[:, :2] - res.sample(plan.times)  # constant or heading-rotated
     with matplotlib.rc_context(_STYLE):
-        fig = _new_figure((7.0, 6.0))
-        grid = fig.add_gridspec(2, 2)
-        axes = [fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[1, 0])]
-        top = fig.add_subplot(grid[:, 1])
+        fig = _new_figure((7.0, 5.6))
+        grid = fig.add_gridspec(2, 2, height_ratios=[1.0, 0.9])
+        axes = [fig.add_subplot(grid[0, 0]), fig.add_subplot(grid[0, 1])]
+        top = fig.add_subplot(grid[1, :])
         for a, (ax, name) in enumerate(zip(axes, ("x", "y"), strict=True)):
             ax.plot(res.t, res.zmp_ref[:, a] * _MM, color="0.5", lw=1.6, label="ZMP reference")
             ax.plot(res.t, res.zmp[:, a] * _MM, color="#2ca02c", lw=0.9, label="cart-table ZMP")
@@ -171,7 +171,7 @@ def plot_com_zmp(plan: GaitPlan, path: str | Path) -> Path:
                 plan.times,
                 plan.p_world_com[:, a] * _MM,
                 ".",
-                ms=2.5,
+                ms=1.8,
                 color="#ff7f0e",
                 label="CoM at knots",
             )
@@ -179,15 +179,14 @@ def plot_com_zmp(plan: GaitPlan, path: str | Path) -> Path:
             ax.grid(True, lw=0.3, alpha=0.5)
         axes[0].legend(loc="best")
         _draw_footholds(top, plan)
-        top.plot(res.zmp_ref[:, 0] * _MM, res.zmp_ref[:, 1] * _MM, color="0.5", lw=1.6,
-                 label="ZMP reference")
+        top.plot(res.zmp_ref[:, 0] * _MM, res.zmp_ref[:, 1] * _MM, color="0.5", lw=1.6, label="ZMP reference")
         top.plot(res.pos[:, 0] * _MM, res.pos[:, 1] * _MM, color="k", label="CoM (preview)")
         com_k = plan.p_world_com * _MM
-        top.plot(com_k[:, 0], com_k[:, 1], ".", ms=2.5, color="#ff7f0e", label="CoM at knots")
+        top.plot(com_k[:, 0], com_k[:, 1], ".", ms=1.8, color="#ff7f0e", label="CoM at knots")
         if np.any(np.abs(offset_world) > 1e-12):
             top.plot([], [], " ", label="(knots include com_offset)")
         top.set(xlabel="x [mm]", ylabel="y [mm]", title="Top view with footholds")
         top.set_aspect("equal", adjustable="datalim")
         top.grid(True, lw=0.3, alpha=0.5)
-        top.legend(loc="best")
+        top.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), frameon=False)
         return _save(fig, path)

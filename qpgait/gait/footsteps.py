@@ -152,9 +152,7 @@ class GaitParameters:
         if self.steps < 1:
             raise ParameterError(f"got {self.steps!r}; must be >= 1", field="steps")
         if self.knots_per_step < 3:
-            raise ParameterError(
-                f"got {self.knots_per_step!r}; must be >= 3", field="knots_per_step"
-            )
+            raise ParameterError(f"got {self.knots_per_step!r}; must be >= 3", field="knots_per_step")
         if self.hold_knots < 0 or 2 * self.hold_knots >= self.knots_per_step:
             raise ParameterError(
                 f"got {self.hold_knots!r} with knots_per_step = {self.knots_per_step}; must be "
@@ -175,9 +173,7 @@ class GaitParameters:
                 field="yaw_per_step",
             )
         if self.first_swing not in _SIDES:
-            raise ParameterError(
-                f"got {self.first_swing!r}; must be 'left' or 'right'", field="first_swing"
-            )
+            raise ParameterError(f"got {self.first_swing!r}; must be 'left' or 'right'", field="first_swing")
         if self.footholds is not None:
             fh = tuple(self.footholds)
             object.__setattr__(self, "footholds", fh)
@@ -189,9 +185,7 @@ class GaitParameters:
             side = self.first_swing
             for k, f in enumerate(fh):
                 if not isinstance(f, Foothold):
-                    raise ParameterError(
-                        f"got {f!r}; must be a Foothold", field=f"footholds[{k}]"
-                    )
+                    raise ParameterError(f"got {f!r}; must be a Foothold", field=f"footholds[{k}]")
                 if f.side != side:
                     raise ParameterError(
                         f"got side {f.side!r}; step {k} swings the {side} foot (sides alternate "
@@ -328,8 +322,8 @@ def plan_footsteps(
     _check_lateral(right0, left0, "left0")
 
     n, L, psi = params.steps, params.step_length, params.yaw_per_step
-    theta = mean_heading(left0.yaw, right0.yaw)
-    mid = np.array([left0.x + right0.x, left0.y + right0.y]) / 2
+    theta0 = theta = mean_heading(left0.yaw, right0.yaw)
+    mid0 = mid = np.array([left0.x + right0.x, left0.y + right0.y]) / 2
     feet = {"left": left0, "right": right0}
     swing = params.first_swing
     period, ds = params.step_period, params.double_support
@@ -339,9 +333,7 @@ def plan_footsteps(
         if params.footholds is not None:
             target = params.footholds[k]
         elif k < n - 1:
-            chord = theta + psi / 2
-            mid = mid + L * np.array([math.cos(chord), math.sin(chord)])
-            theta = theta + psi
+            mid, theta = _midline(mid0, theta0, L, psi, k + 1)
             target = _offset_foothold(swing, mid, theta, w)
         else:  # closing half step: alongside the last foothold
             target = _offset_foothold(swing, mid, theta, w)
@@ -374,6 +366,20 @@ def plan_footsteps(
         final_left=feet["left"],
         final_right=feet["right"],
     )
+
+
+def _midline(mid0: np.ndarray, theta0: float, L: float, psi: float, k: int) -> tuple[np.ndarray, float]:
+    """Midline point and heading after k chords of length L turning by ψ each (closed form).
+
+    ``m_k = m_0 + L Σ_{i=1..k} u(θ_0 + (i - 1/2) ψ)`` with ``u(a) = (cos a, sin a)``, summed as
+    ``L sin(kψ/2)/sin(ψ/2) u(θ_0 + kψ/2)`` (``k L u(θ_0)`` for ψ = 0) to avoid accumulating round-off.
+    """
+    if psi == 0.0:
+        length, direction = k * L, theta0
+    else:
+        length, direction = L * math.sin(k * psi / 2) / math.sin(psi / 2), theta0 + k * psi / 2
+    mid = mid0 + length * np.array([math.cos(direction), math.sin(direction)])
+    return mid, theta0 + k * psi
 
 
 def _offset_foothold(side: str, mid: np.ndarray, theta: float, width: float) -> Foothold:

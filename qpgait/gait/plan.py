@@ -17,7 +17,6 @@ knot comes from the preview-control trajectory (exact between its samples), plus
 from __future__ import annotations
 
 import logging
-import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
@@ -251,13 +250,9 @@ def build_gait_plan(
         ParameterError: bad tension or offset.
     """
     if not isinstance(footsteps, FootstepPlan):
-        raise ParameterError(
-            f"got {type(footsteps).__name__}; must be a FootstepPlan", field="footsteps"
-        )
+        raise ParameterError(f"got {type(footsteps).__name__}; must be a FootstepPlan", field="footsteps")
     if not hasattr(preview, "track") or not hasattr(preview, "z_c"):
-        raise ParameterError(
-            f"got {type(preview).__name__}; must be a PreviewController", field="preview"
-        )
+        raise ParameterError(f"got {type(preview).__name__}; must be a PreviewController", field="preview")
     tension_arr = _check_tension_value("tension", tension)
     if tension_arr.ndim != 0:
         raise ParameterError(f"got {tension!r}; must be a single number > 0", field="tension")
@@ -275,7 +270,9 @@ def build_gait_plan(
         log.warning(
             "hold_knots=%d at %.4f s spacing reach past the lift-off (half DS %.4f s): the swing "
             "foot jumps at the first moving knot",
-            hold, spacing, params.double_support / 2,
+            hold,
+            spacing,
+            params.double_support / 2,
         )
     swing_plans = [SwingPlan(s, params.lift, float(tension)) for s in footsteps.steps]
 
@@ -304,6 +301,9 @@ def build_gait_plan(
         p_com = np.empty((K, 3))
         p_com[:, :2] = com_xy[base : base + K] + R_base[:, :2, :2] @ offset
         p_com[:, 2] = preview.z_c
+        zmp_step = zmp[base : base + K].copy()
+        for arr in (T_ws, T_ss, T_wsw, R_base, p_com, zmp_step):
+            arr.setflags(write=False)  # knots are immutable records; their arrays are shared views
         for k in range(K):
             knots.append(
                 Knot(
@@ -319,7 +319,7 @@ def build_gait_plan(
                     T_stance_swing=T_ss[k],
                     p_world_com=p_com[k],
                     R_world_base=R_base[k],
-                    p_world_zmp=zmp[base + k],
+                    p_world_zmp=zmp_step[k],
                 )
             )
     plan = GaitPlan(footsteps, result, knots, swing_plans, offset, preview.z_c)

@@ -25,8 +25,8 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import solve_discrete_are
 from scipy import fft as sp_fft
+from scipy.linalg import solve_discrete_are
 
 from qpgait.errors import ParameterError, check_finite, check_positive
 
@@ -134,8 +134,7 @@ class _CartTableLoop:
         check_positive("R", R)
         if preview_time < dt * (1 - 1e-9):
             raise ParameterError(
-                f"got {preview_time!r} s with dt = {dt!r} s; must be >= dt (at least one "
-                "preview sample)",
+                f"got {preview_time!r} s with dt = {dt!r} s; must be >= dt (at least one preview sample)",
                 field="preview_time",
             )
         self.dt = float(dt)
@@ -174,9 +173,7 @@ class _CartTableLoop:
         try:
             ref = np.asarray(zmp_ref, dtype=float)
         except (TypeError, ValueError) as exc:
-            raise ParameterError(
-                f"got {zmp_ref!r}; must be an array of numbers", field="zmp_ref"
-            ) from exc
+            raise ParameterError(f"got {zmp_ref!r}; must be an array of numbers", field="zmp_ref") from exc
         if ref.ndim not in (1, 2) or ref.shape[0] < 1:
             raise ParameterError(
                 f"got shape {ref.shape}; must be (T,) or (T, d) with T >= 1", field="zmp_ref"
@@ -193,8 +190,7 @@ class _CartTableLoop:
             expected = (3,) if scalar else (3, d)
             if X0.shape != expected:
                 raise ParameterError(
-                    f"got shape {X0.shape}; must be {expected} (position, velocity, "
-                    "acceleration per axis)",
+                    f"got shape {X0.shape}; must be {expected} (position, velocity, acceleration per axis)",
                     field="x0",
                 )
             check_finite("x0", X0)
@@ -302,7 +298,6 @@ class _CartTableLoop:
         return float(np.max(np.abs(np.linalg.eigvals(self.closed_loop))))
 
 
-
 class PreviewController(_CartTableLoop):
     """Preview servo with integral action on the cart-table model (Katayama 1985, Kajita 2003).
 
@@ -323,9 +318,9 @@ class PreviewController(_CartTableLoop):
 
     Attributes:
         A, B, C: cart-table model (3×3, (3,), (3,)).
-        G_I: integral gain [1/(m s³)... per sample], float.
-        G_x: state gains, shape (3,).
-        G_d: preview gains, shape (N,), ``G_d[j-1]`` multiplies ``p_ref(k+j)``.
+        G_I: integral gain on the summed ZMP error (float) [m/s³ of jerk per m].
+        G_x: state gains on ``[x, ẋ, ẍ]``, shape (3,) [1/s³, 1/s², 1/s].
+        G_d: preview gains, shape (N,) [m/s³ per m]; ``G_d[j-1]`` multiplies ``p_ref(k+j)``.
         P: 4×4 stabilising DARE solution of the augmented system.
         N: number of preview samples.
 
@@ -384,7 +379,11 @@ class PreviewController(_CartTableLoop):
         self._preview_gains = self.G_d
         log.debug(
             "PreviewController dt=%g z_c=%g N=%d G_I=%.6g rho=%.9f",
-            self.dt, self.z_c, self.N, self.G_I, self.spectral_radius,
+            self.dt,
+            self.z_c,
+            self.N,
+            self.G_I,
+            self.spectral_radius,
         )
 
     def preview_gains(self, n: int) -> np.ndarray:

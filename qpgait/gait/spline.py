@@ -207,9 +207,7 @@ class TensionSpline:
         except (TypeError, ValueError) as exc:
             raise ParameterError(f"got {y!r}; must be an array of numbers", field="y") from exc
         if y.ndim not in (1, 2) or y.shape[0] != n:
-            raise ParameterError(
-                f"got shape {y.shape}; must be ({n},) or ({n}, d) to match t", field="y"
-            )
+            raise ParameterError(f"got shape {y.shape}; must be ({n},) or ({n}, d) to match t", field="y")
         check_finite("y", y)
         self._scalar = y.ndim == 1
         y2 = y.reshape(n, -1)
@@ -232,9 +230,7 @@ class TensionSpline:
             arr = np.zeros(dim) if v is None else np.asarray(v, dtype=float)
             check_finite(name, arr)
             if arr.ndim > 1 or arr.size not in (1, dim):
-                raise ParameterError(
-                    f"got shape {arr.shape}; must be a scalar or ({dim},)", field=name
-                )
+                raise ParameterError(f"got shape {arr.shape}; must be a scalar or ({dim},)", field=name)
             ends.append(np.broadcast_to(arr.reshape(-1), (dim,)).astype(float))
 
         self.t: np.ndarray = t

@@ -36,7 +36,7 @@ class IKProblem:
         J_eq, e_eq: hard-task rows (equalities), (p, nv) and (p,).
         lb, ub: bounds on Δq [rad], (nv,).
         mu: regularisation weight μ.
-        slices: task name → slice of its rows in J (soft) or J_eq (hard).
+        slices: task name → its rows in J (soft) or J_eq (hard): a slice or an index array.
         hard: names of the hard tasks.
         h_block: (rows, cols) of J whose manipulability drives RDLS damping — the stance leg's
             base-orientation and CoM rows × its joints (6×6), the singularity that matters in
@@ -52,7 +52,7 @@ class IKProblem:
     lb: np.ndarray
     ub: np.ndarray
     mu: float
-    slices: dict[str, slice]
+    slices: dict[str, slice | np.ndarray]
     hard: tuple[str, ...]
     h_block: tuple[np.ndarray, np.ndarray] | None = None
 
@@ -69,6 +69,9 @@ class IKProblem:
         return float(self.w @ (r * r) + self.mu * dq @ dq)
 
 
+_log3 = pin.log3
+
+
 def orientation_error(R_target: np.ndarray, R: np.ndarray) -> np.ndarray:
     """World-frame rotation error log(R* Rᵀ) [rad], (3,)."""
     return pin.log3(R_target @ R.T)
@@ -77,8 +80,11 @@ def orientation_error(R_target: np.ndarray, R: np.ndarray) -> np.ndarray:
 class ProblemBuilder:
     """Turns (kinematics, stack, targets) into :class:`IKProblem` s with preallocated arrays.
 
-    The chapter's row blocks come from one :meth:`StanceKinematics.stacked` call per update; the
-    builder only slices, masks and copies them into the stacked arrays (no per-joint loops).
+    Errors are written straight into an array laid out like :meth:`StanceKinematics.stacked`
+    (positions of swing foot, hands/head, CoM, then base and swing orientation), so that for the
+    common stack — every task a soft, unmasked row block with a target — the problem *is* the
+    stacked Jacobian with per-row weights (zero for blocks the stack does not use): no copying.
+    Masked, hard and posture tasks take a gathering path instead.
     """
 
     def __init__(
@@ -96,30 +102,42 @@ class ProblemBuilder:
             None if step_limit is None else np.broadcast_to(np.asarray(step_limit, float), (nv,))
         )
         k = len(kin.point_keys)
-        # rows of each block inside kin.stacked(): (block index, row offset) per task
-        self._layout: dict[str, list[int]] = {
-            "base_orientation": [0],
-            "swing_foot": [1, k + 2],  # linear, angular
-            "com": [k + 3],
+        self._k = k
+        # rows of each task inside kin.stacked()
+        self._layout: dict[str, np.ndarray] = {
+            "swing_foot": np.r_[0:3, 3 * (k + 3) : 3 * (k + 4)],
+            "com": np.arange(3 * (k + 1), 3 * (k + 2)),
+            "base_orientation": np.arange(3 * (k + 2), 3 * (k + 3)),
         }
         for n, key in enumerate(kin.point_keys):
-            self._layout[key] = [2 + n]
+            self._layout[key] = np.arange(3 * (n + 1), 3 * (n + 2))
         self.tasks = [
-            (name, spec)
-            for name, spec in stack.tasks.items()
-            if name == "posture" or name in self._layout
+            (name, spec) for name, spec in stack.tasks.items() if name == "posture" or name in self._layout
         ]
-        self.skipped = [
-            name for name in stack.tasks if name != "posture" and name not in self._layout
-        ]
+        self.skipped = [name for name in stack.tasks if name != "posture" and name not in self._layout]
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
-        self._prepare()
-        h_tasks = [n for n in ("base_orientation", "com") if n in self.soft_slices]
-        self._h_rows = (
-            np.concatenate([np.arange(self.J.shape[0])[self.soft_slices[n]] for n in h_tasks])
-            if h_tasks
-            else None
+        self._E = np.zeros(3 * (k + 4))  # errors laid out like the stacked Jacobian rows
+        self._targets: Targets | None = None
+        self.dense = all(
+            spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
         )
+        if self.dense:
+            self._w_full = np.zeros(3 * (k + 4))
+            for name, spec in self.tasks:
+                self._w_full[self._layout[name]] = spec.weight
+            self._dense_slices = {name: self._layout[name] for name, _ in self.tasks}
+        self._prepare()
+        h_rows = [self._layout[n] for n in ("base_orientation", "com") if n in dict(self.tasks)]
+        if self.dense:
+            self._h_rows = np.concatenate(h_rows) if h_rows else None
+        else:
+            h_tasks = [n for n in ("base_orientation", "com") if n in self.soft_slices]
+            self._h_rows = (
+                np.concatenate([np.arange(self.J.shape[0])[self.soft_slices[n]] for n in h_tasks])
+                if h_tasks
+                else None
+            )
+        self._problem: IKProblem | None = None
 
     def _rows_of(self, name: str) -> int:
         return self.robot.nv if name == "posture" else (6 if name == "swing_foot" else 3)
@@ -136,58 +154,17 @@ class ProblemBuilder:
             m += n
         return out, m
 
-    def errors(self, targets: Targets) -> dict[str, np.ndarray]:
-        """Full (unmasked) errors of the stack's tasks for the current kinematics."""
-        kin = self.kin
-        data = kin.data
-        T_wb = kin.T_world_base
-        R_wb, p_wb = T_wb[:3, :3], T_wb[:3, 3]
-        out: dict[str, np.ndarray] = {}
-        for name, _spec in self.tasks:
-            if name == "base_orientation":
-                if targets.R_world_base is not None:
-                    out[name] = orientation_error(targets.R_world_base, R_wb)
-            elif name == "swing_foot":
-                if targets.T_world_swing is not None:
-                    M = data.oMf[kin._foot_id[kin.swing]]
-                    R = R_wb @ M.rotation
-                    p = R_wb @ M.translation + p_wb
-                    T = targets.T_world_swing
-                    out[name] = np.concatenate([T[:3, 3] - p, orientation_error(T[:3, :3], R)])
-            elif name == "com":
-                if targets.p_world_com is not None:
-                    out[name] = targets.p_world_com - (R_wb @ kin.p_base_com + p_wb)
-            elif name == "posture":
-                if targets.q_posture is not None:
-                    out[name] = targets.q_posture - kin.q
-            else:
-                target = targets.points.get(name)
-                if target is not None:
-                    fid = self.robot.frame_ids[name]
-                    out[name] = target - (R_wb @ data.oMf[fid].translation + p_wb)
-        return out
-
-    def _gather_plan(self, names: list[str]) -> tuple[np.ndarray, list[tuple[str, np.ndarray, np.ndarray]]]:
-        """Row indices into the flattened ``kin.stacked()`` array for ``names`` (in order), and
-        for each task the (name, stacked rows, its own rows) used to lay out its error."""
-        src, lay = [], []
-        for name in names:
-            blocks = self._layout[name]
-            flat = np.concatenate([np.arange(3) + 3 * b for b in blocks])
-            rows = self._rows[name]
-            src.append(flat[rows])
-            lay.append((name, flat[rows], rows))
-        return (np.concatenate(src) if src else np.zeros(0, dtype=int)), lay
-
     def _prepare(self) -> None:
         nv = self.robot.nv
-        k = len(self.kin.point_keys)
-        self._n_blocks = k + 4
         soft_names = [n for n, s in self.tasks if s.priority == "soft" and n != "posture"]
         hard_names = [n for n, s in self.tasks if s.priority == "hard" and n != "posture"]
-        # posture rows are constant (identity): put them after the block rows, written once
-        self._soft_src, self._soft_lay = self._gather_plan(soft_names)
-        self._hard_src, self._hard_lay = self._gather_plan(hard_names)
+        self._soft_src = np.concatenate([self._layout[n][self._rows[n]] for n in soft_names] or [[]]).astype(
+            int
+        )
+        self._hard_src = np.concatenate([self._layout[n][self._rows[n]] for n in hard_names] or [[]]).astype(
+            int
+        )
+        # posture rows are constant (identity): after the block rows, written once
         order = soft_names + [n for n, s in self.tasks if s.priority == "soft" and n == "posture"]
         horder = hard_names + [n for n, s in self.tasks if s.priority == "hard" and n == "posture"]
         self.soft_slices, m = self._slices([(n, self.stack.tasks[n]) for n in order])
@@ -199,38 +176,131 @@ class ProblemBuilder:
             self.w[self.soft_slices[name]] = self.stack.tasks[name].weight
         self.J_eq = np.zeros((p, nv))
         self.e_eq = np.zeros(p)
-        for name, target in (("posture", self.J), ("posture", self.J_eq)):
-            sl = (self.soft_slices if target is self.J else self.hard_slices).get(name)
+        for table, target in ((self.soft_slices, self.J), (self.hard_slices, self.J_eq)):
+            sl = table.get("posture")
             if sl is not None:
-                target[sl] = np.eye(nv)[self._rows[name]]
+                target[sl] = np.eye(nv)[self._rows["posture"]]
         self.hard = tuple(horder)
-        self._E = np.zeros(3 * self._n_blocks)  # errors laid out like the stacked Jacobian rows
+        self._J_eq0 = np.zeros((0, nv))
+        self._e_eq0 = np.zeros(0)
+
+    # ------------------------------------------------------------------ errors
+    def _cache_targets(self, targets: Targets) -> None:
+        """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
+        kin = self.kin
+        names = {n for n, _ in self.tasks}
+        P = np.zeros((self._k + 2, 3))
+        has = {
+            "swing_foot": "swing_foot" in names and targets.T_world_swing is not None,
+            "com": "com" in names and targets.p_world_com is not None,
+            "base_orientation": "base_orientation" in names and targets.R_world_base is not None,
+            "posture": "posture" in names and targets.q_posture is not None,
+        }
+        if targets.T_world_swing is not None:
+            P[0] = targets.T_world_swing[:3, 3]
+            self._R_swing = np.asarray(targets.T_world_swing[:3, :3])
+        self._points = []
+        for n, key in enumerate(kin.point_keys):
+            t = targets.points.get(key)
+            has[key] = key in names and t is not None
+            if has[key]:
+                P[1 + n] = t
+                self._points.append((key, 1 + n))
+        if targets.p_world_com is not None:
+            P[-1] = targets.p_world_com
+        self._R_base = None if targets.R_world_base is None else np.asarray(targets.R_world_base)
+        # a task without a target asks to keep its quantity still: its error rows stay 0
+        self._pos_mask = np.repeat([has["swing_foot"]] + [has[k] for k in kin.point_keys] + [has["com"]], 3)
+        self._all_targets = all(has[n] for n, _ in self.tasks)
+        self._has = has
+        self._P = P
+        self._targets = targets
+
+    def errors(self, targets: Targets) -> dict[str, np.ndarray]:
+        """Errors (target − current, world frame) of the stack's tasks that have a target.
+
+        Values are views into the builder's error array, valid until the next call.
+        """
+        if targets is not self._targets:
+            self._cache_targets(targets)
+        kin = self.kin
+        has = self._has
+        k = self._k
+        E = self._E
+        Epos = E[: 3 * (k + 2)]
+        np.subtract(self._P, kin.W, out=Epos.reshape(k + 2, 3))
+        if not self._all_targets:
+            Epos *= self._pos_mask
+        out: dict[str, np.ndarray] = {}
+        if has["base_orientation"]:
+            E[3 * (k + 2) : 3 * (k + 3)] = _log3(self._R_base @ kin.T_world_base[:3, :3].T)
+            out["base_orientation"] = E[3 * (k + 2) : 3 * (k + 3)]
+        else:
+            E[3 * (k + 2) : 3 * (k + 3)] = 0.0
+        if has["swing_foot"]:
+            E[3 * (k + 3) :] = _log3(self._R_swing @ kin.R_world_swing.T)
+            out["swing_foot"] = E[self._layout["swing_foot"]]
+        else:
+            E[3 * (k + 3) :] = 0.0
+        for key, row in self._points:
+            out[key] = E[3 * row : 3 * row + 3]
+        if has["com"]:
+            out["com"] = E[3 * (k + 1) : 3 * (k + 2)]
+        if has["posture"]:
+            out["posture"] = targets.q_posture - kin.q
+        return out
+
+    # ------------------------------------------------------------------ problem
+    def _bounds(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        lb = self.robot.q_min - q
+        ub = self.robot.q_max - q
+        if self.step_limit is not None:
+            lo = np.maximum(lb, -self.step_limit)
+            hi = np.minimum(ub, self.step_limit)
+            # outside the limits by more than one step: move towards them by one step
+            stuck = lo > hi
+            if np.any(stuck):
+                toward = np.where(q > self.robot.q_max, -self.step_limit, self.step_limit)
+                lo = np.where(stuck, toward, lo)
+                hi = np.where(stuck, toward, hi)
+            lb, ub = lo, hi
+        return lb, ub
 
     def build(self, targets: Targets, errors: dict[str, np.ndarray] | None = None) -> IKProblem:
         """Build the problem at the kinematics' current posture (call ``kin.update`` first).
 
-        The arrays of the returned problem are the builder's own, refilled by the next build
-        (use :func:`copy_problem` to keep one).
+        The returned problem's arrays are the builder's own, refilled by the next build (use
+        :func:`copy_problem` to keep one). ``errors`` must come from :meth:`errors` at the same
+        posture (it is recomputed when None).
         """
         kin = self.kin
-        S = kin.stacked(self.stack.jacobian).reshape(-1, self.robot.nv)
-        if errors is None:
+        S = kin.stacked(self.stack.jacobian)
+        if errors is None or targets is not self._targets:
             errors = self.errors(targets)
         q = kin.q
+        lb, ub = self._bounds(q)
+        h_block = (self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None
+        if self.dense:
+            problem = self._problem
+            if problem is None:
+                problem = self._problem = IKProblem(
+                    q=q,
+                    J=S,
+                    e=self._E,
+                    w=self._w_full,
+                    J_eq=self._J_eq0,
+                    e_eq=self._e_eq0,
+                    lb=lb,
+                    ub=ub,
+                    mu=self.stack.regularization,
+                    slices=self._dense_slices,
+                    hard=(),
+                    h_block=h_block,
+                )
+            else:
+                problem.q, problem.J, problem.lb, problem.ub, problem.h_block = q, S, lb, ub, h_block
+            return problem
         E = self._E
-        E[:] = 0.0  # a task without a target asks to keep its quantity still
-        k = len(kin.point_keys)
-        if "base_orientation" in errors:
-            E[0:3] = errors["base_orientation"]
-        sw = errors.get("swing_foot")
-        if sw is not None:
-            E[3:6] = sw[:3]
-            E[3 * (k + 2) : 3 * (k + 3)] = sw[3:]
-        for n, key in enumerate(kin.point_keys):
-            if key in errors:
-                E[3 * (2 + n) : 3 * (3 + n)] = errors[key]
-        if "com" in errors:
-            E[3 * (k + 3) :] = errors["com"]
         ns = self._soft_src.size
         if ns:
             np.take(S, self._soft_src, axis=0, out=self.J[:ns])
@@ -244,18 +314,6 @@ class ProblemBuilder:
             sl = table.get("posture")
             if sl is not None:
                 vec[sl] = 0.0 if post is None else post[self._rows["posture"]]
-        lb = self.robot.q_min - q
-        ub = self.robot.q_max - q
-        if self.step_limit is not None:
-            lo = np.maximum(lb, -self.step_limit)
-            hi = np.minimum(ub, self.step_limit)
-            # outside the limits by more than one step: move towards them by one step
-            stuck = lo > hi
-            if np.any(stuck):
-                toward = np.where(q > self.robot.q_max, -self.step_limit, self.step_limit)
-                lo = np.where(stuck, toward, lo)
-                hi = np.where(stuck, toward, hi)
-            lb, ub = lo, hi
         return IKProblem(
             q=q,
             J=self.J,
@@ -268,7 +326,7 @@ class ProblemBuilder:
             mu=self.stack.regularization,
             slices={**self.soft_slices, **self.hard_slices},
             hard=self.hard,
-            h_block=(self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None,
+            h_block=h_block,
         )
 
 

@@ -58,9 +58,7 @@ def _fail(backend: str, problem: IKProblem, output, what: str) -> SolverError:
         problem.slices,
         key=lambda n: (
             -float(
-                np.abs((problem.e_eq if n in problem.hard else problem.e)[problem.slices[n]]).max(
-                    initial=0.0
-                )
+                np.abs((problem.e_eq if n in problem.hard else problem.e)[problem.slices[n]]).max(initial=0.0)
             )
         ),
     )
@@ -145,9 +143,7 @@ class ProxsuiteBackend(QPBackend):
             self._qp, self._shape = qp, (n, p)
         else:
             qp = self._qp
-            qp.update(
-                H=H, g=g, A=A, b=b, l_box=problem.lb, u_box=problem.ub, update_preconditioner=False
-            )
+            qp.update(H=H, g=g, A=A, b=b, l_box=problem.lb, u_box=problem.ub, update_preconditioner=False)
             qp.solve()
         status = qp.results.info.status
         if status != px.QPSolverOutput.PROXQP_SOLVED:
@@ -197,6 +193,38 @@ class QpsolversBackend(QPBackend):
         if x is None:
             raise _fail(self.name, problem, None, "no solution returned")
         return np.asarray(x)
+
+
+class BoxFirstBackend(QPBackend):
+    """Exact fast path: try the unconstrained minimiser, fall back to a QP backend if it leaves the box.
+
+    For a convex QP whose only inequalities are the bounds, the unconstrained minimiser
+    ``−H⁻¹g`` (one Cholesky solve) *is* the QP's solution whenever it lies inside ``[lb, ub]`` — the
+    common case while walking, where no joint limit is active. Otherwise (or with hard tasks) the
+    wrapped backend solves the full QP. This is the solver behind the plain ``qp`` name.
+    """
+
+    def __init__(self, fallback: QPBackend):
+        from scipy.linalg.lapack import dposv
+
+        self.fallback = fallback
+        self.name = fallback.name
+        self._posv = dposv  # Cholesky factor + solve in one LAPACK call
+        self.fast_solves = 0
+        self.fallback_solves = 0
+
+    def version(self) -> str:
+        return self.fallback.version()
+
+    def solve(self, problem: IKProblem) -> np.ndarray:
+        if problem.J_eq.shape[0] == 0:
+            H, g = problem.hessian()
+            _c, x, info = self._posv(H, -g)
+            if info == 0 and (x >= problem.lb).all() and (x <= problem.ub).all():
+                self.fast_solves += 1
+                return x
+        self.fallback_solves += 1
+        return self.fallback.solve(problem)
 
 
 def qp_backend_names() -> list[str]:

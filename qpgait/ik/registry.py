@@ -7,7 +7,7 @@ from typing import Any
 from qpgait.errors import UnknownNameError
 from qpgait.ik.base import WalkingIK
 from qpgait.ik.pinv import METHODS, PinvStep
-from qpgait.ik.qp import make_backend, qp_backend_names
+from qpgait.ik.qp import BoxFirstBackend, make_backend, qp_backend_names
 from qpgait.ik.stack import TaskStack
 from qpgait.robot import Robot
 
@@ -51,12 +51,12 @@ def make_solver(
     if name == "qp" or name.startswith("qp:"):
         backend = DEFAULT_QP if name == "qp" else name.split(":", 1)[1]
         if backend not in qp_backend_names():
-            raise UnknownNameError(
-                f"unknown solver {name!r}; available: {', '.join(available_solvers())}"
-            )
-        return StanceIK(
-            robot, stack, make_backend(backend, **opts), name=f"qp:{backend}", step_limit=step_limit
-        )
+            raise UnknownNameError(f"unknown solver {name!r}; available: {', '.join(available_solvers())}")
+        qp = make_backend(backend, **opts)
+        if name == "qp":  # exact fast path: unconstrained Cholesky step when no bound is active
+            qp = BoxFirstBackend(qp)
+        label = "qp" if name == "qp" else f"qp:{backend}"
+        return StanceIK(robot, stack, qp, name=label, step_limit=step_limit)
     if name in METHODS:
         return StanceIK(
             robot,

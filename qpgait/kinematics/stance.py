@@ -51,6 +51,7 @@ BLOCK_ROWS: dict[str, int] = {
 
 KINDS = ("fjacobian", "conventional")
 _SIDES = ("left", "right")
+_OTHER = {"left": "right", "right": "left"}
 _EYE4 = np.eye(4)
 # Levi-Civita tensor as a (3, 9) matrix: (x @ _LEVI).reshape(3, 3) is the skew matrix [x]×
 _LEVI = np.zeros((3, 3, 3))
@@ -123,9 +124,7 @@ class StanceKinematics:
         self.data = robot.new_data()
         nv = robot.nv
         self._foot_id = {s: robot.frame_ids[f"{s}_foot"] for s in ("left", "right")}
-        self._leg_cols = {
-            s: np.asarray(robot.limb_index[f"{s}_leg"], dtype=int) for s in ("left", "right")
-        }
+        self._leg_cols = {s: np.asarray(robot.limb_index[f"{s}_leg"], dtype=int) for s in ("left", "right")}
         # every joint between the base and the stance foot is a stance joint (not only the limb list)
         self._support_cols = {}
         for s in ("left", "right"):
@@ -140,6 +139,7 @@ class StanceKinematics:
         self._c_root = np.array(root.lever, dtype=float)
         self._m_rest = float(sum(I.mass for I in self.model.inertias[1:]))
         self._com_scale = self._m_rest / (self._m_rest + self._m_root)
+        self._com_root_term = (1.0 - self._com_scale) * self._c_root
         self.point_keys = tuple(k for k in POINT_KEYS if k in robot.frame_ids)
         self._point_ids = [robot.frame_ids[k] for k in self.point_keys]
         self._mask_stance = {}
@@ -148,10 +148,10 @@ class StanceKinematics:
             m[self._support_cols[s]] = True
             self._mask_stance[s] = m
         # frames whose origin is a task point, per stance: swing foot first, then hands/head
-        self._pt_ids = {
-            s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")
-        }
+        self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
+        self._X = np.zeros((len(self._point_ids) + 2, 3))
+        self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
         self.stance = "left"
         self.T_world_stance = np.eye(4)
         self.q = None
@@ -179,10 +179,19 @@ class StanceKinematics:
         pin.updateFramePlacements(model, data)
         pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         a = self._com_scale
-        self.p_base_com = (
-            a * data.com[0] + (1.0 - a) * self._c_root
-        )  # whole robot, root link included
-        self.T_world_base = T_world_stance @ data.oMf[self._foot_id[stance]].inverse().homogeneous
+        # whole-robot CoM, root link included (base coordinates)
+        self.p_base_com = a * data.com[0] + self._com_root_term
+        T_wb = T_world_stance @ data.oMf[self._foot_id[stance]].inverse().homogeneous
+        self.T_world_base = T_wb
+        # task points (swing foot origin, hands/head, CoM): base and world coordinates, once
+        oMf = data.oMf
+        X = self._X
+        for n, i in enumerate(self._pt_ids[stance]):
+            X[n] = oMf[i].translation
+        X[-1] = self.p_base_com
+        self.X = X
+        self.W = X @ T_wb[:3, :3].T + T_wb[:3, 3]
+        self.R_world_swing = T_wb[:3, :3] @ oMf[self._foot_id[_OTHER[stance]]].rotation
         self._valid = True
 
     def _require(self) -> None:
@@ -200,9 +209,7 @@ class StanceKinematics:
         T_wb = self.T_world_base
         R, p = T_wb[:3, :3], T_wb[:3, 3]
         T_world_swing = T_wb @ data.oMf[self._foot_id[self.swing]].homogeneous
-        points = {
-            k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)
-        }
+        points = {k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)}
         return WorldState(
             stance=self.stance,
             T_world_stance=T_wb @ data.oMf[self._foot_id[self.stance]].homogeneous,
@@ -214,21 +221,16 @@ class StanceKinematics:
 
     def positions(self) -> np.ndarray:
         """World positions of swing foot, hand/head points and CoM, shape (2 + len(point_keys), 3)."""
-        data = self.data
-        X = np.array(
-            [data.oMf[i].translation for i in self._pt_ids[self.stance]] + [self.p_base_com]
-        )
-        T_wb = self.T_world_base
-        return X @ T_wb[:3, :3].T + T_wb[:3, 3]
+        self._require()
+        return self.W
 
     # ------------------------------------------------------------------ jacobians
-    def _coefficients(self, stance: str, kind: str) -> tuple[np.ndarray, np.ndarray]:
-        """Column coefficients (+1 own limb, −1 stance re-rooting, 0 none) of the stacked blocks.
+    def _coefficients(self, stance: str, kind: str) -> np.ndarray:
+        """Column coefficients (+1 own chain, −1 stance re-rooting, 0 none) of the stacked rows.
 
-        Row groups: base orientation (angular), swing linear, swing angular, each hand/head
-        point, and the CoM re-rooting term (the CoM's own columns come from pinocchio's CoM
-        Jacobian). Returns (C, which) with C of shape (n_groups, nv) and ``which`` telling for each
-        group whether it multiplies ω (0) or a point-velocity column (index of the point + 1).
+        Block order (see :meth:`stacked`): swing-foot position, hand/head points, CoM (its
+        re-rooting term; its own columns come from pinocchio's CoM Jacobian), base orientation,
+        swing-foot orientation. Returns C of shape (3 · n_blocks, nv), one row per stacked row.
         """
         key = (stance, kind)
         if key in self._coef_cache:
@@ -236,7 +238,6 @@ class StanceKinematics:
         nv = self.model.nv
         stance_mask = self._mask_stance[stance]
         swing = other_side(stance)
-        rows = []
 
         def own(frame_id: int) -> np.ndarray:
             jid = self.model.frames[frame_id].parentJoint
@@ -245,67 +246,62 @@ class StanceKinematics:
             return m
 
         reroot = -1.0 if kind == "fjacobian" else 0.0
-        rows.append(np.where(stance_mask, -1.0, 0.0))  # base orientation: -ω_j on stance columns
-        for fid in self._pt_ids[stance]:  # swing foot (linear), then hands/head
+        rows = []
+        for fid in self._pt_ids[stance]:  # swing foot (position), then hands/head
             c = own(fid)
             c[stance_mask] = reroot
             rows.append(c)
+        rows.append(np.where(stance_mask, -1.0, 0.0))  # CoM re-rooting term (both kinds)
+        rows.append(np.where(stance_mask, -1.0, 0.0))  # base orientation: -ω_j on stance columns
         c = own(self._foot_id[swing])
         c[stance_mask] = reroot
-        rows.append(c)  # swing angular
-        rows.append(np.where(stance_mask, -1.0, 0.0))  # CoM re-rooting term (both kinds)
-        C = np.array(rows)
+        rows.append(c)  # swing orientation
+        C = np.repeat(np.array(rows), 3, axis=0)
         self._coef_cache[key] = C
         return C
 
     def stacked(self, kind: str = "fjacobian") -> np.ndarray:
-        """All row blocks for the last update as one array of shape (n_blocks, 3, nv).
+        """All row blocks for the last update as one array of shape (3 · n_blocks, nv).
 
-        Order: base_orientation, swing linear, hand/head points (``point_keys``), swing angular,
-        com. :meth:`row_blocks` gives the same data by name.
+        Block order (3 rows each): swing-foot position, the ``point_keys`` (hands, head), CoM,
+        base orientation, swing-foot orientation — the same order as :attr:`W` for the
+        positions. :meth:`row_blocks` gives the blocks by name.
         """
         if kind not in KINDS:
             _check_kind(kind)
         self._require()
         data = self.data
-        stance = self.stance
         J = data.J  # 6×nv, WORLD convention in base coordinates: [v at base origin; ω]
-        J_lin, J_ang = J[:3], J[3:]
-        ids = self._pt_ids[stance]
-        X = np.empty((len(ids) + 1, 3))
-        for n, i in enumerate(ids):
-            X[n] = data.oMf[i].translation
-        X[-1] = self.p_base_com
-        # velocity of a point x rigidly moved by every joint: J_lin - x × ω  (shape (k, 3, nv));
-        # own-limb columns use it with +1, stance columns with -1: -ω_j × (x - p_j) (eq. 24).
-        Jp = J_lin - (X @ _LEVI).reshape(-1, 3, 3) @ J_ang
-        C = self._coefficients(stance, kind)
-        k = len(ids)
-        out = np.empty((k + 3, 3, J.shape[1]))
-        out[0] = J_ang
-        out[1 : k + 1] = Jp[:k]
-        out[k + 1] = J_ang
-        out[k + 2] = Jp[k]
-        out *= C[:, None, :]
-        out[k + 2] += self._com_scale * data.Jcom
-        return np.matmul(self.T_world_base[:3, :3], out)
+        J_ang = J[3:]
+        npos = self._X.shape[0]
+        out = self._S
+        pos = out[: 3 * npos].reshape(npos, 3, -1)
+        # velocity of a point x rigidly moved by every joint: J_lin − x × ω; own-chain columns
+        # use it with +1, stance columns with −1: −ω_j × (x − p_j) (eq. 24, lever arm included)
+        np.matmul((self.X @ _LEVI).reshape(-1, 3, 3), J_ang, out=pos)
+        np.subtract(J[:3], pos, out=pos)
+        out[3 * npos : 3 * npos + 3] = J_ang
+        out[3 * npos + 3 :] = J_ang
+        out *= self._coefficients(self.stance, kind)
+        out[3 * npos - 3 : 3 * npos] += self._com_scale * data.Jcom
+        return (self.T_world_base[:3, :3] @ out.reshape(-1, 3, out.shape[1])).reshape(out.shape)
 
     def row_blocks(self, kind: str = "fjacobian") -> dict[str, np.ndarray]:
         """The chapter's row blocks (world-frame Jacobians, each (rows, nv)) for the last update.
 
         Keys: ``base_orientation`` (3, base angular velocity), ``swing_foot`` (6: linear then
         angular velocity of the swing foot frame), ``left_hand``, ``right_hand``, ``head`` (3 each,
-        frame origin velocity; only those the robot has) and ``com`` (3).
+        frame origin velocity; only those the robot has) and ``com`` (3). Fresh arrays.
         """
         S = self.stacked(kind)
         k = len(self.point_keys)
         blocks = {
-            "base_orientation": S[0],
-            "swing_foot": np.vstack([S[1], S[k + 2]]),
+            "base_orientation": S[3 * (k + 2) : 3 * (k + 3)].copy(),
+            "swing_foot": np.vstack([S[0:3], S[3 * (k + 3) :]]),
         }
         for n, key in enumerate(self.point_keys):
-            blocks[key] = S[2 + n]
-        blocks["com"] = S[k + 3]
+            blocks[key] = S[3 * (n + 1) : 3 * (n + 2)].copy()
+        blocks["com"] = S[3 * (k + 1) : 3 * (k + 2)].copy()
         return blocks
 
 

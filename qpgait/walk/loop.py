@@ -13,6 +13,7 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from math import sqrt
 
 import numpy as np
 import pinocchio as pin
@@ -110,10 +111,11 @@ class _Checker:
             if name == "posture":
                 continue
             if name == "swing_foot":
-                out["swing_foot"] = float(np.linalg.norm(e[:3]))
-                out["swing_foot_rot"] = float(np.linalg.norm(e[3:]))
+                p, r = e[:3], e[3:]
+                out["swing_foot"] = sqrt(p.dot(p))
+                out["swing_foot_rot"] = sqrt(r.dot(r))
             else:
-                out[name] = float(np.linalg.norm(e))
+                out[name] = sqrt(e.dot(e))
         return out
 
     def check(self, norms: dict[str, float]) -> tuple[bool, float]:
@@ -213,9 +215,7 @@ def walk(
                 )
                 rec.p_world_swing = pose.T_world_swing[:3, 3].copy()
                 rec.p_world_com = pose.p_world_com.copy()
-                rec.stance_drift_m = float(
-                    np.linalg.norm(pose.T_world_stance[:3, 3] - T_root[:3, 3])
-                )
+                rec.stance_drift_m = float(np.linalg.norm(pose.T_world_stance[:3, 3] - T_root[:3, 3]))
                 result.knots.append(rec)
             if progress is not None:
                 progress(rec, len(knots))

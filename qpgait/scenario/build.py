@@ -1,0 +1,341 @@
+"""From a validated scenario to a ready-to-walk run: robot, gait plan, task stack and settings.
+
+:func:`prepare_run` builds everything a walk needs (inspectable, nothing solved yet);
+:func:`execute` makes the solver and walks the knot loop.
+"""
+
+from __future__ import annotations
+
+import difflib
+import logging
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from qpgait.errors import InputError, UnknownNameError
+from qpgait.gait import (
+    Foothold,
+    GaitParameters,
+    GaitPlan,
+    PreviewController,
+    build_gait_plan,
+    plan_footsteps,
+)
+from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver, parse_task_stack
+from qpgait.robot import Robot, builtin_robot_names, load_robot
+from qpgait.scenario.schema import FROM_HOME, Scenario
+from qpgait.walk import KnotRecord, WalkResult, WalkSettings, home_com_offset, initial_footholds, walk
+
+log = logging.getLogger(__name__)
+
+__all__ = ["JACOBIANS", "RunSetup", "execute", "prepare_run"]
+
+JACOBIANS = ("fjacobian", "conventional")
+_clock = time.perf_counter
+
+
+@dataclass
+class RunSetup:
+    """Everything a walk needs, built from a scenario (see :func:`prepare_run`).
+
+    Attributes:
+        scenario: the validated scenario.
+        robot: the robot (joint-limit overrides applied).
+        plan: the gait plan (knots with their targets).
+        stack: the task stack, Jacobian kind applied.
+        settings: tolerance [m], update budget, strictness.
+        solver_name: solver name as given (``qp``, ``rdls``, ``qp:proxsuite``, ...).
+        solver_options: keyword options of the solver.
+        plan_time_s: time to plan the gait (footsteps, preview control, knots) [s].
+        name: scenario name.
+        robot_source: built-in robot name or absolute spec path.
+        limits_overrides: ``{joint: [lower, upper]}`` [rad] applied to the robot.
+        tasks_source: name of ``tasks/``, absolute path, or ``inline``.
+        z_c: CoM height used by the preview control [m].
+        com_offset: ``(x, y)`` CoM offset from the feet midpoint [m].
+    """
+
+    scenario: Scenario
+    robot: Robot
+    plan: GaitPlan
+    stack: TaskStack
+    settings: WalkSettings
+    solver_name: str
+    solver_options: dict[str, Any]
+    plan_time_s: float
+    name: str
+    robot_source: str = ""
+    limits_overrides: dict[str, list[float]] = field(default_factory=dict)
+    tasks_source: str = ""
+    z_c: float = 0.0
+    com_offset: tuple[float, float] = (0.0, 0.0)
+
+    @property
+    def jacobian(self) -> str:
+        """Jacobian kind of the stack (``fjacobian`` or ``conventional``)."""
+        return self.stack.jacobian
+
+    @property
+    def default_out_dir(self) -> Path:
+        """``runs/<scenario>-<solver>-<jacobian>/`` relative to the current directory."""
+        solver = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.solver_name)
+        return Path("runs") / f"{self.name}-{solver}-{self.jacobian}"
+
+
+def _source(scenario: Scenario) -> str:
+    return scenario.label
+
+
+def _rewrap(exc: InputError, source: str, field_name: str) -> InputError:
+    """The same error, naming the scenario file and field if it names no file itself."""
+    if exc.source:
+        return exc
+    text = str(exc)
+    if exc.field and text.startswith(f"{exc.field}: "):
+        text = text[len(exc.field) + 2 :]
+    return type(exc)(text, source=source, field=field_name)
+
+
+def _resolve_path(value: str, base: Path) -> Path | None:
+    """``value`` as an existing file, next to the scenario first, then from the current dir."""
+    p = Path(value).expanduser()
+    for candidate in [p] if p.is_absolute() else [base / p, p]:
+        if candidate.is_file():
+            return candidate.resolve()
+    return None
+
+
+def _load_robot(scenario: Scenario) -> tuple[Robot, str]:
+    src = _source(scenario)
+    name = scenario.robot.name
+    if name in builtin_robot_names():
+        ref: str | Path = name
+    else:
+        path = _resolve_path(name, scenario.base_dir)
+        if path is None:
+            raise UnknownNameError(
+                f"got {name!r}; unknown robot (built-in robots: {', '.join(builtin_robot_names())}, "
+                "or the path of a robot spec .yaml)",
+                source=src,
+                field="robot.name",
+            )
+        ref = path
+    try:
+        robot = load_robot(ref)
+    except InputError as exc:
+        raise _rewrap(exc, src, "robot.name") from None
+    limits = scenario.robot.limits
+    if limits:
+        for joint, (lo, hi) in limits.items():
+            if joint not in robot.joint_names:
+                near = difflib.get_close_matches(joint, robot.joint_names, n=1)
+                hint = f"; did you mean {near[0]!r}?" if near else ""
+                raise InputError(
+                    f"unknown joint {joint!r}{hint} (joints of {robot.name}: {', '.join(robot.joint_names)})",
+                    source=src,
+                    field=f"robot.limits.{joint}",
+                )
+            home = float(robot.q_home[robot.joint_names.index(joint)])
+            if not lo <= home <= hi:
+                raise InputError(
+                    f"got [{lo}, {hi}] rad; must contain the home posture {home:+.4f} rad",
+                    source=src,
+                    field=f"robot.limits.{joint}",
+                )
+        robot = robot.with_limits(dict(limits), source=src)
+    return robot, str(ref)
+
+
+def _load_stack(scenario: Scenario, jacobian: str | None) -> tuple[TaskStack, str]:
+    src = _source(scenario)
+    tasks = scenario.tasks
+    if isinstance(tasks, dict):
+        stack = parse_task_stack(tasks, f"{src}: tasks")
+        stack = stack.model_copy(update={"name": stack.name or "inline"})
+        where = "inline"
+    else:
+        path = _resolve_path(tasks, scenario.base_dir) if Path(tasks).suffix else None
+        try:
+            stack = load_task_stack(path or tasks)
+        except InputError as exc:
+            raise _rewrap(exc, src, "tasks") from None
+        where = str(path) if path is not None else tasks
+    if jacobian is not None:
+        if jacobian not in JACOBIANS:
+            raise InputError(
+                f"got {jacobian!r}; allowed: {', '.join(JACOBIANS)}", source=src, field="jacobian"
+            )
+        stack = stack.with_jacobian(jacobian)
+    return stack, where
+
+
+def _check_solver(name: str, src: str) -> None:
+    names = available_solvers()
+    if name not in names:
+        near = difflib.get_close_matches(name, names, n=1)
+        hint = f"; did you mean {near[0]!r}?" if near else ""
+        raise UnknownNameError(
+            f"got {name!r}; unknown solver{hint} (available: {', '.join(names)})",
+            source=src,
+            field="solver.name",
+        )
+
+
+def _plan(scenario: Scenario, robot: Robot, max_steps: int | None) -> tuple[GaitPlan, float, tuple]:
+    """The gait plan; returns (plan, z_c [m], com offset (x, y) [m])."""
+    g, c = scenario.gait, scenario.com
+    q0 = robot.q_home
+    left0, right0 = initial_footholds(robot, q0)
+    offset_home, z_home = home_com_offset(robot, q0)
+    z_c = z_home if c.z_c == FROM_HOME else float(c.z_c)
+    offset = tuple(float(v) for v in (offset_home if c.offset == FROM_HOME else c.offset))
+    width = float(np.hypot(left0.x - right0.x, left0.y - right0.y))
+    width = width if g.step_width == FROM_HOME else float(g.step_width)
+    steps = g.steps if max_steps is None else max(1, min(g.steps, int(max_steps)))
+    footholds = None
+    if g.footholds is not None:
+        footholds = tuple(Foothold(f.side, f.x, f.y, f.yaw) for f in g.footholds[:steps])
+    params = GaitParameters(
+        steps=steps,
+        step_length=g.step_length,
+        step_width=width,
+        lift=g.lift,
+        single_support=g.single_support,
+        double_support=g.double_support,
+        knots_per_step=g.knots_per_step,
+        hold_knots=g.hold_knots,
+        yaw_per_step=g.yaw_per_step,
+        first_swing=g.first_swing,
+        start_standing=g.start_standing,
+        end_standing=g.end_standing,
+        footholds=footholds,
+    )
+    preview = PreviewController(c.dt, z_c, g=c.g, preview_time=c.horizon, Qe=c.weights.zmp, R=c.weights.jerk)
+    plan = build_gait_plan(
+        plan_footsteps(params, left0, right0), preview, tension=g.tension, com_offset=offset
+    )
+    return plan, z_c, offset
+
+
+def prepare_run(
+    scenario: Scenario,
+    *,
+    solver: str | None = None,
+    jacobian: str | None = None,
+    tolerance_mm: float | None = None,
+    max_steps: int | None = None,
+) -> RunSetup:
+    """Load the robot, plan the gait and set up the task stack and loop settings.
+
+    Args:
+        scenario: the validated scenario.
+        solver: solver name overriding ``scenario.solver.name`` (its options are then dropped).
+        jacobian: ``fjacobian`` or ``conventional``, overriding the stack's kind.
+        tolerance_mm: acceptable position error [mm] overriding ``scenario.tolerance_mm``, > 0.
+        max_steps: walk only the first ``max_steps`` steps (a shortened walk, for tests).
+
+    Returns:
+        The :class:`RunSetup`.
+
+    Raises:
+        InputError: unknown robot, solver, task stack or joint; bad override values; gait
+            parameters the planner rejects (named with the scenario file).
+    """
+    src = _source(scenario)
+    tol_mm = scenario.tolerance_mm if tolerance_mm is None else tolerance_mm
+    if (
+        isinstance(tol_mm, bool)
+        or not isinstance(tol_mm, (int, float))
+        or not np.isfinite(tol_mm)
+        or tol_mm <= 0
+    ):
+        raise InputError(
+            f"got {tol_mm!r}; must be a finite number > 0 [mm]", source=src, field="tolerance_mm"
+        )
+    if max_steps is not None and (
+        isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1
+    ):
+        raise InputError(f"got {max_steps!r}; must be an integer >= 1", source=src, field="max_steps")
+    solver_name = scenario.solver.name if solver is None else solver
+    options = dict(scenario.solver.options) if solver is None or solver == scenario.solver.name else {}
+    _check_solver(solver_name, src)
+    robot, robot_source = _load_robot(scenario)
+    stack, tasks_source = _load_stack(scenario, jacobian)
+    t0 = _clock()
+    try:
+        plan, z_c, offset = _plan(scenario, robot, max_steps)
+    except InputError as exc:
+        raise _rewrap(exc, src, f"gait.{exc.field}" if exc.field else "gait") from None
+    plan_time = _clock() - t0
+    settings = WalkSettings(
+        tolerance_m=float(tol_mm) * 1e-3,
+        max_updates_per_knot=scenario.max_updates_per_knot,
+        strict=scenario.strict,
+    )
+    log.info(
+        "%s: %s, %d knots (%d moving), solver %s, %s, tolerance %.3g mm, planned in %.1f ms",
+        scenario.name,
+        robot.name,
+        len(plan),
+        plan.n_moving,
+        solver_name,
+        stack.jacobian,
+        tol_mm,
+        plan_time * 1e3,
+    )
+    return RunSetup(
+        scenario=scenario,
+        robot=robot,
+        plan=plan,
+        stack=stack,
+        settings=settings,
+        solver_name=solver_name,
+        solver_options=options,
+        plan_time_s=plan_time,
+        name=scenario.name,
+        robot_source=robot_source,
+        limits_overrides={j: [float(lo), float(hi)] for j, (lo, hi) in scenario.robot.limits.items()},
+        tasks_source=tasks_source,
+        z_c=float(z_c),
+        com_offset=(float(offset[0]), float(offset[1])),
+    )
+
+
+def execute(setup: RunSetup, *, progress: Callable[[KnotRecord, int], None] | None = None) -> WalkResult:
+    """Make the solver and walk every knot of the plan.
+
+    Args:
+        setup: from :func:`prepare_run`.
+        progress: called after each knot with (record, number of planned knots).
+
+    Returns:
+        The :class:`~qpgait.walk.WalkResult` (partial if interrupted or strict-stopped; see its
+        ``stopped``), with ``plan_time_s`` set.
+    """
+    try:
+        ik = make_solver(setup.solver_name, setup.robot, setup.stack, setup.solver_options)
+    except InputError as exc:
+        raise _rewrap(exc, _source(setup.scenario), "solver.options") from None
+    except TypeError as exc:  # an option the solver does not take
+        raise InputError(
+            f"{exc}; options given: {sorted(setup.solver_options)}",
+            source=_source(setup.scenario),
+            field="solver.options",
+        ) from None
+    result = walk(setup.plan, ik, setup.robot, stack=setup.stack, settings=setup.settings, progress=progress)
+    result.plan_time_s = setup.plan_time_s
+    log.info(
+        "%s: %d/%d knots, %d updates, %d failed%s",
+        setup.name,
+        len(result.knots),
+        result.n_planned,
+        result.iterations_total,
+        len(result.failed_knots),
+        f", stopped: {result.stopped}" if result.stopped else "",
+    )
+    return result

@@ -1,0 +1,263 @@
+"""``qpgait run`` end to end through :func:`qpgait.cli.main`: every shipped scenario, the chapter's
+figures on paper24, exit statuses, partial results (unreachable, strict, Ctrl-C)."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from qpgait.cli import main
+from qpgait.report.figures import FIGURE_FILES
+
+ROOT = Path(__file__).resolve().parents[1]
+SCENARIOS = ROOT / "scenarios"
+DATA_FILES = ("summary.json", "knots.csv", "joints.csv", "updates.csv", "plan.json")
+
+
+def run(tmp: Path, scenario: str | Path, *extra: str) -> tuple[int, dict | None]:
+    """Run the CLI quietly into ``tmp``; returns (exit status, summary or None)."""
+    status = main(["run", str(scenario), "--out", str(tmp), "--quiet", *extra])
+    summary = tmp / "summary.json"
+    return status, json.loads(summary.read_text()) if summary.is_file() else None
+
+
+@pytest.fixture(scope="module")
+def paper24_qp(tmp_path_factory) -> tuple[int, dict, Path]:
+    out = tmp_path_factory.mktemp("paper24_qp")
+    status, summary = run(out, SCENARIOS / "paper24.yaml")
+    return status, summary, out
+
+
+@pytest.fixture(scope="module")
+def paper24_rdls(tmp_path_factory) -> dict[str, dict]:
+    out = {}
+    for kind in ("fjacobian", "conventional"):
+        d = tmp_path_factory.mktemp(f"paper24_rdls_{kind}")
+        status, summary = run(
+            d, SCENARIOS / "paper24.yaml", "--solver", "rdls", "--jacobian", kind, "--no-figures"
+        )
+        assert status == 0
+        out[kind] = summary
+    return out
+
+
+SUMMARY_FIELDS = (
+    "scenario",
+    "robot",
+    "dof",
+    "solver",
+    "jacobian",
+    "tolerance_m",
+    "steps",
+    "knots",
+    "moving_knots",
+    "iterations_total",
+    "iterations_per_step",
+    "iterations_per_knot_max",
+    "compute_time_s",
+    "compute_time_per_step_s",
+    "time_per_update_s",
+    "plan_time_s",
+    "max_error_m",
+    "failed_knots",
+    "joint_limit_violations",
+    "max_limit_violation_rad",
+    "stance_drift_max_m",
+    "distance_walked_m",
+    "versions",
+    "robot_source",
+    "limits_overrides",
+)
+
+
+def test_paper24_qp_summary_and_files(paper24_qp):
+    status, s, out = paper24_qp
+    assert status == 0
+    for key in SUMMARY_FIELDS:
+        assert key in s, key
+    assert s["scenario"] == "paper24" and s["robot"] == "paper24" and s["dof"] == 24
+    assert s["robot_source"] == "paper24" and s["limits_overrides"] == {}
+    assert s["steps"] == 9 and s["knots"] == 243 and s["moving_knots"] == 189
+    assert s["tolerance_m"] == pytest.approx(2e-4)
+    assert s["failed_knots"] == [] and s["ok"] is True
+    assert s["iterations_per_moving_knot"] <= 1.1
+    assert s["joint_limit_violations"] == 0
+    assert s["distance_walked_m"][0] == pytest.approx(-0.4, abs=1e-3)
+    assert abs(s["distance_walked_m"][1]) < 1e-3
+    assert len(s["iterations_per_step"]) == 9 and sum(s["iterations_per_step"]) == s["iterations_total"]
+    assert len(s["compute_time_per_step_s"]) == 9
+    assert 0 < s["compute_time_s"] < 5.0 and s["plan_time_s"] > 0
+    assert max(s["max_error_m"].values()) <= 2e-4 + 1e-12
+    for key in ("qpgait", "pin", "placo", "qpsolvers", "backend", "numpy", "python"):
+        assert s["versions"][key], key
+    assert s["versions"]["backend"]["name"] == "daqp"
+    for name in DATA_FILES + tuple(FIGURE_FILES.values()):
+        path = out / name
+        assert path.is_file() and path.stat().st_size > 1000, name
+    for name in FIGURE_FILES.values():
+        assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_paper24_csv_and_plan(paper24_qp):
+    _, s, out = paper24_qp
+    with (out / "knots.csv").open() as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 243
+    assert {
+        "index",
+        "step",
+        "knot",
+        "time",
+        "stance",
+        "updates",
+        "error_swing_foot_m",
+        "target_swing_x_m",
+        "build_time_s",
+        "solve_time_s",
+    } <= set(rows[0])
+    assert sum(int(r["updates"]) for r in rows) == s["iterations_total"]
+    with (out / "updates.csv").open() as fh:
+        updates = list(csv.DictReader(fh))
+    assert sum(int(u["update"]) > 0 for u in updates) == s["iterations_total"]
+    assert len(updates) == 243 + s["iterations_total"]
+    with (out / "joints.csv").open() as fh:
+        header = next(csv.reader(fh))
+    assert header[:5] == ["index", "step", "knot", "time", "stance"] and len(header) == 5 + 24
+    plan = json.loads((out / "plan.json").read_text())
+    assert len(plan["footholds"]) == 2 + 9
+    assert {"side", "x", "y", "yaw"} <= set(plan["footholds"][0])
+    assert plan["footholds"][-1]["x"] == pytest.approx(-0.4)
+    assert len(plan["knots"]["time"]) == 243 and len(plan["knots"]["zmp_ref"]) == 243
+    assert len(plan["knots"]["swing_target"][0]) == 3 and len(plan["knots"]["com_target"][0]) == 3
+    assert 10 < len(plan["trace"]["t"]) <= 2000 and len(plan["trace"]["com"]) == len(plan["trace"]["t"])
+
+
+def test_paper24_stdout_table_and_verdict(tmp_path, capsys):
+    status = main(
+        ["run", str(SCENARIOS / "paper24.yaml"), "--out", str(tmp_path), "--no-figures", "--max-steps", "2"]
+    )
+    assert status == 0
+    cap = capsys.readouterr()
+    lines = cap.out.strip().splitlines()
+    assert lines[-1].startswith("OK: paper24") and str(tmp_path) in lines[-1]
+    assert any(line.split()[:1] == ["1"] for line in lines) and any(line.startswith(" all") for line in lines)
+    assert "step 2/2" in cap.err  # progress on stderr
+
+
+def test_paper24_rdls_fjacobian_vs_conventional(paper24_rdls):
+    f, c = paper24_rdls["fjacobian"], paper24_rdls["conventional"]
+    assert f["jacobian"] == "fjacobian" and c["jacobian"] == "conventional"
+    assert f["failed_knots"] == [] and c["failed_knots"] == []
+    assert f["iterations_per_moving_knot"] <= 1.1
+    assert c["iterations_per_moving_knot"] >= 2 * f["iterations_per_moving_knot"]
+    assert c["iterations_total"] >= 2 * f["iterations_total"]
+    assert f["versions"]["backend"]["name"] == "numpy"
+
+
+def test_paper24_turn(tmp_path):
+    status, s = run(tmp_path, SCENARIOS / "paper24_turn.yaml", "--no-figures")
+    assert status == 0 and s["failed_knots"] == []
+    assert s["iterations_per_moving_knot"] <= 1.2
+    plan = json.loads((tmp_path / "plan.json").read_text())
+    assert plan["footholds"][-1]["yaw"] == pytest.approx(0.8)
+    assert s["distance_walked_m"][1] < -0.1  # an arc, not a line
+
+
+@pytest.mark.parametrize("name, leg", [("talos_walk", 0.812), ("g1_walk", 0.656)])
+def test_big_robots_shortened(tmp_path, name, leg):
+    status, s = run(tmp_path, SCENARIOS / f"{name}.yaml", "--max-steps", "2", "--no-figures")
+    assert status == 0, s["failed_knots"]
+    assert s["steps"] == 2 and s["failed_knots"] == [] and s["joint_limit_violations"] == 0
+    assert s["iterations_per_moving_knot"] <= 1.1
+    assert s["leg_length_m"] == pytest.approx(leg, abs=1e-3)
+    assert s["distance_walked_m"][0] == pytest.approx(0.18 * leg, rel=0.02)  # one regular advance
+
+
+def test_every_shipped_scenario_is_tested():
+    shipped = {p.stem for p in SCENARIOS.glob("*.yaml")}
+    assert shipped == {"paper24", "paper24_turn", "talos_walk", "g1_walk"}
+
+
+def _write(tmp: Path, text: str) -> Path:
+    path = tmp / "scenario.yaml"
+    path.write_text(text)
+    return path
+
+
+def test_unreachable_walk_runs_to_the_end(tmp_path, capsys):
+    sc = _write(tmp_path, "robot: paper24\ngait: {steps: 2, step_length: -2.81}\nmax_updates_per_knot: 5\n")
+    status, s = run(tmp_path / "out", sc, "--no-figures")
+    assert status == 1
+    assert s["knots"] == 54 and s["knots_solved"] == 54 and s["complete"] is True
+    assert len(s["failed_knots"]) > 10 and s["iterations_per_knot_max"] == 5
+    for name in DATA_FILES:
+        assert (tmp_path / "out" / name).is_file()
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("FAILED")
+
+
+def test_strict_stops_early_but_writes(tmp_path, capsys):
+    sc = _write(tmp_path, "robot: paper24\ngait: {steps: 2, step_length: -2.81}\nmax_updates_per_knot: 5\n")
+    status, s = run(tmp_path / "out", sc, "--strict")
+    assert status == 1
+    assert s["stopped"].startswith("strict") and s["knots_solved"] < s["knots"]
+    for name in DATA_FILES + tuple(FIGURE_FILES.values()):
+        assert (tmp_path / "out" / name).is_file(), name
+    assert "STOPPED" in capsys.readouterr().out
+
+
+def test_ctrl_c_writes_partial_results(tmp_path, monkeypatch, capsys):
+    """A KeyboardInterrupt in the middle of the walk: partial results written, exit 130."""
+    import qpgait.scenario.build as build
+
+    real = build.make_solver
+
+    def interrupting(*args, **kwargs):
+        ik = real(*args, **kwargs)
+        update, calls = ik.update, [0]
+
+        def update_then_interrupt(targets):
+            calls[0] += 1
+            if calls[0] > 40:
+                raise KeyboardInterrupt
+            return update(targets)
+
+        ik.update = update_then_interrupt
+        return ik
+
+    monkeypatch.setattr(build, "make_solver", interrupting)
+    status, s = run(tmp_path, SCENARIOS / "paper24.yaml", "--no-figures")
+    assert status == 130
+    assert s["stopped"] == "interrupted" and 0 < s["knots_solved"] < s["knots"]
+    with (tmp_path / "joints.csv").open() as fh:
+        assert len(list(csv.reader(fh))) == 1 + s["knots_solved"]
+    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("INTERRUPTED")
+
+
+def test_html_flag(tmp_path, capsys):
+    status, _ = run(tmp_path, SCENARIOS / "paper24.yaml", "--max-steps", "1", "--no-figures", "--html")
+    assert status == 0
+    cap = capsys.readouterr()
+    assert "viewer:" in cap.out or "--html" in cap.err
+
+
+def test_default_out_dir(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    status = main(
+        [
+            "run",
+            str(SCENARIOS / "paper24.yaml"),
+            "--quiet",
+            "--no-figures",
+            "--max-steps",
+            "1",
+            "--solver",
+            "rdls",
+            "--jacobian",
+            "conventional",
+        ]
+    )
+    assert status == 0
+    assert (tmp_path / "runs" / "paper24-rdls-conventional" / "summary.json").is_file()

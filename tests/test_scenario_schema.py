@@ -1,0 +1,145 @@
+"""Scenario validation: every bad input is one line on stderr, exit status 2, no traceback."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from qpgait.cli import main
+from qpgait.errors import InputError
+from qpgait.scenario import Scenario, load_scenario, parse_scenario
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# (file content, words the one-line message must contain)
+BAD_INPUTS = {
+    "yaml_syntax": ("robot: paper24\ngait:\n  steps: [1, 2\n  lift: 0.02\n", ["YAML syntax error", "line"]),
+    "not_a_mapping": ("- robot\n- paper24\n", ["must be a mapping", "list"]),
+    "empty": ("", ["must be a mapping", "empty"]),
+    "unknown_field": ("robot: paper24\ngait: {stpes: 3}\n", ["gait.stpes", "unknown field", "'steps'"]),
+    "unknown_top_field": ("robot: paper24\nsolvr: qp\n", ["solvr", "did you mean 'solver'"]),
+    "wrong_type": ("robot: paper24\ngait: {steps: many}\n", ["gait.steps", "'many'", "integer"]),
+    "out_of_range": (
+        "robot: paper24\ngait: {knots_per_step: 2}\n",
+        ["gait.knots_per_step", "2", "greater than or equal to 3"],
+    ),
+    "bad_choice": (
+        "robot: paper24\ngait: {first_swing: up}\n",
+        ["gait.first_swing", "'up'", "'left' or 'right'"],
+    ),
+    "nan": ("robot: paper24\ngait: {lift: .nan}\n", ["gait.lift", "nan", "finite"]),
+    "inf": ("robot: paper24\ncom: {dt: .inf}\n", ["com.dt", "inf", "finite"]),
+    "negative_tolerance": (
+        "robot: paper24\ntolerance_mm: -0.2\n",
+        ["tolerance_mm", "-0.2", "greater than 0"],
+    ),
+    "zero_tolerance": ("robot: paper24\ntolerance_mm: 0\n", ["tolerance_mm", "greater than 0"]),
+    "unknown_robot": ("robot: nao\n", ["robot", "'nao'", "paper24", "talos", "g1"]),
+    "unknown_solver": (
+        "robot: paper24\nsolver: qpp\n",
+        ["solver.name", "'qpp'", "did you mean 'qp'", "rdls"],
+    ),
+    "missing_robot": ("gait: {steps: 3}\n", ["robot", "missing"]),
+    "unknown_tasks": ("robot: paper24\ntasks: nosuch\n", ["tasks", "nosuch", "fjacobian"]),
+    "bad_inline_task": (
+        "robot: paper24\ntasks: {tasks: {head: {wieght: 1}}}\n",
+        ["tasks.tasks.head.wieght", "'weight'"],
+    ),
+    "unknown_joint": (
+        "robot: {name: paper24, limits: {l_kne: [0, 1]}}\n",
+        ["robot.limits.l_kne", "'l_knee'"],
+    ),
+    "limits_reversed": (
+        "robot: {name: paper24, limits: {l_knee: [1, 0]}}\n",
+        ["robot.limits", "lower < upper"],
+    ),
+    "hold_knots": ("robot: paper24\ngait: {hold_knots: 14}\n", ["gait.hold_knots", "14", "knots_per_step"]),
+    "bad_z_c": ("robot: paper24\ncom: {z_c: high}\n", ["com.z_c", "'high'", "from_home"]),
+    "bad_solver_option": (
+        "robot: paper24\nsolver: {name: rdls, options: {bogus: 1}}\n",
+        ["solver.options", "bogus"],
+    ),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_INPUTS))
+def test_bad_input_is_one_line_exit_2(tmp_path, capsys, case):
+    text, words = BAD_INPUTS[case]
+    path = tmp_path / f"{case}.yaml"
+    path.write_text(text)
+    status = main(["run", str(path), "--out", str(tmp_path / "out"), "--quiet", "--no-figures"])
+    err = capsys.readouterr().err
+    assert status == 2
+    lines = err.strip().splitlines()
+    assert len(lines) == 1, err
+    assert "Traceback" not in err
+    assert str(path) in lines[0] and lines[0].startswith("qpgait: error: ")
+    for word in words:
+        assert word in lines[0], (word, lines[0])
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_file(tmp_path, capsys):
+    status = main(["run", str(tmp_path / "nope.yaml")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2 and len(err) == 1 and "not found" in err[0] and "nope.yaml" in err[0]
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["--tolerance-mm", "-1"], ["tolerance_mm", "-1", "> 0"]),
+        (["--tolerance-mm", "nan"], ["tolerance_mm", "nan"]),
+        (["--jacobian", "floating"], ["jacobian", "fjacobian", "conventional"]),
+        (["--solver", "nosuch"], ["solver", "nosuch", "available"]),
+        (["--max-steps", "0"], ["max_steps", ">= 1"]),
+    ],
+)
+def test_bad_cli_overrides(tmp_path, capsys, args, words):
+    status = main(["run", str(ROOT / "scenarios" / "paper24.yaml"), "--out", str(tmp_path), "--quiet", *args])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert status == 2 and len(err) == 1
+    for word in words:
+        assert word in err[0]
+
+
+def test_defaults_and_short_forms():
+    sc = parse_scenario({"robot": "paper24", "solver": "rdls", "output": "somewhere"})
+    assert isinstance(sc, Scenario)
+    assert sc.robot.name == "paper24" and sc.robot.limits == {}
+    assert sc.solver.name == "rdls" and sc.output.dir == "somewhere"
+    assert sc.gait.steps == 9 and sc.gait.knots_per_step == 27 and sc.gait.hold_knots == 3
+    assert sc.tolerance_mm == 0.2 and sc.tolerance_m == pytest.approx(2e-4)
+    assert sc.com.z_c == "from_home" and sc.gait.step_width == "from_home"
+    assert sc.tasks == "fjacobian" and sc.max_updates_per_knot == 50 and sc.strict is False
+
+
+def test_ints_accepted_for_floats_and_bools_rejected():
+    sc = parse_scenario({"robot": "paper24", "gait": {"lift": 1, "step_width": 0.1}, "com": {"z_c": 0.25}})
+    assert sc.gait.lift == 1.0 and sc.gait.step_width == 0.1 and sc.com.z_c == 0.25
+    with pytest.raises(InputError, match="gait.steps"):
+        parse_scenario({"robot": "paper24", "gait": {"steps": True}})
+    with pytest.raises(InputError, match="gait.lift"):
+        parse_scenario({"robot": "paper24", "gait": {"lift": "0.02"}})
+
+
+def test_footholds_count_must_match_steps():
+    with pytest.raises(InputError, match="one per step"):
+        parse_scenario(
+            {"robot": "paper24", "gait": {"steps": 2, "footholds": [{"side": "right", "x": 0, "y": 0}]}}
+        )
+
+
+def test_name_defaults_to_file_stem(tmp_path):
+    path = tmp_path / "my_walk.yaml"
+    path.write_text("robot: paper24\n")
+    sc = load_scenario(path)
+    assert sc.name == "my_walk" and sc.source == path.resolve() and sc.label == str(path)
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "scenarios").glob("*.yaml")), ids=lambda p: p.stem)
+def test_shipped_scenarios_validate(path):
+    sc = load_scenario(path)
+    assert sc.name == path.stem
+    assert "#" in path.read_text()  # commented: a user's template

@@ -1,7 +1,8 @@
 r"""The chapter's pseudo-inverse family (validation mode), corrected (ALGORITHMS.md §3).
 
-All act on the stacked, unweighted task Jacobian ``J`` and error ``d`` of an :class:`IKProblem`
-(hard tasks are stacked as ordinary rows) and ignore joint limits except through WLN's weights:
+All act on the stacked task Jacobian ``J`` and error ``d`` of an :class:`IKProblem`, rows scaled by
+the square roots of the task weights (hard tasks as rows of weight 1e6), and ignore joint limits
+except through WLN's weights (no projection: the chapter's path; the walk records violations):
 
 * ``pinv`` — minimum-norm :math:`J^+ d`;
 * ``dls`` — damped least squares :math:`J^T (J J^T + \alpha I)^{-1} d` (fixed α);
@@ -122,8 +123,19 @@ class PinvStep:
         return float(np.exp(0.5 * logdet)) if sign > 0 else 0.0
 
     def __call__(self, problem: IKProblem) -> np.ndarray:
-        J = problem.J if not problem.J_eq.shape[0] else np.vstack([problem.J, problem.J_eq])
-        d = problem.e if not problem.J_eq.shape[0] else np.concatenate([problem.e, problem.e_eq])
+        # the stack's weights scale the rows (√w): the exact rules keep their solution when the
+        # tasks are compatible; damped ones and conflicting tasks then honour the priorities the
+        # QP sees. Hard tasks are stacked as rows of weight 1e6.
+        sw = np.sqrt(problem.w)
+        J = problem.J * sw[:, None]
+        d = problem.e * sw
+        if problem.J_eq.shape[0]:
+            J = np.vstack([J, 1e3 * problem.J_eq])
+            d = np.concatenate([d, 1e3 * problem.e_eq])
+        J_all = J  # row numbering of the problem (h_block indexes it)
+        keep = sw > 0  # rows of blocks the stack does not use carry weight 0
+        if not keep.all() and not problem.J_eq.shape[0]:
+            J, d = J[keep], d[keep]
         m = J.shape[0]
         if self.method == "pinv":
             return np.linalg.lstsq(J, d, rcond=None)[0]
@@ -135,7 +147,7 @@ class PinvStep:
         if self.method == "dls":
             alpha = self.alpha
         elif self.method in ("rdls", "rwln"):
-            h = self.manipulability(problem, J, winv)
+            h = self.manipulability(problem, J_all, winv)
             if self.h_s is None:
                 self.h_s = self.h_s_ratio * h
             alpha = rdls_damping(h, self.h_s, self.alpha0, self.schedule)

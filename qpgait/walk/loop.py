@@ -98,23 +98,41 @@ def knot_targets(
 
 
 class _Checker:
-    """Which errors must be under the tolerance, with which threshold."""
+    """Which errors must be under the tolerance, with which threshold.
+
+    Only the rows a task keeps (its ``mask``) are measured: a task that controls x and y of a point
+    is not failed by its z.
+    """
 
     def __init__(self, stack: TaskStack | None, tol: float, ang_tol: float):
         names = None if stack is None else {n for n, s in stack.tasks.items() if s.converge}
         self.names = names
         self.tol, self.ang_tol = tol, ang_tol
+        self._rows: dict[str, np.ndarray] = {}
+        self._swing_rows = (slice(0, 3), slice(3, 6))
+        if stack is not None:
+            for name, spec in stack.tasks.items():
+                if spec.mask is None:
+                    continue
+                rows = np.asarray(spec.mask, dtype=int)
+                if name == "swing_foot":
+                    self._swing_rows = (rows[rows < 3], rows[rows >= 3])
+                else:
+                    self._rows[name] = rows
 
     def norms(self, errors: dict[str, np.ndarray]) -> dict[str, float]:
         out = {}
+        rows = self._rows
         for name, e in errors.items():
             if name == "posture":
                 continue
             if name == "swing_foot":
-                p, r = e[:3], e[3:]
+                p, r = e[self._swing_rows[0]], e[self._swing_rows[1]]
                 out["swing_foot"] = sqrt(p.dot(p))
                 out["swing_foot_rot"] = sqrt(r.dot(r))
             else:
+                if name in rows:
+                    e = e[rows[name]]
                 out[name] = sqrt(e.dot(e))
         return out
 

@@ -71,3 +71,49 @@ class WalkingIK(ABC):
     @abstractmethod
     def q(self) -> np.ndarray:
         """Current joint positions [rad], (nq,)."""
+
+
+def world_errors(
+    tasks,
+    targets: Targets,
+    *,
+    T_world_frame,
+    base_frame,
+    swing_frame,
+    p_world_com,
+    point_frames: dict,
+    q: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """Task errors ``target − current`` from a solver's own world-frame forward kinematics.
+
+    Shared by the floating-base peers (placo, pink), whose kinematics differ but whose errors
+    must be measured exactly as qpgait's: orientations as ``log3(R* Rᵀ)`` [rad], positions [m].
+
+    Args:
+        tasks: the stack's task names (a mapping or set).
+        targets: the targets.
+        T_world_frame: callable frame → 4×4 world pose.
+        base_frame, swing_frame: frame handles passed to ``T_world_frame``.
+        p_world_com: callable → CoM position [m].
+        point_frames: task key (``left_hand``, ``right_hand``, ``head``) → frame handle.
+        q: current joint positions [rad] (posture task).
+    """
+    import pinocchio as pin
+
+    out: dict[str, np.ndarray] = {}
+    if "base_orientation" in tasks and targets.R_world_base is not None:
+        R = T_world_frame(base_frame)[:3, :3]
+        out["base_orientation"] = pin.log3(targets.R_world_base @ R.T)
+    if "swing_foot" in tasks and targets.T_world_swing is not None:
+        T = T_world_frame(swing_frame)
+        Ts = targets.T_world_swing
+        out["swing_foot"] = np.concatenate([Ts[:3, 3] - T[:3, 3], pin.log3(Ts[:3, :3] @ T[:3, :3].T)])
+    if "com" in tasks and targets.p_world_com is not None:
+        out["com"] = targets.p_world_com - p_world_com()
+    for key, frame in point_frames.items():
+        target = targets.points.get(key)
+        if key in tasks and target is not None:
+            out[key] = target - T_world_frame(frame)[:3, 3]
+    if "posture" in tasks and targets.q_posture is not None:
+        out["posture"] = targets.q_posture - q
+    return out

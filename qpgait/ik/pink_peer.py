@@ -44,7 +44,7 @@ from qpgait.errors import (
     UnknownNameError,
     check_finite,
 )
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, world_errors
 from qpgait.ik.placo_peer import (
     POINT_KEYS,
     _check_stance,
@@ -109,15 +109,11 @@ class WorldRowsTask:
 
     def compute_error(self, configuration) -> np.ndarray:
         M = configuration.data.oMf[self.frame_id]
-        e = np.concatenate(
-            [M.translation - self.target[:3, 3], pin.log3(M.rotation @ self.target[:3, :3].T)]
-        )
+        e = np.concatenate([M.translation - self.target[:3, 3], pin.log3(M.rotation @ self.target[:3, :3].T)])
         return e[self.rows]
 
     def compute_jacobian(self, configuration) -> np.ndarray:
-        J = pin.getFrameJacobian(
-            self._model, configuration.data, self.frame_id, pin.LOCAL_WORLD_ALIGNED
-        )
+        J = pin.getFrameJacobian(self._model, configuration.data, self.frame_id, pin.LOCAL_WORLD_ALIGNED)
         return J[self.rows]
 
     def compute_qp_objective(self, configuration) -> tuple[np.ndarray, np.ndarray]:
@@ -166,9 +162,7 @@ class PinkIK(WalkingIK):
         if dt <= 0:
             raise ParameterError(f"got {dt!r}; must be > 0", field="dt")
         if not 0.0 < config_limit_gain <= 1.0:
-            raise ParameterError(
-                f"got {config_limit_gain!r}; must be in (0, 1]", field="config_limit_gain"
-            )
+            raise ParameterError(f"got {config_limit_gain!r}; must be in (0, 1]", field="config_limit_gain")
         if qp_solver not in qpsolvers.available_solvers:
             raise UnknownNameError(
                 f"unknown or unavailable QP solver {qp_solver!r} for pink; available here: "
@@ -193,12 +187,8 @@ class PinkIK(WalkingIK):
                 f"(missing {missing}, nq {model.nq} vs {robot.nq} + 7)",
                 source=str(robot.urdf_path),
             )
-        self._iq = np.array(
-            [model.idx_qs[model.getJointId(j)] for j in robot.joint_names], dtype=int
-        )
-        self._iv = np.array(
-            [model.idx_vs[model.getJointId(j)] for j in robot.joint_names], dtype=int
-        )
+        self._iq = np.array([model.idx_qs[model.getJointId(j)] for j in robot.joint_names], dtype=int)
+        self._iv = np.array([model.idx_vs[model.getJointId(j)] for j in robot.joint_names], dtype=int)
         model.lowerPositionLimit[self._iq] = robot.q_min
         model.upperPositionLimit[self._iq] = robot.q_max
         self.model = model
@@ -272,9 +262,7 @@ class PinkIK(WalkingIK):
         self._set_frame_target(self._stance_task, self.T_stance_ref)
         self._swing_task = None
         if self._swing_spec is not None:
-            self._swing_task = self._frame_task(
-                self._foot[_other(self.stance)], self._swing_spec, "both"
-            )
+            self._swing_task = self._frame_task(self._foot[_other(self.stance)], self._swing_spec, "both")
             self._set_frame_target(self._swing_task, self._T(self._foot[_other(self.stance)]))
         tasks = dict(self._tasks)
         if self._swing_task is not None:
@@ -328,25 +316,16 @@ class PinkIK(WalkingIK):
     def measure(self, targets: Targets) -> dict[str, np.ndarray]:
         """Errors ``target − current`` (world frame) of the stack's tasks that have a target."""
         self._require()
-        out: dict[str, np.ndarray] = {}
-        specs = self.stack.tasks
-        if "base_orientation" in specs and targets.R_world_base is not None:
-            R = self._T(self._base_frame)[:3, :3]
-            out["base_orientation"] = pin.log3(targets.R_world_base @ R.T)
-        if "swing_foot" in specs and targets.T_world_swing is not None:
-            T = self._T(self._foot[_other(self.stance)])
-            Ts = targets.T_world_swing
-            out["swing_foot"] = np.concatenate(
-                [Ts[:3, 3] - T[:3, 3], pin.log3(Ts[:3, :3] @ T[:3, :3].T)]
-            )
-        if "com" in specs and targets.p_world_com is not None:
-            out["com"] = targets.p_world_com - self._com()
-        for key, frame in self._point_frames.items():
-            if key in specs and targets.points.get(key) is not None:
-                out[key] = targets.points[key] - self._T(frame)[:3, 3]
-        if "posture" in specs and targets.q_posture is not None:
-            out["posture"] = targets.q_posture - self.q
-        return out
+        return world_errors(
+            self.stack.tasks,
+            targets,
+            T_world_frame=self._T,
+            base_frame=self._base_frame,
+            swing_frame=self._foot[_other(self.stance)],
+            p_world_com=self._com,
+            point_frames=self._point_frames,
+            q=self.q,
+        )
 
     def update(self, targets: Targets) -> UpdateInfo:
         """Set the targets, build pink's QP, solve it and integrate (one pink tick).
@@ -437,6 +416,4 @@ class PinkIK(WalkingIK):
     def stance_drift(self) -> float:
         """Distance [m] of the stance foot from where it was at the last start / set_stance."""
         self._require()
-        return float(
-            np.linalg.norm(self._T(self._foot[self.stance])[:3, 3] - self.T_stance_ref[:3, 3])
-        )
+        return float(np.linalg.norm(self._T(self._foot[self.stance])[:3, 3] - self.T_stance_ref[:3, 3]))

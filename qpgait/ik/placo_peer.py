@@ -47,7 +47,7 @@ from qpgait.errors import (
     UnknownNameError,
     check_finite,
 )
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, world_errors
 from qpgait.ik.stack import TaskSpec, TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.robot import Robot
@@ -164,8 +164,7 @@ def kinematic_urdf(robot: Robot) -> str:
             parent = joints[parent].find("child").get("link")
         if parent not in links:
             raise RobotSpecError(
-                f"parent frame {extra.parent!r} is neither a link nor a joint of "
-                f"{robot.urdf_path.name}",
+                f"parent frame {extra.parent!r} is neither a link nor a joint of {robot.urdf_path.name}",
                 source=src,
                 field=f"extra_frames.{name}.parent",
             )
@@ -282,9 +281,7 @@ class PlacoIK(WalkingIK):
         self._point_frames = {k: robot.frames[k] for k in POINT_KEYS if robot.frames.get(k)}
         self.skipped = [k for k in stack.tasks if k in POINT_KEYS and k not in self._point_frames]
         if self.skipped:
-            log.info(
-                "placo peer: robot %s has no frame for tasks %s; skipped", robot.name, self.skipped
-            )
+            log.info("placo peer: robot %s has no frame for tasks %s; skipped", robot.name, self.skipped)
 
         # tasks of the stack, created once (feet are created at each support switch)
         self._tasks: dict[str, Any] = {}
@@ -418,27 +415,16 @@ class PlacoIK(WalkingIK):
         self._require()
         self._kinematics()
         w = self.wrapper
-        out: dict[str, np.ndarray] = {}
-        specs = self.stack.tasks
-        if "base_orientation" in specs and targets.R_world_base is not None:
-            R = w.get_T_world_frame(self._base_frame)[:3, :3]
-            out["base_orientation"] = pin.log3(targets.R_world_base @ R.T)
-        if "swing_foot" in specs and targets.T_world_swing is not None:
-            T = w.get_T_world_frame(self._foot[_other(self.stance)])
-            Ts = targets.T_world_swing
-            out["swing_foot"] = np.concatenate(
-                [Ts[:3, 3] - T[:3, 3], pin.log3(Ts[:3, :3] @ T[:3, :3].T)]
-            )
-        if "com" in specs and targets.p_world_com is not None:
-            out["com"] = targets.p_world_com - w.com_world()
-        for key, frame in self._point_frames.items():
-            if key in specs:
-                target = targets.points.get(key)
-                if target is not None:
-                    out[key] = target - w.get_T_world_frame(frame)[:3, 3]
-        if "posture" in specs and targets.q_posture is not None:
-            out["posture"] = targets.q_posture - self.q
-        return out
+        return world_errors(
+            self.stack.tasks,
+            targets,
+            T_world_frame=w.get_T_world_frame,
+            base_frame=self._base_frame,
+            swing_frame=self._foot[_other(self.stance)],
+            p_world_com=w.com_world,
+            point_frames=self._point_frames,
+            q=self.q,
+        )
 
     def update(self, targets: Targets) -> UpdateInfo:
         """Set the targets, update placo's kinematics, solve and integrate (one placo tick).
@@ -477,9 +463,7 @@ class PlacoIK(WalkingIK):
         t = tasks.get("posture")
         if t is not None:
             qp = targets.q_posture if targets.q_posture is not None else self.q
-            t.set_joints(
-                {j: float(qp[i]) for j, i in zip(self._posture_joints, self._posture_rows)}
-            )
+            t.set_joints({j: float(qp[i]) for j, i in zip(self._posture_joints, self._posture_rows)})
         t1 = time.perf_counter()
         try:
             self.solver.solve(True)

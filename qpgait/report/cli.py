@@ -1,0 +1,213 @@
+"""``qpgait compare`` and ``qpgait bench``: the solver comparison report and the peer benchmark.
+
+Progress goes to stderr, the result table to stdout; bad input raises
+:class:`~qpgait.errors.InputError` (one line, exit status 2, printed by :func:`qpgait.cli.main`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import math
+import sys
+from pathlib import Path
+from typing import Any
+
+from qpgait.errors import InputError
+
+log = logging.getLogger(__name__)
+
+
+def add_commands(sub) -> None:
+    """Register ``compare`` and ``bench`` on the ``qpgait`` sub-command parser."""
+    from qpgait.report.bench import DEFAULT_BENCH_SCENARIOS
+    from qpgait.report.compare import DEFAULT_SWEEP_SOLVERS, DEFAULT_TOLERANCES_M
+
+    p = sub.add_parser(
+        "compare",
+        help="every IK method on the same knots: comparison.json, report.md, report.html",
+        description="Walk the scenario's plan with every IK method (each after a warm-up, one process), "
+        "sweep the acceptable error (the chapter's Fig. 15) and write DIR/comparison.json, "
+        "DIR/report.md, a self-contained DIR/report.html and DIR/figures/.",
+    )
+    p.add_argument("scenario", help="scenario YAML file (e.g. scenarios/paper24.yaml)")
+    p.add_argument("--solvers", metavar="LIST",
+                   help="comma-separated solvers (default: qp backends, pinv, dls, rdls, wln, rwln, placo)")
+    p.add_argument("--jacobians", metavar="LIST", default="fjacobian,conventional",
+                   help="Jacobian kinds of qpgait's solvers (default fjacobian,conventional); "
+                   "placo and pink always use their floating base")
+    p.add_argument("--tolerance-mm", type=float, metavar="X",
+                   help="acceptable error of the rows [mm] (default: the scenario's)")
+    p.add_argument("--tolerances-mm", metavar="LIST",
+                   default=",".join(f"{t * 1e3:g}" for t in DEFAULT_TOLERANCES_M),
+                   help="acceptable errors of the sweep [mm] (default %(default)s)")
+    p.add_argument("--sweep-solvers", metavar="LIST", default=",".join(DEFAULT_SWEEP_SOLVERS),
+                   help="solvers of the sweep, crossed with --jacobians (default %(default)s; "
+                   "'none' = no sweep)")
+    p.add_argument("--warmup-knots", type=int, default=10, metavar="N",
+                   help="knots solved and discarded before each timed walk (default 10)")
+    p.add_argument("--repeat", type=int, default=3, metavar="N",
+                   help="timed walks per method; a row is the walk of median total time (default 3)")
+    p.add_argument("--max-steps", type=int, metavar="N", help="walk only the first N steps")
+    p.add_argument("--out", metavar="DIR", help="output directory (default runs/compare-<scenario>/)")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(func=cmd_compare)
+
+    b = sub.add_parser(
+        "bench",
+        help="time per IK update and to tolerance: qpgait's QP backends vs placo vs pink",
+        description="Time each solver's full update (median, p95) and its total IK time to the "
+        "tolerance on each scenario, repeated and measured in one run, with ratios against placo "
+        "and pink + daqp. Prints a table; writes DIR/bench.json and DIR/bench.md.",
+    )
+    b.add_argument("scenarios", nargs="*", default=None,
+                   help=f"scenario YAML files (default: {' '.join(DEFAULT_BENCH_SCENARIOS)}, "
+                   "those that exist)")
+    b.add_argument("--solvers", metavar="LIST",
+                   help="comma-separated solvers (default: qp:<every installed backend>, placo, pink:daqp)")
+    b.add_argument("--jacobian", default="fjacobian", help="Jacobian of qpgait's solvers (default fjacobian)")
+    b.add_argument("--repeat", type=int, default=3, metavar="N", help="runs per solver (default 3)")
+    b.add_argument("--tolerance-mm", type=float, metavar="X",
+                   help="acceptable error [mm] (default: each scenario's)")
+    b.add_argument("--warmup-knots", type=int, default=10, metavar="N", help="warm-up knots (default 10)")
+    b.add_argument("--max-steps", type=int, metavar="N", help="walk only the first N steps")
+    b.add_argument("--out", metavar="DIR", default="runs/bench", help="output directory (default runs/bench)")
+    b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.set_defaults(func=cmd_bench)
+
+
+def _progress(args: argparse.Namespace):
+    if args.quiet:
+        return None
+    return lambda msg: print(f"  {msg}", file=sys.stderr, flush=True)
+
+
+def _mm_list(text: str, field: str) -> list[float]:
+    """Comma-separated lengths in mm → metres, each finite and > 0."""
+    out = []
+    for item in (s.strip() for s in text.split(",")):
+        if not item:
+            continue
+        try:
+            v = float(item)
+        except ValueError:
+            raise InputError(f"got {item!r}; must be a number [mm]", field=field) from None
+        if not math.isfinite(v) or v <= 0:
+            raise InputError(f"got {item!r}; must be a finite number > 0 [mm]", field=field)
+        out.append(v * 1e-3)
+    if not out:
+        raise InputError("needs at least one value [mm]", field=field)
+    return out
+
+
+def _check_int(value: int | None, field: str, minimum: int) -> None:
+    if value is not None and value < minimum:
+        raise InputError(f"got {value}; must be an integer >= {minimum}", field=field)
+
+
+def load_setup(path: str | Path, *, max_steps: int | None = None) -> Any:
+    """The :class:`~qpgait.scenario.RunSetup` of a scenario file (shortened to ``max_steps``)."""
+    from qpgait.scenario import load_scenario, prepare_run
+
+    return prepare_run(load_scenario(path), max_steps=max_steps)
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    """``qpgait compare``: exit 0 once the report is written (a method's failed knots are a finding,
+    shown in its row), 1 when no method could run at all."""
+    from qpgait.report.compare import compare, default_solvers, methods_for, parse_list, write_comparison
+
+    _check_int(args.warmup_knots, "--warmup-knots", 0)
+    _check_int(args.max_steps, "--max-steps", 1)
+    _check_int(args.repeat, "--repeat", 1)
+    if args.tolerance_mm is not None:
+        _mm_list(str(args.tolerance_mm), "--tolerance-mm")
+    tolerances = _mm_list(args.tolerances_mm, "--tolerances-mm")
+    jacobians = parse_list(args.jacobians)
+    methods = methods_for(parse_list(args.solvers) or default_solvers(), jacobians)
+    sweep_names = [] if args.sweep_solvers.strip().lower() == "none" else parse_list(args.sweep_solvers)
+    sweep = methods_for(sweep_names, jacobians) if sweep_names else []
+    setup = load_setup(args.scenario, max_steps=args.max_steps)
+    say = _progress(args)
+    if say:
+        say(f"compare {setup.name}: {len(methods)} methods, sweep of {len(sweep)} methods × "
+            f"{len(tolerances)} tolerances, {len(setup.plan)} knots")
+    comparison = compare(setup, methods,
+                         tolerance_m=None if args.tolerance_mm is None else args.tolerance_mm * 1e-3,
+                         sweep_methods=sweep, tolerances_m=tolerances, warmup_knots=args.warmup_knots,
+                         repeat=args.repeat, progress=say)
+    out = Path(args.out) if args.out else Path("runs") / f"compare-{setup.name}"
+    paths = write_comparison(comparison, out)
+    _print_rows(comparison.data)
+    print(f"wrote {paths['json']}, {paths['markdown']}, {paths['html']} "
+          f"and {sum(k.startswith('figure:') for k in paths)} figures")
+    return 0 if any(r["iterations_total"] is not None for r in comparison.data["rows"]) else 1
+
+
+def _print_rows(data: dict[str, Any]) -> None:
+    print(f"{data['scenario']}: {data['robot']}, {data['knots']} knots, "
+          f"{data['tolerance_m'] * 1e3:g} mm")
+    print(f"  {'solver':<14}{'Jacobian':<14}{'status':<15}{'updates':>8}{'IK [ms]':>10}"
+          f"{'µs/update':>11}{'p95':>8}{'vs placo':>10}{'failed':>8}")
+    for r in data["rows"]:
+        if r["iterations_total"] is None:
+            print(f"  {r['solver']:<14}{r['jacobian']:<14}{r['status']:<15}{r['message']}")
+            continue
+        ratio = "" if r["time_per_update_vs_placo"] is None else f"{r['time_per_update_vs_placo']:.2f}×"
+        per = r["time_per_update_s"] or 0.0
+        p95 = r["time_per_update_p95_s"] or 0.0
+        print(f"  {r['solver']:<14}{r['jacobian']:<14}{r['status']:<15}{r['iterations_total']:>8}"
+              f"{r['compute_time_s'] * 1e3:>10.1f}{per * 1e6:>11.1f}{p95 * 1e6:>8.0f}{ratio:>10}"
+              f"{len(r['failed_knots']):>8}")
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    """``qpgait bench``: exit 0 (the table is the result; targets are reported, not enforced)."""
+    from qpgait.report import html
+    from qpgait.report.bench import DEFAULT_BENCH_SCENARIOS, bench, canonical_solver, default_bench_solvers
+    from qpgait.report.compare import parse_list
+
+    _check_int(args.repeat, "--repeat", 1)
+    _check_int(args.warmup_knots, "--warmup-knots", 0)
+    _check_int(args.max_steps, "--max-steps", 1)
+    tol = None if args.tolerance_mm is None else _mm_list(str(args.tolerance_mm), "--tolerance-mm")[0]
+    say = _progress(args)
+    paths = list(args.scenarios or [])
+    if not paths:
+        paths = [p for p in DEFAULT_BENCH_SCENARIOS if Path(p).is_file()]
+        missing = [p for p in DEFAULT_BENCH_SCENARIOS if p not in paths]
+        if missing and say:
+            say(f"skipping missing default scenarios: {', '.join(missing)}")
+        if not paths:
+            raise InputError(f"no scenario given and none of {', '.join(DEFAULT_BENCH_SCENARIOS)} exists "
+                             "here (run from the project's top folder or name the files)")
+    solvers = parse_list(args.solvers) or default_bench_solvers()
+    for name in solvers:
+        canonical_solver(name)  # unknown names fail before any scenario is planned
+    setups = [load_setup(p, max_steps=args.max_steps) for p in paths]
+    data = bench(setups, solvers, jacobian=args.jacobian, repeat=args.repeat, tolerance_m=tol,
+                 warmup_knots=args.warmup_knots, progress=say)
+    out = Path(args.out)
+    html.write_json(out / "bench.json", data)
+    (out / "bench.md").write_text(html.bench_document(data).to_markdown())
+    for rob in data["robots"]:
+        headers, rows = html.bench_table(rob)
+        print(f"{rob['robot']} ({rob['scenario']}, {rob['dof']} DOF, {rob['knots']} knots, "
+              f"{rob['tolerance_m'] * 1e3:g} mm)")
+        widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
+        print("  " + "  ".join(h.rjust(w) for h, w in zip(headers, widths)))
+        for r in rows:
+            print("  " + "  ".join(c.rjust(w) for c, w in zip(r, widths)))
+    names = {"time_per_update_vs_placo": "update {v}× placo", "compute_time_vs_placo": "total {v}× placo",
+             "speedup_vs_pink_daqp": "{v}× faster than pink+daqp"}
+    by_solver: dict[str, list[str]] = {}
+    for t in data["targets"]:
+        met = {True: "met", False: "MISSED", None: "not measured"}[t["met"]]
+        value = "–" if t["value"] is None else f"{t['value']:.2f}"
+        sense = "≤" if t["sense"] == "le" else "≥"
+        by_solver.setdefault(t["solver"], []).append(
+            f"{names[t['target']].format(v=value)} ({sense} {t['limit']:g}: {met})")
+    for solver, items in by_solver.items():
+        print(f"targets on Talos, {solver}: " + "; ".join(items))
+    print(f"wrote {out / 'bench.json'} and {out / 'bench.md'}")
+    return 0

@@ -3,7 +3,7 @@
 # with heavy legs the pelvis moves relative to the CoM during a step, so those targets cannot all be
 # met: weight 1e-2 keeps them from fighting the CoM and swing foot, and they are not checked.
 jacobian: fjacobian
-regularization: 1.0e-6
+regularization: 1.0e-4  # conditions the QP (iterative backends such as proxsuite converge faster)
 tasks:
   base_orientation: {weight: 1000.0}
   com: {weight: 1000.0}

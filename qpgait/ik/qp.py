@@ -46,7 +46,10 @@ class QPBackend(ABC):
 
     @abstractmethod
     def solve(self, problem: IKProblem) -> np.ndarray:
-        """Return Δq [rad], (nv,); raise :class:`SolverError` on failure."""
+        """Return Δq [rad], (nv,); raise :class:`SolverError` on failure.
+
+        Backends that accept them also take ``H, g`` precomputed by :meth:`IKProblem.hessian`.
+        """
 
     def version(self) -> str:
         return "?"
@@ -87,8 +90,11 @@ class DaqpBackend(QPBackend):
 
         return version("daqp")
 
-    def solve(self, problem: IKProblem) -> np.ndarray:
-        H, g = problem.hessian()
+    def solve(
+        self, problem: IKProblem, H: np.ndarray | None = None, g: np.ndarray | None = None
+    ) -> np.ndarray:
+        if H is None or g is None:
+            H, g = problem.hessian()
         p = problem.J_eq.shape[0]
         n = H.shape[0]
         if self._sense is None or self._sense.shape[0] != n + p:
@@ -119,6 +125,7 @@ class ProxsuiteBackend(QPBackend):
         self.eps_abs, self.eps_rel, self.max_iter = eps_abs, eps_rel, max_iter
         self._qp = None
         self._shape: tuple[int, int] | None = None
+        self._warm = False
 
     def version(self) -> str:
         from importlib.metadata import version
@@ -139,13 +146,20 @@ class ProxsuiteBackend(QPBackend):
             qp.settings.verbose = False
             qp.init(H, g, A, b, None, None, None, problem.lb, problem.ub)
             qp.solve()  # cold start; later solves warm-start from the previous result
+            self._warm = False
             qp.settings.initial_guess = px.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
             self._qp, self._shape = qp, (n, p)
         else:
             qp = self._qp
             qp.update(H=H, g=g, A=A, b=b, l_box=problem.lb, u_box=problem.ub, update_preconditioner=False)
             qp.solve()
+            self._warm = True
         status = qp.results.info.status
+        if status != px.QPSolverOutput.PROXQP_SOLVED and self._qp is qp and self._warm:
+            # a warm start from a far-away previous solution (e.g. after a support switch) can stall:
+            # retry once from scratch before giving up
+            self._qp = None
+            return self.solve(problem)
         if status != px.QPSolverOutput.PROXQP_SOLVED:
             self._qp = None  # start cold next time
             raise _fail("proxsuite", problem, str(status), f"status {status}")
@@ -212,19 +226,28 @@ class BoxFirstBackend(QPBackend):
         self._posv = dposv  # Cholesky factor + solve in one LAPACK call
         self.fast_solves = 0
         self.fallback_solves = 0
+        self._bound_active = False
 
     def version(self) -> str:
         return self.fallback.version()
 
     def solve(self, problem: IKProblem) -> np.ndarray:
-        if problem.J_eq.shape[0] == 0:
-            H, g = problem.hessian()
-            _c, x, info = self._posv(H, -g)
+        H, g = problem.hessian()
+        if problem.J_eq.shape[0] == 0 and not self._bound_active:
+            _c, x, info = self._posv(H.copy(), -g)
             if info == 0 and (x >= problem.lb).all() and (x <= problem.ub).all():
                 self.fast_solves += 1
                 return x
         self.fallback_solves += 1
-        return self.fallback.solve(problem)
+        try:
+            x = self.fallback.solve(problem, H, g)
+        except TypeError:  # a backend without the (H, g) shortcut
+            x = self.fallback.solve(problem)
+        # while the QP's solution sits on a bound, the next update likely does too: skip the
+        # unconstrained attempt until the solution leaves the bounds again
+        margin = 1e-9
+        self._bound_active = bool(((x - problem.lb) < margin).any() or ((problem.ub - x) < margin).any())
+        return x
 
 
 def qp_backend_names() -> list[str]:

@@ -265,26 +265,32 @@ class StanceKinematics:
 
         Block order (3 rows each): swing-foot position, the ``point_keys`` (hands, head), CoM,
         base orientation, swing-foot orientation — the same order as :attr:`W` for the
-        positions. :meth:`row_blocks` gives the blocks by name.
+        positions. The array is the object's own, overwritten by the next call (copy it to keep it);
+        :meth:`row_blocks` gives fresh blocks by name.
         """
         if kind not in KINDS:
             _check_kind(kind)
         self._require()
         data = self.data
-        J = data.J  # 6×nv, WORLD convention in base coordinates: [v at base origin; ω]
-        J_ang = J[3:]
+        T_wb = self.T_world_base
+        R = T_wb[:3, :3]
+        nv = self.model.nv
+        # joint twists (WORLD convention, base coordinates: [v at base origin; ω]) rotated to the
+        # world once; lever arms are then the points relative to the base origin, in the world
+        RJ = (R @ data.J.reshape(2, 3, nv)).reshape(6, nv)
+        RJ_ang = RJ[3:]
         npos = self._X.shape[0]
         out = self._S
-        pos = out[: 3 * npos].reshape(npos, 3, -1)
+        pos = out[: 3 * npos].reshape(npos, 3, nv)
         # velocity of a point x rigidly moved by every joint: J_lin − x × ω; own-chain columns
         # use it with +1, stance columns with −1: −ω_j × (x − p_j) (eq. 24, lever arm included)
-        np.matmul((self.X @ _LEVI).reshape(-1, 3, 3), J_ang, out=pos)
-        np.subtract(J[:3], pos, out=pos)
-        out[3 * npos : 3 * npos + 3] = J_ang
-        out[3 * npos + 3 :] = J_ang
+        np.matmul(((self.W - T_wb[:3, 3]) @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
+        np.subtract(RJ[:3], pos, out=pos)
+        out[3 * npos : 3 * npos + 3] = RJ_ang
+        out[3 * npos + 3 :] = RJ_ang
         out *= self._coefficients(self.stance, kind)
-        out[3 * npos - 3 : 3 * npos] += self._com_scale * data.Jcom
-        return (self.T_world_base[:3, :3] @ out.reshape(-1, 3, out.shape[1])).reshape(out.shape)
+        out[3 * npos - 3 : 3 * npos] += R @ (self._com_scale * data.Jcom)
+        return out
 
     def row_blocks(self, kind: str = "fjacobian") -> dict[str, np.ndarray]:
         """The chapter's row blocks (world-frame Jacobians, each (rows, nv)) for the last update.

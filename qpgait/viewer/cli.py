@@ -1,0 +1,44 @@
+"""``qpgait view RUN_DIR``: write the run's self-contained 3D animation (HTML)."""
+
+from __future__ import annotations
+
+import argparse
+
+from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
+
+
+def _cmd_view(args: argparse.Namespace) -> int:
+    from qpgait.viewer import write_html
+
+    path = write_html(args.run_dir, args.output, max_triangles=args.max_triangles)
+    size = path.stat().st_size / 1e6
+    print(f"wrote {path} ({size:.1f} MB): open it in a web browser (works offline)")
+    return 0
+
+
+def add_commands(subparsers) -> None:
+    """Add the ``view`` subcommand to the ``qpgait`` parser's subparsers."""
+    p = subparsers.add_parser(
+        "view",
+        help="write a self-contained HTML file that animates a solved run in 3D",
+        description="Write one self-contained HTML file (no network access needed) that animates "
+        "the solved walk of RUN_DIR in 3D: robot, planned and solved swing paths, CoM and ZMP "
+        "traces, footholds; play/pause and a time slider.",
+    )
+    p.add_argument("run_dir", metavar="RUN_DIR", help="run directory written by 'qpgait run'")
+    p.add_argument(
+        "-o",
+        "--output",
+        metavar="FILE",
+        default=None,
+        help=f"output .html file (default: RUN_DIR/{HTML_NAME})",
+    )
+    p.add_argument(
+        "--max-triangles",
+        type=int,
+        default=DEFAULT_MAX_TRIANGLES,
+        metavar="N",
+        help=f"triangle budget of the robot meshes, decimated to fit (default {DEFAULT_MAX_TRIANGLES}; "
+        "0 keeps them all)",
+    )
+    p.set_defaults(func=_cmd_view)

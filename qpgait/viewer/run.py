@@ -1,0 +1,328 @@
+"""Reading a run directory (``summary.json``, ``joints.csv``, optional ``plan.json``/``knots.csv``).
+
+Only ``summary.json`` and ``joints.csv`` are required; everything else is read defensively by
+key or column name, so that a run written by an older or newer ``qpgait run`` still shows.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from qpgait.errors import InputError
+
+log = logging.getLogger(__name__)
+
+_META_COLUMNS = ("index", "step", "knot", "knot_in_step", "time", "stance", "t")
+_TARGET_WORDS = ("target", "planned", "plan", "ref", "desired", "des")
+_UNITS = ("m", "mm", "cm")
+
+
+@dataclass
+class Foothold:
+    """A foot placement on the ground: side ("left"/"right"), position [m] and yaw [rad]."""
+
+    side: str
+    x: float
+    y: float
+    yaw: float = 0.0
+
+
+@dataclass
+class RunData:
+    """What the viewer needs from a run directory.
+
+    Attributes:
+        run_dir: the directory.
+        summary: ``summary.json`` as a dict.
+        robot_source: built-in robot name or robot spec path.
+        joint_names: joint columns of ``joints.csv`` in file order.
+        q: joint positions [rad], shape (N, len(joint_names)), one row per solved knot.
+        times: knot times [s], shape (N,); steps: step index per knot; stance: stance side per knot.
+        index: knot index in the plan per row (0..N-1 if ``joints.csv`` has no ``index`` column).
+        footholds: planned footholds (initial feet first), possibly empty.
+        planned_swing, planned_com: per-knot targets (N', 3) [m] or None.
+        planned_zmp: per-knot ZMP reference (N', 2|3) [m] or None.
+        com_trace, zmp_trace: dense planned CoM / ZMP traces (T, 2|3) [m] or None.
+        swing_traces: dense planned swing-foot paths, one (n, 3) array per step [m], or None.
+        actual_swing, actual_com: solved positions from ``knots.csv`` (N, 3) [m] or None.
+    """
+
+    run_dir: Path
+    summary: dict[str, Any]
+    robot_source: str
+    joint_names: list[str]
+    q: np.ndarray
+    times: np.ndarray
+    steps: np.ndarray
+    stance: list[str]
+    index: np.ndarray
+    footholds: list[Foothold] = field(default_factory=list)
+    planned_swing: np.ndarray | None = None
+    planned_com: np.ndarray | None = None
+    planned_zmp: np.ndarray | None = None
+    com_trace: np.ndarray | None = None
+    zmp_trace: np.ndarray | None = None
+    swing_traces: list[np.ndarray] | None = None
+    actual_swing: np.ndarray | None = None
+    actual_com: np.ndarray | None = None
+
+    @property
+    def n_knots(self) -> int:
+        """Number of solved knots (rows of ``joints.csv``)."""
+        return int(self.q.shape[0])
+
+
+def load_run(run_dir: str | Path) -> RunData:
+    """Read a run directory written by ``qpgait run``.
+
+    Raises:
+        InputError: the directory, ``summary.json`` or ``joints.csv`` is missing or malformed.
+    """
+    run_dir = Path(run_dir)
+    src = str(run_dir)
+    if not run_dir.is_dir():
+        raise InputError("run directory not found", source=src)
+    summary = _read_json(run_dir / "summary.json", required=True)
+    if not isinstance(summary, dict):
+        raise InputError("summary.json must hold a mapping", source=src)
+    robot_source = summary.get("robot_source") or summary.get("robot")
+    if not isinstance(robot_source, str) or not robot_source:
+        raise InputError("summary.json names no robot (robot_source)", source=src)
+    names, q, times, steps, stance, index = _read_joints(run_dir / "joints.csv")
+    source = _resolve_source(robot_source, run_dir)
+    run = RunData(run_dir, summary, source, names, q, times, steps, stance, index)
+    plan = _read_json(run_dir / "plan.json", required=False)
+    if isinstance(plan, dict):
+        _apply_plan(run, plan)
+    _apply_knots_csv(run, run_dir / "knots.csv")
+    return run
+
+
+def _read_json(path: Path, *, required: bool) -> Any:
+    if not path.is_file():
+        if required:
+            raise InputError(
+                f"{path.name} not found (is this a qpgait run directory?)", source=str(path.parent)
+            )
+        return None
+    try:
+        return json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        if required:
+            raise InputError(f"not valid JSON: {exc}", source=str(path)) from None
+        log.warning("%s: ignored, not valid JSON (%s)", path, exc)
+        return None
+
+
+def _read_csv(path: Path) -> tuple[list[str], list[list[str]]]:
+    with path.open(newline="") as f:
+        rows = [r for r in csv.reader(f) if r]
+    if not rows:
+        return [], []
+    return [h.strip() for h in rows[0]], rows[1:]
+
+
+def _resolve_source(source: str, run_dir: Path) -> str:
+    """A relative spec path that does not exist from here may be relative to the run directory."""
+    path = Path(source)
+    if not path.is_absolute() and not path.exists() and (run_dir / path).is_file():
+        return str(run_dir / path)
+    return source
+
+
+def _read_joints(
+    path: Path,
+) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray, list[str], np.ndarray]:
+    src = str(path)
+    if not path.is_file():
+        raise InputError("joints.csv not found (is this a qpgait run directory?)", source=str(path.parent))
+    header, rows = _read_csv(path)
+    for need in ("time", "stance"):
+        if need not in header:
+            raise InputError(f"joints.csv has no {need!r} column", source=src)
+    names = [h for h in header if h not in _META_COLUMNS]
+    if not names:
+        raise InputError("joints.csv has no joint columns", source=src)
+    if not rows:
+        raise InputError("joints.csv has no solved knot", source=src)
+    col = {h: i for i, h in enumerate(header)}
+    try:
+        q = np.array([[float(r[col[n]]) for n in names] for r in rows])
+        times = np.array([float(r[col["time"]]) for r in rows])
+        steps = np.array([int(float(r[col["step"]])) if "step" in col else 0 for r in rows])
+        index = np.array([int(float(r[col["index"]])) if "index" in col else i for i, r in enumerate(rows)])
+    except (ValueError, IndexError) as exc:
+        raise InputError(f"malformed row: {exc}", source=src) from None
+    stance = [r[col["stance"]].strip() for r in rows]
+    bad = sorted({s for s in stance if s not in ("left", "right")})
+    if bad:
+        raise InputError(f"stance must be 'left' or 'right', got {bad}", source=src)
+    if not np.all(np.isfinite(q)) or not np.all(np.isfinite(times)):
+        raise InputError("joint positions and times must be finite", source=src)
+    return names, q, times, steps, stance, index
+
+
+# ---------------------------------------------------------------------------- plan.json
+def _points(value: Any) -> np.ndarray | None:
+    """``value`` as an (N, 2|3) float array if it is a list of points or a dict of x/y(/z) lists."""
+    try:
+        if isinstance(value, dict):
+            if "x" in value and "y" in value:
+                cols = [value["x"], value["y"]] + ([value["z"]] if "z" in value else [])
+                arr = np.array(cols, dtype=float).T
+            else:
+                return None
+        elif isinstance(value, list) and value and isinstance(value[0], dict):
+            keys = ("x", "y", "z") if all("z" in v for v in value) else ("x", "y")
+            arr = np.array([[v[k] for k in keys] for v in value], dtype=float)
+        else:
+            arr = np.array(value, dtype=float)
+    except (TypeError, ValueError, KeyError):
+        return None
+    if arr.ndim == 3 and arr.shape[1:] == (4, 4):  # poses: keep their positions
+        arr = arr[:, :3, 3]
+    if arr.ndim != 2 or arr.shape[0] < 1 or arr.shape[1] not in (2, 3) or not np.all(np.isfinite(arr)):
+        return None
+    return arr
+
+
+def _walk_json(doc: Any, path: tuple[str, ...] = ()) -> list[tuple[tuple[str, ...], Any]]:
+    """All (key path, value) pairs of nested dicts (lists are leaves)."""
+    out = []
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            key = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", str(k)).lower()  # comTrace -> com_trace
+            out.append(((*path, key), v))
+            out.extend(_walk_json(v, (*path, key)))
+    return out
+
+
+def _words(path: tuple[str, ...]) -> set[str]:
+    return {w for key in path for w in re.split(r"[^a-z0-9]+", key) if w}
+
+
+def _swing_traces(value: Any) -> list[np.ndarray] | None:
+    """Per-step dense swing paths: a list of dicts each holding its points under p/points/..."""
+    if not isinstance(value, list) or not value or not all(isinstance(v, dict) for v in value):
+        return None
+    out = []
+    for item in value:
+        key = next((k for k in ("p", "points", "position", "positions", "xyz") if k in item), None)
+        arr = _points(item[key]) if key else None
+        if arr is None or arr.shape[1] != 3:
+            return None
+        out.append(arr)
+    return out
+
+
+def _apply_plan(run: RunData, plan: dict[str, Any]) -> None:
+    entries = _walk_json(plan)
+    fh = next((v for p, v in entries if p[-1] in ("footholds", "footsteps") and isinstance(v, list)), None)
+    for item in fh or []:
+        try:
+            side, x, y = str(item["side"]), float(item["x"]), float(item["y"])
+            run.footholds.append(Foothold(side, x, y, float(item.get("yaw", 0.0) or 0.0)))
+        except (KeyError, TypeError, ValueError):
+            log.warning("plan.json: ignored a malformed foothold %r", item)
+    dense_words = {"trace", "traces", "dense"}
+    # per-knot series have one entry per planned knot (more than solved if the walk stopped)
+    n_plan = max(
+        [run.n_knots]
+        + [
+            len(v)
+            for p, v in entries
+            if p[-1] in ("time", "times", "knot_times")
+            and isinstance(v, list)
+            and not _words(p) & dense_words
+        ]
+    )
+    skip = ("actual", "solved", "foothold", "footstep", "vel", "acc", "jerk", "err")
+    found: dict[str, list[tuple[set[str], np.ndarray]]] = {}
+    for pth, value in entries:
+        words = _words(pth)
+        if any(w.startswith(skip) for w in words):
+            continue
+        if "swing" in words and words & dense_words and run.swing_traces is None:
+            run.swing_traces = _swing_traces(value)
+        arr = _points(value)
+        if arr is None:
+            continue
+        dense = bool(words & dense_words) or arr.shape[0] > 2 * n_plan
+        for quantity in ("swing", "zmp", "com"):  # "com" as a whole word: not "complete"
+            if quantity in words:
+                found.setdefault(f"{quantity}_{'trace' if dense else 'knots'}", []).append((words, arr))
+                break
+
+    def pick(
+        key: str, prefer: tuple[str, ...] = ("ref", "reference", "target", "planned")
+    ) -> np.ndarray | None:
+        cands = found.get(key, [])
+        best = next((a for w, a in cands if w & set(prefer)), None)
+        return best if best is not None else (cands[0][1] if cands else None)
+
+    swing = pick("swing_knots")
+    run.planned_swing = swing if swing is not None and swing.shape[1] == 3 else None
+    run.planned_com = pick("com_knots")
+    run.planned_zmp = pick("zmp_knots")
+    run.com_trace = pick("com_trace")
+    run.zmp_trace = pick("zmp_trace")
+
+
+# ---------------------------------------------------------------------------- knots.csv
+def _xyz_columns(header: list[str], quantity: str, target: bool) -> list[int] | None:
+    """Indices of the x, y, z columns of ``quantity`` (swing/com), targets or actual values."""
+    found: list[int] = []
+    for axis in ("x", "y", "z"):
+        idx = None
+        for i, h in enumerate(header):
+            name = h.lower()
+            tokens = name.replace("-", "_").split("_")
+            if tokens and tokens[-1] in _UNITS:  # swing_x_m
+                tokens = tokens[:-1]
+            if quantity not in tokens or not tokens or tokens[-1] != axis:
+                continue
+            is_target = any(w in tokens for w in _TARGET_WORDS)
+            if is_target == target and not any(w in tokens for w in ("error", "err", "vel")):
+                idx = i
+                break
+        if idx is None:
+            return None
+        found.append(idx)
+    return found
+
+
+def _apply_knots_csv(run: RunData, path: Path) -> None:
+    if not path.is_file():
+        return
+    try:
+        header, rows = _read_csv(path)
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        log.warning("%s: ignored (%s)", path, exc)
+        return
+    if len(rows) != run.n_knots:
+        log.warning("%s: %d rows for %d solved knots; ignored", path, len(rows), run.n_knots)
+        return
+
+    def grab(cols: list[int] | None) -> np.ndarray | None:
+        if cols is None:
+            return None
+        try:
+            arr = np.array([[float(r[c]) for c in cols] for r in rows])
+        except (ValueError, IndexError):
+            return None
+        return arr if np.all(np.isfinite(arr)) else None
+
+    run.actual_swing = grab(_xyz_columns(header, "swing", target=False))
+    run.actual_com = grab(_xyz_columns(header, "com", target=False))
+    if run.planned_swing is None:
+        run.planned_swing = grab(_xyz_columns(header, "swing", target=True))
+    if run.planned_com is None:
+        run.planned_com = grab(_xyz_columns(header, "com", target=True))

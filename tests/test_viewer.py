@@ -1,0 +1,442 @@
+"""The 3D viewer: run-directory reader, kinematics replay, offline HTML, headless-Chromium render.
+
+Runs are made here with the library (plan → walk → files in the ``qpgait run`` layout). The render
+tests take a screenshot in headless Chromium with the robot shown and with it hidden (``#hide=robot``)
+and require the robot to cover a share of the picture; every render goes through a local trap
+proxy that records any network request, so the "offline" claim is checked at run time too.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import os
+import re
+import shutil
+import socket
+import subprocess
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+import qpgait
+from qpgait.errors import InputError
+from tests.conftest import robot_by_name
+
+meshcat = pytest.importorskip("meshcat", reason="the viewer needs meshcat (pip install 'qpgait[view]')")
+
+from qpgait.viewer import load_run, write_html  # noqa: E402
+from qpgait.viewer.mesh import decimate, simplify, tube  # noqa: E402
+from qpgait.viewer.motion import compute_motion  # noqa: E402
+
+
+# ------------------------------------------------------------------------------ making runs
+def _walk(robot: qpgait.Robot, steps: int, knots: int, start: tuple[float, float, float] | None):
+    from qpgait.gait import Foothold, GaitParameters, PreviewController, build_gait_plan, plan_footsteps
+    from qpgait.ik import load_task_stack, make_solver
+    from qpgait.walk import home_com_offset, initial_footholds, walk
+
+    l0, r0 = initial_footholds(robot, robot.q_home)
+    if start is not None:  # start elsewhere: feet moved by (dx, dy) and turned by yaw
+        dx, dy, yaw = start
+        c, s = np.cos(yaw), np.sin(yaw)
+        l0, r0 = (
+            Foothold(f.side, c * f.x - s * f.y + dx, s * f.x + c * f.y + dy, f.yaw + yaw) for f in (l0, r0)
+        )
+    off, zc = home_com_offset(robot, robot.q_home)
+    params = GaitParameters(
+        steps=steps,
+        step_length=-0.12 * robot.leg_length,
+        step_width=abs(l0.y - r0.y),
+        lift=0.05 * robot.leg_length,
+        knots_per_step=knots,
+        hold_knots=min(3, knots // 4),
+        start_standing=0.2,
+        end_standing=0.2,
+    )
+    plan = build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, zc), com_offset=off)
+    stack = load_task_stack("fjacobian")
+    return plan, walk(plan, make_solver("qp", robot, stack), robot, stack=stack), off
+
+
+def write_run(
+    out: Path, name: str, steps: int = 2, knots: int = 12, start: tuple[float, float, float] | None = None
+) -> Path:
+    """A run directory like ``qpgait run`` writes: summary, joints, knots, plan."""
+    robot = robot_by_name(name)
+    plan, res, off = _walk(robot, steps, knots, start)
+    out.mkdir(parents=True, exist_ok=True)
+    summary = res.summary()
+    summary["robot_source"] = name
+    (out / "summary.json").write_text(json.dumps(summary))
+    with (out / "joints.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["index", "step", "knot", "time", "stance", *robot.joint_names])
+        for k in res.knots:
+            w.writerow([k.index, k.step, k.knot_in_step, k.time, k.stance, *map(float, k.q)])
+    with (out / "knots.csv").open("w", newline="") as f:
+        w = csv.writer(f)
+        cols = [f"{q}_{a}" for q in ("swing_target", "swing", "com_target", "com") for a in "xyz"]
+        w.writerow(["index", "time", "stance", *cols])
+        for k in res.knots:
+            vals = [*k.p_world_swing_target, *k.p_world_swing, *k.p_world_com_target, *k.p_world_com]
+            w.writerow([k.index, k.time, k.stance, *map(float, vals)])
+    fs, pr = plan.footsteps, plan.preview_result
+    footholds = [fs.left0, fs.right0] + [s.swing_to for s in fs.steps]
+    doc = {
+        "footholds": [{"side": f.side, "x": f.x, "y": f.y, "yaw": f.yaw} for f in footholds],
+        "times": plan.times.tolist(),
+        "swing": plan.p_world_swing.tolist(),
+        "com": plan.p_world_com.tolist(),
+        "zmp": [k.p_world_zmp.tolist() for k in plan.knots],
+        "trace": {"t": pr.t.tolist(), "com": (pr.pos + off).tolist(), "zmp": pr.zmp_ref.tolist()},
+    }
+    (out / "plan.json").write_text(json.dumps(doc))
+    return out
+
+
+SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory) -> dict[str, Path]:
+    """Shortened runs of the shipped scenarios, written by ``qpgait run``'s own writer."""
+    from qpgait.scenario import execute, load_scenario, prepare_run, write_outputs
+
+    base = tmp_path_factory.mktemp("runs")
+    out = {}
+    for name, scenario, steps in (
+        ("paper24", "paper24", 4),
+        ("talos", "talos_walk", 2),
+        ("g1", "g1_walk", 1),
+    ):
+        setup = prepare_run(load_scenario(SCENARIOS / f"{scenario}.yaml"), max_steps=steps)
+        write_outputs(setup, execute(setup), base / name, figures=False)
+        out[name] = base / name
+    return out
+
+
+@pytest.fixture(scope="module")
+def pages(runs) -> dict[str, Path]:
+    return {name: write_html(run) for name, run in runs.items()}
+
+
+# ------------------------------------------------------------------------------ reader and replay
+def test_reader_reads_everything(runs):
+    run = load_run(runs["paper24"])
+    assert run.robot_source == "paper24" and run.n_knots == 108
+    assert run.q.shape == (108, 24) and run.stance[0] in ("left", "right")
+    assert len(run.footholds) == 6 and len(run.swing_traces) == 4
+    assert run.planned_swing.shape == (108, 3) and run.planned_com.shape == (108, 3)
+    assert run.planned_zmp.shape == (108, 2)
+    assert run.com_trace.shape[0] > 100 and run.zmp_trace.shape[0] > 100
+    assert run.actual_swing.shape == (108, 3) and run.actual_com.shape == (108, 3)
+    plan = json.loads((runs["paper24"] / "plan.json").read_text())
+    np.testing.assert_allclose(run.zmp_trace, plan["trace"]["zmp_ref"])  # the reference, not the ZMP
+
+
+def test_reader_reads_a_hand_made_run(tmp_path):
+    """Another layout of the same data (no units in column names, plan keys at the top level)."""
+    run = load_run(write_run(tmp_path / "hand", "paper24", steps=2))
+    assert len(run.footholds) == 4 and run.swing_traces is None
+    assert run.planned_swing is not None and run.planned_zmp is not None and run.zmp_trace is not None
+    assert run.actual_swing is not None and run.actual_com is not None
+    motion = compute_motion(robot_by_name("paper24"), run)
+    np.testing.assert_allclose(motion.swing, run.actual_swing, atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_replay_matches_the_recorded_positions(runs, name):
+    """Stance-rooted FK with re-rooting at support switches reproduces the walk's own record."""
+    run = load_run(runs[name])
+    motion = compute_motion(robot_by_name(name), run)
+    assert len(set(run.stance)) == 2  # at least one support switch
+    np.testing.assert_allclose(motion.swing, run.actual_swing, atol=1e-9)
+    np.testing.assert_allclose(motion.com, run.actual_com, atol=1e-9)
+    assert np.all(
+        np.abs(motion.T_base[:, :3, :3] @ motion.T_base[:, :3, :3].transpose(0, 2, 1) - np.eye(3)) < 1e-9
+    )
+
+
+def test_replay_of_a_walk_that_starts_elsewhere(tmp_path):
+    """The first stance foot is found among the plan's footholds, whatever their order."""
+    run_dir = write_run(tmp_path / "moved", "paper24", steps=2, start=(0.3, -0.2, 0.4))
+    plan = json.loads((run_dir / "plan.json").read_text())
+    plan["footholds"] = plan["footholds"][2:] + plan["footholds"][:2]  # initial feet last
+    (run_dir / "plan.json").write_text(json.dumps(plan))
+    run = load_run(run_dir)
+    motion = compute_motion(robot_by_name("paper24"), run)
+    np.testing.assert_allclose(motion.swing, run.actual_swing, atol=1e-9)
+
+
+def test_minimal_run_and_other_field_names(runs, tmp_path):
+    """Only summary.json + joints.csv are required; other names for the optional data are read."""
+    src = runs["paper24"]
+    minimal = tmp_path / "minimal"
+    minimal.mkdir()
+    for f in ("summary.json", "joints.csv"):
+        shutil.copy(src / f, minimal / f)
+    assert load_run(minimal).planned_swing is None
+    assert write_html(minimal).is_file()
+
+    other = tmp_path / "other"
+    shutil.copytree(minimal, other)
+    plan = json.loads((src / "plan.json").read_text())
+    swing = np.array(plan["knots"]["swing_target"])
+    (other / "plan.json").write_text(
+        json.dumps(
+            {
+                "footsteps": plan["footholds"],
+                "plannedSwing": [dict(zip("xyz", p)) for p in swing.tolist()],
+                "dense": {
+                    "com": {
+                        "x": [p[0] for p in plan["trace"]["com"]],
+                        "y": [p[1] for p in plan["trace"]["com"]],
+                    }
+                },
+            }
+        )
+    )
+    header, *rows = list(csv.reader((src / "knots.csv").open()))
+    renames = {"target_swing": "p_world_swing_target", "swing": "p_world_swing", "com": "p_world_com"}
+    for i, h in enumerate(header):
+        for old, new in renames.items():
+            if h.startswith(old + "_") and h.endswith("_m") and len(h) == len(old) + 4:
+                header[i] = f"{new}_{h[-3]}"  # swing_x_m -> p_world_swing_x
+    assert "p_world_swing_x" in header
+    with (other / "knots.csv").open("w", newline="") as f:
+        csv.writer(f).writerows([header, *rows])
+    run = load_run(other)
+    assert len(run.footholds) == 6
+    np.testing.assert_allclose(run.planned_swing, swing)
+    assert run.com_trace.shape[1] == 2 and run.actual_swing is not None and run.actual_com is not None
+
+
+def test_bad_run_dirs(tmp_path):
+    with pytest.raises(InputError, match="not found"):
+        load_run(tmp_path / "nope")
+    with pytest.raises(InputError, match="summary.json"):
+        load_run(tmp_path)
+    (tmp_path / "summary.json").write_text('{"robot_source": "paper24"}')
+    with pytest.raises(InputError, match="joints.csv"):
+        load_run(tmp_path)
+    (tmp_path / "joints.csv").write_text("index,time,stance,l_knee\n0,0.1,middle,0.3\n")
+    with pytest.raises(InputError, match="stance"):
+        load_run(tmp_path)
+
+
+def test_cli_view(runs, tmp_path, capsys):
+    from qpgait.cli import main
+
+    out = tmp_path / "page.html"
+    assert main(["view", str(runs["talos"]), "-o", str(out), "--max-triangles", "20000"]) == 0
+    assert out.is_file() and str(out) in capsys.readouterr().out
+    assert main(["view", str(tmp_path / "missing")]) == 2
+    assert "run directory not found" in capsys.readouterr().err
+
+
+# ------------------------------------------------------------------------------ mesh helpers
+def test_decimate_meets_the_budget_and_keeps_the_shape():
+    from qpgait.viewer.mesh import triangles_of
+
+    g1 = robot_by_name("g1").visual_model()
+    V, F = max((triangles_of(go.geometry) for go in g1.geometryObjects), key=lambda t: len(t[1]))
+    Vd, Fd = decimate(V, F, len(F) // 5)
+    assert 0 < len(Fd) <= len(F) // 5 and Fd.max() < len(Vd)
+    np.testing.assert_allclose(Vd.min(axis=0), V.min(axis=0), atol=0.02)
+    np.testing.assert_allclose(Vd.max(axis=0), V.max(axis=0), atol=0.02)
+
+
+def test_tube_and_simplify():
+    P = np.c_[np.linspace(0, 1, 50), np.zeros(50), np.zeros(50)]
+    assert len(simplify(P, 1e-6)) == 2
+    V, F = tube(P[:3], 0.01, sides=6)
+    assert V.shape == (18, 3) and F.shape == (24, 3)
+    np.testing.assert_allclose(np.linalg.norm(V[:, 1:], axis=1), 0.01)
+    assert tube(np.zeros((3, 3)), 0.01) is None
+
+
+# ------------------------------------------------------------------------------ offline HTML
+_FETCH_PATTERNS = [
+    r"<script[^>]*\bsrc\s*=",  # no external script at all
+    r"""\b(?:src|href|action|poster|data)\s*=\s*["']?\s*(?:https?:)?//""",
+    r"""\bfetch\s*\(\s*["'`](?:https?:)?//""",
+    r"""\.open\s*\(\s*["'`][A-Za-z]+["'`]\s*,\s*["'`](?:https?:)?//""",
+    r"""\bimport\s*(?:\(|[^;"'`]*?\bfrom)\s*["'`](?:https?:)?//""",
+    r"""\bimportScripts\s*\(\s*["'`](?:https?:)?//""",
+    r"""url\(\s*["']?(?:https?:)?//""",
+    r"""new\s+(?:WebSocket|EventSource|Worker)\s*\(\s*["'`](?:wss?:|https?:)?//""",
+]
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_page_is_self_contained(pages, name):
+    text = pages[name].read_text(encoding="utf-8")
+    for pattern in _FETCH_PATTERNS:
+        hits = re.findall(pattern, text)
+        assert not hits, f"{pattern}: {hits[:3]}"
+    assert text.count("<script") == 3 and "MeshCat.Viewer" in text
+    assert pages[name].stat().st_size < 6e6  # meshes decimated to the default budget
+
+
+# ------------------------------------------------------------------------------ headless Chromium
+def _chromium() -> str | None:
+    for exe in (os.environ.get("QPGAIT_CHROMIUM"), "chromium", "chromium-browser", "google-chrome"):
+        if exe and shutil.which(exe):
+            return shutil.which(exe)
+    return None
+
+
+_BROWSER_NOISE = {
+    "update.googleapis.com",
+    "accounts.google.com",
+    "clients1.google.com",
+    "clients2.google.com",
+}
+"""Hosts Chromium itself calls (component updates, sign-in) even with background networking off."""
+
+
+class _TrapProxy:
+    """A local HTTP proxy that answers nothing and records every request's host."""
+
+    def __init__(self) -> None:
+        self.sock = socket.socket()
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.listen(32)
+        self.port = self.sock.getsockname()[1]
+        self.hosts: list[str] = []
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _serve(self) -> None:
+        while True:
+            try:
+                conn, _ = self.sock.accept()
+            except OSError:
+                return
+            with conn:
+                conn.settimeout(2.0)
+                try:
+                    line = conn.recv(4096).split(b"\r\n", 1)[0].decode("latin-1")
+                except OSError:
+                    continue
+                m = re.match(r"CONNECT ([^:\s]+)|[A-Z]+ \w+://([^/:\s]+)", line)
+                self.hosts.append((m.group(1) or m.group(2)) if m else line)
+
+    def page_requests(self) -> list[str]:
+        return [h for h in self.hosts if h not in _BROWSER_NOISE]
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    exe = _chromium()
+    if exe is None:
+        pytest.skip("no Chromium: install Debian's 'chromium' (apt-get install -y chromium; .ci/run does)")
+    return exe
+
+
+def _chromium_cmd(browser: str, proxy: _TrapProxy, profile: Path) -> list[str]:
+    """Headless Chromium with software WebGL, every request sent to the trap proxy."""
+    return [
+        browser, "--headless", "--no-sandbox", "--disable-gpu", "--enable-unsafe-swiftshader",
+        "--disable-quic", "--no-first-run", "--disable-background-networking",
+        "--disable-component-update", "--disable-sync", "--disable-extensions", "--no-pings",
+        "--disable-domain-reliability", "--disable-features=NetworkTimeServiceQuerying,OptimizationHints",
+        f"--proxy-server=http://127.0.0.1:{proxy.port}",
+        "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1",
+        f"--user-data-dir={profile}", "--window-size=800,600", "--virtual-time-budget=2500",
+    ]  # fmt: skip
+
+
+def _screenshot(browser: str, url: str, png: Path, proxy: _TrapProxy) -> np.ndarray:
+    import matplotlib.image
+
+    cmd = [*_chromium_cmd(browser, proxy, png.parent / (png.stem + "-profile")), f"--screenshot={png}", url]
+    res = subprocess.run(cmd, capture_output=True, text=True, timeout=90, stdin=subprocess.DEVNULL)
+    assert png.is_file(), f"no screenshot (exit {res.returncode}): {res.stderr[-2000:]}"
+    return matplotlib.image.imread(str(png))[..., :3]
+
+
+def _robot_share(browser: str, page: Path, tmp_path: Path, t: float) -> tuple[float, float, Path]:
+    """(share of pixels that change when the robot is hidden, grey-level variance, screenshot)."""
+    proxy = _TrapProxy()
+    try:
+        url = page.resolve().as_uri()
+        shown = _screenshot(browser, f"{url}#t={t}", tmp_path / f"{page.parent.name}.png", proxy)
+        hidden = _screenshot(
+            browser, f"{url}#t={t}&hide=robot", tmp_path / f"{page.parent.name}-hidden.png", proxy
+        )
+    finally:
+        proxy.close()
+    assert not proxy.page_requests(), f"the page made network requests: {proxy.page_requests()}"
+    diff = np.abs(shown - hidden).max(axis=2) > 0.08
+    return float(diff.mean()), float(shown.mean(axis=2).var()), tmp_path / f"{page.parent.name}.png"
+
+
+def test_trap_proxy_sees_a_fetching_page(browser, tmp_path):
+    """Control: the trap does catch a page that fetches (so a clean record means something)."""
+    page = tmp_path / "fetching.html"
+    page.write_text(
+        '<img src="http://example.com/x.png"><script>fetch("https://example.org/d.json")</script>'
+    )
+    proxy = _TrapProxy()
+    try:
+        _screenshot(browser, page.as_uri(), tmp_path / "fetching.png", proxy)
+    finally:
+        proxy.close()
+    assert {"example.com", "example.org"} <= set(proxy.page_requests())
+
+
+def test_controls_play_and_seek(browser, pages, tmp_path):
+    """The page starts playing; ``#t=`` pauses at that time (read back from the rendered DOM)."""
+    url = pages["paper24"].resolve().as_uri()
+    proxy = _TrapProxy()
+    try:
+        dom = {}
+        for key, suffix in (("playing", ""), ("paused", "#t=0.5")):
+            cmd = [*_chromium_cmd(browser, proxy, tmp_path / key), "--dump-dom", url + suffix]
+            res = subprocess.run(cmd, capture_output=True, text=True, timeout=90, stdin=subprocess.DEVNULL)
+            dom[key] = res.stdout
+    finally:
+        proxy.close()
+    assert not proxy.page_requests()
+    for text in dom.values():
+        assert 'data-qpgait-ready="1"' in text and '<div id="qp-error" hidden' in text
+    label = re.compile(r'<span id="qp-label">t = ([0-9.]+) / ([0-9.]+) s')
+    t_play, duration = map(float, label.search(dom["playing"]).groups())
+    assert 0.2 < t_play <= duration and "Pause</button>" in dom["playing"]
+    assert label.search(dom["paused"]).group(1) == "0.500" and "Play</button>" in dom["paused"]
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_robot_is_drawn(browser, pages, runs, tmp_path, name):
+    share, variance, _ = _robot_share(
+        browser, pages[name], tmp_path, t=float(load_run(runs[name]).times[-1]) / 2
+    )
+    assert variance > 1e-3, "blank screenshot"
+    assert share > 0.02, f"the robot covers only {share:.2%} of the picture"
+
+
+def test_robot_without_visuals_draws_its_skeleton(browser, runs, tmp_path):
+    """A URDF without <visual> elements: the robot is drawn as links between joint origins."""
+    data = Path(qpgait.robot.__file__).parent / "data"
+    urdf = re.sub(r"<visual>.*?</visual>", "", (data / "paper24.urdf").read_text(), flags=re.S)
+    assert "<visual" not in urdf
+    (tmp_path / "bare.urdf").write_text(urdf)
+    spec = yaml.safe_load((data / "paper24.yaml").read_text())
+    spec.update(name="paper24_bare", urdf=str(tmp_path / "bare.urdf"))
+    (tmp_path / "bare.yaml").write_text(yaml.safe_dump(spec))
+    run = tmp_path / "bare-run"
+    shutil.copytree(runs["paper24"], run)
+    summary = json.loads((run / "summary.json").read_text())
+    summary.update(robot_source=str(tmp_path / "bare.yaml"), robot="paper24_bare")
+    (run / "summary.json").write_text(json.dumps(summary))
+    assert qpgait.load_robot(tmp_path / "bare.yaml").visual_model().ngeoms == 0
+    page = write_html(run)
+    share, variance, _ = _robot_share(browser, page, tmp_path, t=1.0)
+    assert variance > 1e-3 and share > 0.003, f"skeleton covers {share:.2%}"

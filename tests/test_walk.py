@@ -153,3 +153,39 @@ def test_settings_validation():
     with pytest.raises(ParameterError, match="max_updates"):
         WalkSettings(max_updates_per_knot=0)
     assert np.isfinite(WalkSettings().tolerance_m)
+
+
+def test_vectorised_check_matches_dictionary_check():
+    """qpgait's fast per-block check and the generic per-task check take the same decisions."""
+    from qpgait.ik import parse_task_stack
+
+    robot = robot_by_name("paper24")
+    stack = parse_task_stack(
+        {
+            "tasks": {
+                "base_orientation": {"weight": 1e3},
+                "com": {"weight": 1e3, "mask": [0, 1]},
+                "swing_foot": {"weight": 1e2, "mask": [0, 1, 2, 5]},
+                "left_hand": {"converge": False},
+            }
+        }
+    )
+
+    class DictOnly:
+        """Hides error_norms: the walk falls back to measure()'s dictionary."""
+
+        def __init__(self, ik):
+            self._ik = ik
+
+        def __getattr__(self, name):
+            if name == "error_norms":
+                raise AttributeError(name)
+            return getattr(self._ik, name)
+
+    plan = plan_for("paper24", 2)
+    a = walk(plan, make_solver("qp", robot, stack), robot, stack=stack)
+    b = walk(plan, DictOnly(make_solver("qp", robot, stack)), robot, stack=stack)
+    assert [k.updates for k in a.knots] == [k.updates for k in b.knots]
+    for ka, kb in zip(a.knots, b.knots, strict=True):
+        np.testing.assert_allclose(ka.error_history, kb.error_history, atol=1e-15)
+    assert not a.failed_knots

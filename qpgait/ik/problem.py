@@ -117,6 +117,13 @@ class ProblemBuilder:
         self.skipped = [name for name in stack.tasks if name != "posture" and name not in self._layout]
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
         self._E = np.zeros(3 * (k + 4))  # errors laid out like the stacked Jacobian rows
+        self._row_keep = np.ones(3 * (k + 4))
+        for name, spec in self.tasks:
+            if name != "posture" and spec.mask is not None:
+                rows = self._layout[name]
+                self._row_keep[rows] = 0.0
+                self._row_keep[rows[self._rows[name]]] = 1.0
+        self._names = {n for n, _ in self.tasks}
         self._targets: Targets | None = None
         self.dense = all(
             spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
@@ -188,7 +195,7 @@ class ProblemBuilder:
     def _cache_targets(self, targets: Targets) -> None:
         """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
         kin = self.kin
-        names = {n for n, _ in self.tasks}
+        names = self._names
         P = np.zeros((self._k + 2, 3))
         has = {
             "swing_foot": "swing_foot" in names and targets.T_world_swing is not None,
@@ -216,10 +223,12 @@ class ProblemBuilder:
         self._P = P
         self._targets = targets
 
-    def errors(self, targets: Targets) -> dict[str, np.ndarray]:
-        """Errors (target − current, world frame) of the stack's tasks that have a target.
+    def fill_errors(self, targets: Targets) -> np.ndarray:
+        """Write the errors (target − current, world frame) into the stacked layout; returns it.
 
-        Values are views into the builder's error array, valid until the next call.
+        Rows: swing-foot position, hand/head points, CoM, base orientation, swing-foot
+        orientation (3 each), as :meth:`StanceKinematics.stacked`. Rows of tasks without a
+        target are 0.
         """
         if targets is not self._targets:
             self._cache_targets(targets)
@@ -231,17 +240,40 @@ class ProblemBuilder:
         np.subtract(self._P, kin.W, out=Epos.reshape(k + 2, 3))
         if not self._all_targets:
             Epos *= self._pos_mask
-        out: dict[str, np.ndarray] = {}
         if has["base_orientation"]:
             E[3 * (k + 2) : 3 * (k + 3)] = _log3(self._R_base @ kin.T_world_base[:3, :3].T)
-            out["base_orientation"] = E[3 * (k + 2) : 3 * (k + 3)]
         else:
             E[3 * (k + 2) : 3 * (k + 3)] = 0.0
         if has["swing_foot"]:
             E[3 * (k + 3) :] = _log3(self._R_swing @ kin.R_world_swing.T)
-            out["swing_foot"] = E[self._layout["swing_foot"]]
         else:
             E[3 * (k + 3) :] = 0.0
+        return E
+
+    @property
+    def block_names(self) -> tuple[str, ...]:
+        """Names of the 3-row blocks of :meth:`fill_errors` (``swing_foot_rot`` = its orientation)."""
+        return ("swing_foot", *self.kin.point_keys, "com", "base_orientation", "swing_foot_rot")
+
+    def block_norms(self) -> np.ndarray:
+        """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""
+        Em = self._E * self._row_keep
+        return np.sqrt((Em * Em).reshape(-1, 3).sum(axis=1))
+
+    def errors(self, targets: Targets) -> dict[str, np.ndarray]:
+        """Errors (target − current, world frame) of the stack's tasks that have a target.
+
+        Values are views into the builder's error array, valid until the next call.
+        """
+        E = self.fill_errors(targets)
+        has = self._has
+        k = self._k
+        kin = self.kin
+        out: dict[str, np.ndarray] = {}
+        if has["base_orientation"]:
+            out["base_orientation"] = E[3 * (k + 2) : 3 * (k + 3)]
+        if has["swing_foot"]:
+            out["swing_foot"] = E[self._layout["swing_foot"]]
         for key, row in self._points:
             out[key] = E[3 * row : 3 * row + 3]
         if has["com"]:
@@ -266,17 +298,17 @@ class ProblemBuilder:
             lb, ub = lo, hi
         return lb, ub
 
-    def build(self, targets: Targets, errors: dict[str, np.ndarray] | None = None) -> IKProblem:
+    def build(self, targets: Targets, *, filled: bool = False) -> IKProblem:
         """Build the problem at the kinematics' current posture (call ``kin.update`` first).
 
         The returned problem's arrays are the builder's own, refilled by the next build (use
-        :func:`copy_problem` to keep one). ``errors`` must come from :meth:`errors` at the same
-        posture (it is recomputed when None).
+        :func:`copy_problem` to keep one). ``filled=True`` says that :meth:`fill_errors` already
+        ran for these targets at this posture.
         """
         kin = self.kin
         S = kin.stacked(self.stack.jacobian)
-        if errors is None or targets is not self._targets:
-            errors = self.errors(targets)
+        if not filled or targets is not self._targets:
+            self.fill_errors(targets)
         q = kin.q
         lb, ub = self._bounds(q)
         h_block = (self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None
@@ -309,7 +341,7 @@ class ProblemBuilder:
         if nh:
             np.take(S, self._hard_src, axis=0, out=self.J_eq[:nh])
             np.take(E, self._hard_src, out=self.e_eq[:nh])
-        post = errors.get("posture")
+        post = None if targets.q_posture is None else targets.q_posture - q
         for table, vec in ((self.soft_slices, self.e), (self.hard_slices, self.e_eq)):
             sl = table.get("posture")
             if sl is not None:

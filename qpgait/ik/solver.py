@@ -62,6 +62,7 @@ class StanceIK(WalkingIK):
         self._fresh = False  # kinematics computed at the current q?
         self._errors: dict[str, np.ndarray] | None = None
         self._errors_for: Targets | None = None  # errors are cached per (posture, targets object)
+        self._filled_for: Targets | None = None
         self.last_problem: IKProblem | None = None
 
     # ------------------------------------------------------------------ state
@@ -74,6 +75,7 @@ class StanceIK(WalkingIK):
             self.kin.update(self._q, self.stance, self.T_world_stance)
             self._fresh = True
             self._errors = None
+            self._filled_for = None
 
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
         self._q = np.array(q0, dtype=float)
@@ -114,12 +116,27 @@ class StanceIK(WalkingIK):
         if self._errors is None or self._errors_for is not targets:
             self._errors = self.builder.errors(targets)
             self._errors_for = targets
+            self._filled_for = targets
         return self._errors
+
+    def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray]:
+        """Per-block error norms (masked rows) for the knot loop's check, without building dicts.
+
+        Returns the block names (``swing_foot``, hands/head, ``com``, ``base_orientation``,
+        ``swing_foot_rot``) and their norms [m or rad].
+        """
+        self._refresh()
+        if self._filled_for is not targets:
+            self.builder.fill_errors(targets)
+            self._filled_for = targets
+        return self.builder.block_names, self.builder.block_norms()
 
     def build(self, targets: Targets) -> IKProblem:
         """The problem of the next update (inspectable; arrays reused by the next build)."""
         self._refresh()
-        return self.builder.build(targets, self.measure(targets))
+        filled = self._filled_for is targets
+        self._filled_for = targets
+        return self.builder.build(targets, filled=filled)
 
     def update(self, targets: Targets) -> UpdateInfo:
         t0 = _clock()

@@ -110,6 +110,7 @@ class _Checker:
         self.tol, self.ang_tol = tol, ang_tol
         self._rows: dict[str, np.ndarray] = {}
         self._swing_rows = (slice(0, 3), slice(3, 6))
+        self._thr_cache: dict[tuple[str, ...], tuple[np.ndarray, np.ndarray]] = {}
         if stack is not None:
             for name, spec in stack.tasks.items():
                 if spec.mask is None:
@@ -135,6 +136,32 @@ class _Checker:
                     e = e[rows[name]]
                 out[name] = sqrt(e.dot(e))
         return out
+
+    def evaluate(self, ik: WalkingIK, targets: Targets) -> tuple[bool, float]:
+        """(all checked errors under tolerance, largest checked position error [m]) for ``ik``.
+
+        Uses the solver's vectorised ``error_norms`` when it has one (qpgait's own), else the
+        error dictionary of :meth:`WalkingIK.measure`.
+        """
+        fast = getattr(ik, "error_norms", None)
+        if fast is None:
+            return self.check(self.norms(ik.measure(targets)))
+        names, norms = fast(targets)
+        thr, pos = self._thresholds(names)
+        return bool((norms <= thr).all()), float((norms * pos).max())
+
+    def _thresholds(self, names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+        cached = self._thr_cache.get(names)
+        if cached is None:
+            thr, pos = [], []
+            for name in names:
+                base = "swing_foot" if name == "swing_foot_rot" else name
+                checked = self.names is None or base in self.names
+                angular = name in ("base_orientation", "swing_foot_rot")
+                thr.append((self.ang_tol if angular else self.tol) if checked else np.inf)
+                pos.append(1.0 if checked and not angular else 0.0)
+            cached = self._thr_cache[names] = (np.array(thr), np.array(pos))
+        return cached
 
     def check(self, norms: dict[str, float]) -> tuple[bool, float]:
         """(all under tolerance, largest checked position error [m])."""
@@ -250,9 +277,8 @@ def _solve_knot(
     ik: WalkingIK, targets: Targets, checker: _Checker, settings: WalkSettings, rec: KnotRecord
 ) -> None:
     t0 = _clock()
-    norms = checker.norms(ik.measure(targets))
+    ok, worst = checker.evaluate(ik, targets)
     rec.measure_time_s += _clock() - t0
-    ok, worst = checker.check(norms)
     rec.error_history.append(worst)
     while not ok:
         if rec.updates >= settings.max_updates_per_knot:
@@ -269,15 +295,15 @@ def _solve_knot(
         rec.solve_time_s += info.solve_time_s
         rec.update_times_s.append(info.build_time_s + info.solve_time_s)
         t0 = _clock()
-        norms = checker.norms(ik.measure(targets))
+        ok, worst = checker.evaluate(ik, targets)
         rec.measure_time_s += _clock() - t0
-        ok, worst = checker.check(norms)
         if not np.isfinite(worst):
             rec.failure = "non-finite error (diverged)"
+            ok = False
             break
         rec.error_history.append(worst)
     rec.converged = ok
-    rec.errors = norms
+    rec.errors = checker.norms(ik.measure(targets))  # per-task record, outside the timed path
 
 
 def initial_footholds(robot: Robot, q0: np.ndarray):

@@ -176,9 +176,17 @@ def test_big_robots_shortened(tmp_path, name, leg):
     assert s["distance_walked_m"][0] == pytest.approx(0.18 * leg, rel=0.02)  # one regular advance
 
 
+def test_talos_thinned_walk_shortened(tmp_path):
+    """27 knots per step on Talos (the peers' benchmark walk): ~14 mm per knot, still converges."""
+    status, s = run(tmp_path, SCENARIOS / "talos_thin.yaml", "--max-steps", "2", "--no-figures")
+    assert status == 0, s["failed_knots"]
+    assert s["knots"] == 2 * 27 and s["joint_limit_violations"] == 0
+    assert 1.0 <= s["iterations_per_moving_knot"] <= 2.0
+
+
 def test_every_shipped_scenario_is_tested():
     shipped = {p.stem for p in SCENARIOS.glob("*.yaml")}
-    assert shipped == {"paper24", "paper24_turn", "talos_walk", "g1_walk"}
+    assert shipped == {"paper24", "paper24_turn", "talos_walk", "talos_thin", "g1_walk"}
 
 
 def _write(tmp: Path, text: str) -> Path:

@@ -1,4 +1,4 @@
-"""Every ```python block of every docs/*.md runs (each in a fresh namespace, cwd = repo root)."""
+"""Every ```python block of README.md and docs/*.md runs (each in a fresh namespace, cwd = repo root)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ _BLOCK = re.compile(r"^```python[ \t]*\n(.*?)^```[ \t]*$", re.MULTILINE | re.DOT
 
 def _blocks() -> list[tuple[str, str]]:
     out = []
-    for path in sorted((ROOT / "docs").glob("*.md")):
+    for path in [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]:
         text = path.read_text(encoding="utf-8")
         for i, match in enumerate(_BLOCK.finditer(text)):
             line = text.count("\n", 0, match.start()) + 1

@@ -2,7 +2,8 @@
 
 * ``daqp`` — daqp's own ``daqp.solve`` (dual active set, exact): the default ``qp`` backend.
 * ``proxsuite`` — one ``proxsuite.proxqp.dense.QP`` kept alive per solver, updated in place and
-  warm-started from the previous result, tolerances 1e-10.
+  warm-started from the previous result, eps_abs 1e-8 (tighter costs time and changes no update
+  count; the result is projected onto the limits anyway).
 * anything else qpsolvers finds installed (``osqp``, ``quadprog``, ``clarabel``, ...) through
   ``qpsolvers.solve_qp``; osqp runs with tolerances tightened to 1e-9 and polishing on, so that
   0.2 mm and the limits are met.
@@ -118,7 +119,7 @@ class ProxsuiteBackend(QPBackend):
 
     name = "proxsuite"
 
-    def __init__(self, eps_abs: float = 1e-10, eps_rel: float = 0.0, max_iter: int = 10_000):
+    def __init__(self, eps_abs: float = 1e-8, eps_rel: float = 0.0, max_iter: int = 10_000):
         import proxsuite
 
         self._px = proxsuite

@@ -284,3 +284,65 @@ def test_masked_task_uses_only_its_rows():
     ik.start(robot.q_home, "left", np.eye(4))
     p = ik.build(shifted_targets(robot, 0.0, 0.002))
     assert p.J.shape == (5, robot.nv)
+
+
+def test_general_frame_tasks_for_task_space_control():
+    """Library use without walking: position, orientation and pose tasks on arbitrary frames."""
+    robot = robot_by_name("talos")
+    stack = parse_task_stack(
+        {
+            "tasks": {
+                "com": {"weight": 1e3},
+                "base_orientation": {"weight": 1e3},
+                "posture": {"weight": 1e-4},
+            },
+            "frames": {
+                "elbow": {"frame": "arm_left_4_link", "type": "position", "weight": 10.0},
+                "gaze": {"frame": "head_2_link", "type": "orientation", "weight": 1.0},
+                "right_wrist": {"frame": "arm_right_7_link", "type": "pose", "weight": 10.0},
+            },
+        }
+    )
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    ws = world_state(robot, robot.q_home, "left")
+    kin = ik.kin
+    kin.update(robot.q_home, "left", np.eye(4))
+    T_elbow = kin.frame_pose(robot.model.getFrameId("arm_left_4_link"))
+    T_head = kin.frame_pose(robot.model.getFrameId("head_2_link"))
+    T_wrist = kin.frame_pose(robot.model.getFrameId("arm_right_7_link"))
+    import pinocchio as pin
+
+    T_wrist_target = T_wrist.copy()
+    T_wrist_target[:3, 3] += [0.03, 0.0, 0.02]
+    T_wrist_target[:3, :3] = pin.rpy.rpyToMatrix(0.0, 0.1, 0.0) @ T_wrist[:3, :3]
+    targets = Targets(
+        R_world_base=ws.R_world_base,
+        p_world_com=ws.p_world_com,
+        q_posture=robot.q_home,
+        frames={
+            "elbow": T_elbow[:3, 3] + [0.0, 0.02, 0.0],
+            "gaze": pin.rpy.rpyToMatrix(0.0, 0.0, 0.15) @ T_head[:3, :3],
+            "right_wrist": T_wrist_target,
+        },
+    )
+    first = ik.measure(targets)
+    assert set(first) >= {"elbow", "gaze", "right_wrist", "com"} and first["right_wrist"].shape == (6,)
+    for _ in range(6):
+        ik.update(targets)
+    err = ik.measure(targets)
+    assert np.linalg.norm(err["elbow"]) < 1e-4 < np.linalg.norm(first["elbow"])
+    assert np.linalg.norm(err["gaze"]) < 1e-3 < np.linalg.norm(first["gaze"])
+    assert np.linalg.norm(err["right_wrist"]) < 1e-3
+    assert np.linalg.norm(err["com"]) < 1e-4  # the stance leg keeps the CoM while the arms move
+
+
+def test_frame_task_validation():
+    robot = robot_by_name("paper24")
+    stack = parse_task_stack({"frames": {"x": {"frame": "no_such_frame"}}})
+    with pytest.raises(UnknownNameError, match="no_such_frame"):
+        make_solver("qp", robot, stack)
+    with pytest.raises(InputError, match="mask"):
+        parse_task_stack({"frames": {"x": {"frame": "l_hand", "type": "position", "mask": [4]}}})
+    with pytest.raises(InputError, match="clashes"):
+        parse_task_stack({"frames": {"com": {"frame": "l_hand"}}})

@@ -24,9 +24,7 @@ def world_quantities(robot, q, stance, T_ws):
 
 def finite_difference_blocks(robot, q, stance, T_ws=None):
     """Central differences of world quantities with the stance foot held at T_ws."""
-    cols = {
-        k: [] for k in ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head")
-    }
+    cols = {k: [] for k in ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head")}
     for i in range(robot.nv):
         dq = np.zeros(robot.nv)
         dq[i] = EPS
@@ -53,9 +51,7 @@ def test_fjacobian_matches_finite_differences(name, stance):
     for trial in range(2):
         q = random_posture(robot, rng)
         # a non-trivial world pose of the stance foot too
-        T_ws = pin.SE3(
-            pin.rpy.rpyToMatrix(0.0, 0.0, rng.uniform(-1, 1)), rng.uniform(-1, 1, 3)
-        ).homogeneous
+        T_ws = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, rng.uniform(-1, 1)), rng.uniform(-1, 1, 3)).homogeneous
         T = None if trial == 0 else T_ws
         blocks = {k: v.copy() for k, v in row_blocks(robot, q, stance, "fjacobian", T).items()}
         fd = finite_difference_blocks(robot, q, stance, T)
@@ -77,9 +73,7 @@ def test_matches_floating_base_elimination(name):
         parent = fb.frames[fb.getFrameId(extra.parent)]
         M = parent.placement * pin.SE3(pin.rpy.rpyToMatrix(*extra.rpy), np.array(extra.xyz))
         fb.addFrame(
-            pin.Frame(
-                name_, parent.parentJoint, fb.getFrameId(extra.parent), M, pin.FrameType.OP_FRAME
-            )
+            pin.Frame(name_, parent.parentJoint, fb.getFrameId(extra.parent), M, pin.FrameType.OP_FRAME)
         )
     data = fb.createData()
     rng = np.random.default_rng(7)
@@ -105,14 +99,10 @@ def test_matches_floating_base_elimination(name):
     np.testing.assert_allclose(blocks["swing_foot"], reduce(Jsw), atol=1e-9)
     Jcom = pin.jacobianCenterOfMass(fb, data, q_fb)
     np.testing.assert_allclose(blocks["com"], reduce(Jcom), atol=1e-9)
-    Jb = pin.getFrameJacobian(
-        fb, data, fb.getFrameId(robot.frames["base"]), pin.LOCAL_WORLD_ALIGNED
-    )
+    Jb = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames["base"]), pin.LOCAL_WORLD_ALIGNED)
     np.testing.assert_allclose(blocks["base_orientation"], reduce(Jb)[3:], atol=1e-9)
     for key in ("left_hand", "right_hand", "head"):
-        Jp = pin.getFrameJacobian(
-            fb, data, fb.getFrameId(robot.frames[key]), pin.LOCAL_WORLD_ALIGNED
-        )
+        Jp = pin.getFrameJacobian(fb, data, fb.getFrameId(robot.frames[key]), pin.LOCAL_WORLD_ALIGNED)
         np.testing.assert_allclose(blocks[key], reduce(Jp)[:3], atol=1e-9)
     # and the whole-robot CoM (root link included) agrees with the free-flyer model's
     np.testing.assert_allclose(ws.p_world_com, pin.centerOfMass(fb, data, q_fb), atol=1e-12)
@@ -147,9 +137,7 @@ def test_block_structure_zeros(paper24):
     assert np.abs(b["left_hand"][:, idx["torso"]]).max() > 1e-3  # torso columns (erratum 17)
     assert np.all(b["base_orientation"][:, np.setdiff1d(np.arange(robot.nv), idx["left_leg"])] == 0)
     # stance columns of the base orientation are the negated joint axes (eq. 23): unit norm
-    np.testing.assert_allclose(
-        np.linalg.norm(b["base_orientation"][:, idx["left_leg"]], axis=0), 1.0
-    )
+    np.testing.assert_allclose(np.linalg.norm(b["base_orientation"][:, idx["left_leg"]], axis=0), 1.0)
 
 
 def test_com_grouped_form_eq33_35(paper24):
@@ -166,9 +154,7 @@ def test_com_grouped_form_eq33_35(paper24):
     pin.forwardKinematics(model, data, q)
     # per-link masses/CoMs in the world, root link included
     masses = np.array([I.mass for I in model.inertias])
-    coms = np.array(
-        [R @ (data.oMi[i].act(model.inertias[i].lever)) + p for i in range(model.njoints)]
-    )
+    coms = np.array([R @ (data.oMi[i].act(model.inertias[i].lever)) + p for i in range(model.njoints)])
     M = masses.sum()
     stance_joints = [model.getJointId(j) for j in robot.limbs["left_leg"]]
     for col in range(robot.nv):
@@ -216,12 +202,8 @@ def test_literal_eq20_without_lever_arm_fails(paper24):
     J_correct = kin.row_blocks()["swing_foot"][:3]
     data = kin.data
     R = kin.T_world_base[:3, :3]
-    J_sw = pin.getFrameJacobian(
-        robot.model, data, robot.frame_ids["right_foot"], pin.LOCAL_WORLD_ALIGNED
-    )
-    J_st = pin.getFrameJacobian(
-        robot.model, data, robot.frame_ids["left_foot"], pin.LOCAL_WORLD_ALIGNED
-    )
+    J_sw = pin.getFrameJacobian(robot.model, data, robot.frame_ids["right_foot"], pin.LOCAL_WORLD_ALIGNED)
+    J_st = pin.getFrameJacobian(robot.model, data, robot.frame_ids["left_foot"], pin.LOCAL_WORLD_ALIGNED)
     J_literal = R @ (J_sw[:3] - J_st[:3])  # V_world = V_local − V_fixed,local (eq. 20 as printed)
     fd = finite_difference_blocks(robot, q, "left")["swing_foot"][:3]
     assert np.abs(J_correct - fd).max() < 1e-6
@@ -244,3 +226,36 @@ def test_bad_arguments(paper24):
         row_blocks(paper24, paper24.q_home, "middle")
     with pytest.raises(UnknownNameError, match="fjacobian"):
         row_blocks(paper24, paper24.q_home, "left", kind="floating")
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_frame_jacobian_of_any_frame_matches_finite_differences(name):
+    """General frames, the stance leg's own included (its knee), with the stance foot fixed."""
+    robot = robot_by_name(name)
+    kin = StanceKinematics(robot)
+    rng = np.random.default_rng(21)
+    q = random_posture(robot, rng)
+    T_ws = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, 0.4), np.array([0.1, 0.2, 0.0])).homogeneous
+    knee = robot.limbs["left_leg"][3]
+    frames = [
+        robot.model.frames[i].name for i in range(1, robot.model.nframes, max(1, robot.model.nframes // 6))
+    ]
+    for frame in {*frames, knee}:
+        fid = robot.model.getFrameId(frame)
+        kin.update(q, "left", T_ws)
+        J = kin.frame_jacobian(fid).copy()
+        fd = np.zeros_like(J)
+        for i in range(robot.nv):
+            dq = np.zeros(robot.nv)
+            dq[i] = EPS
+            kin.update(q + dq, "left", T_ws)
+            A = kin.frame_pose(fid)
+            kin.update(q - dq, "left", T_ws)
+            B = kin.frame_pose(fid)
+            fd[:3, i] = (A[:3, 3] - B[:3, 3]) / (2 * EPS)
+            fd[3:, i] = pin.log3(A[:3, :3] @ B[:3, :3].T) / (2 * EPS)
+        np.testing.assert_allclose(J, fd, atol=1e-6, err_msg=frame)
+    # the conventional Jacobian of a frame off the stance leg has no stance-leg columns
+    kin.update(q, "left", T_ws)
+    J_cv = kin.frame_jacobian(robot.frame_ids["left_hand"], "conventional")
+    assert np.all(J_cv[:, robot.limb_index["left_leg"]] == 0.0)

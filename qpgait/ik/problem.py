@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from qpgait.errors import UnknownNameError
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics
@@ -116,6 +117,20 @@ class ProblemBuilder:
         ]
         self.skipped = [name for name in stack.tasks if name != "posture" and name not in self._layout]
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
+        # general frame tasks: (name, spec, frame id, rows of the 6-row frame Jacobian they use)
+        self.frame_tasks = []
+        for name, spec in stack.frames.items():
+            if not self.robot.model.existFrame(spec.frame):
+                raise UnknownNameError(
+                    f"frame task {name!r}: frame {spec.frame!r} is not in robot {self.robot.name}"
+                )
+            base_rows = {"position": np.arange(3), "orientation": np.arange(3, 6), "pose": np.arange(6)}[
+                spec.type
+            ]
+            rows = base_rows if spec.mask is None else base_rows[np.asarray(spec.mask, dtype=int)]
+            self.frame_tasks.append((name, spec, self.robot.model.getFrameId(spec.frame), rows))
+            self._rows[name] = np.arange(len(rows))
+        self._frame_err: dict[str, np.ndarray] = {}
         self._E = np.zeros(3 * (k + 4))  # errors laid out like the stacked Jacobian rows
         self._row_keep = np.ones(3 * (k + 4))
         for name, spec in self.tasks:
@@ -125,7 +140,7 @@ class ProblemBuilder:
                 self._row_keep[rows[self._rows[name]]] = 1.0
         self._names = {n for n, _ in self.tasks}
         self._targets: Targets | None = None
-        self.dense = all(
+        self.dense = not self.frame_tasks and all(
             spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
         )
         if self.dense:
@@ -147,6 +162,8 @@ class ProblemBuilder:
         self._problem: IKProblem | None = None
 
     def _rows_of(self, name: str) -> int:
+        if name in self.stack.frames:
+            return len(self._rows[name])
         return self.robot.nv if name == "posture" else (6 if name == "swing_foot" else 3)
 
     def _row_index(self, name: str, spec) -> np.ndarray:
@@ -156,7 +173,7 @@ class ProblemBuilder:
     def _slices(self, tasks) -> tuple[dict[str, slice], int]:
         out, m = {}, 0
         for name, spec in tasks:
-            n = self._rows_of(name) if spec.mask is None else len(spec.mask)
+            n = self._rows_of(name) if spec.mask is None or name in self.stack.frames else len(spec.mask)
             out[name] = slice(m, m + n)
             m += n
         return out, m
@@ -172,15 +189,22 @@ class ProblemBuilder:
             int
         )
         # posture rows are constant (identity): after the block rows, written once
-        order = soft_names + [n for n, s in self.tasks if s.priority == "soft" and n == "posture"]
-        horder = hard_names + [n for n, s in self.tasks if s.priority == "hard" and n == "posture"]
-        self.soft_slices, m = self._slices([(n, self.stack.tasks[n]) for n in order])
-        self.hard_slices, p = self._slices([(n, self.stack.tasks[n]) for n in horder])
+        frame_soft = [n for n, sp, _, _ in self.frame_tasks if sp.priority == "soft"]
+        frame_hard = [n for n, sp, _, _ in self.frame_tasks if sp.priority == "hard"]
+        order = (
+            soft_names + frame_soft + [n for n, s in self.tasks if s.priority == "soft" and n == "posture"]
+        )
+        horder = (
+            hard_names + frame_hard + [n for n, s in self.tasks if s.priority == "hard" and n == "posture"]
+        )
+        specs = {**self.stack.tasks, **self.stack.frames}
+        self.soft_slices, m = self._slices([(n, specs[n]) for n in order])
+        self.hard_slices, p = self._slices([(n, specs[n]) for n in horder])
         self.J = np.zeros((m, nv))
         self.e = np.zeros(m)
         self.w = np.zeros(m)
         for name in order:
-            self.w[self.soft_slices[name]] = self.stack.tasks[name].weight
+            self.w[self.soft_slices[name]] = specs[name].weight
         self.J_eq = np.zeros((p, nv))
         self.e_eq = np.zeros(p)
         for table, target in ((self.soft_slices, self.J), (self.hard_slices, self.J_eq)):
@@ -280,6 +304,23 @@ class ProblemBuilder:
             out["com"] = E[3 * (k + 1) : 3 * (k + 2)]
         if has["posture"]:
             out["posture"] = targets.q_posture - kin.q
+        self._frame_err = {}
+        for name, spec, fid, _rows in self.frame_tasks:
+            target = targets.frames.get(name)
+            if target is None:
+                continue
+            T = kin.frame_pose(fid)
+            target = np.asarray(target, dtype=float)
+            if spec.type == "position":
+                err = target - T[:3, 3]
+            elif spec.type == "orientation":
+                err = _log3(target[:3, :3] @ T[:3, :3].T)
+            else:
+                err = np.concatenate([target[:3, 3] - T[:3, 3], _log3(target[:3, :3] @ T[:3, :3].T)])
+            if spec.mask is not None:
+                err = err[np.asarray(spec.mask, dtype=int)]
+            out[name] = err
+            self._frame_err[name] = err
         return out
 
     # ------------------------------------------------------------------ problem
@@ -341,6 +382,16 @@ class ProblemBuilder:
         if nh:
             np.take(S, self._hard_src, axis=0, out=self.J_eq[:nh])
             np.take(E, self._hard_src, out=self.e_eq[:nh])
+        if self.frame_tasks:
+            if not filled:
+                self.errors(targets)
+            kind = self.stack.jacobian
+            for name, _spec, fid, rows in self.frame_tasks:
+                hard = name in self.hard_slices
+                sl = self.hard_slices[name] if hard else self.soft_slices[name]
+                (self.J_eq if hard else self.J)[sl] = kin.frame_jacobian(fid, kind)[rows]
+                err = self._frame_err.get(name)
+                (self.e_eq if hard else self.e)[sl] = 0.0 if err is None else err
         post = None if targets.q_posture is None else targets.q_posture - q
         for table, vec in ((self.soft_slices, self.e), (self.hard_slices, self.e_eq)):
             sl = table.get("posture")

@@ -119,12 +119,14 @@ class StanceIK(WalkingIK):
             self._filled_for = targets
         return self._errors
 
-    def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray]:
+    def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray] | None:
         """Per-block error norms (masked rows) for the knot loop's check, without building dicts.
 
         Returns the block names (``swing_foot``, hands/head, ``com``, ``base_orientation``,
         ``swing_foot_rot``) and their norms [m or rad].
         """
+        if self.builder.frame_tasks:
+            return None  # frame tasks are checked through measure()'s dictionary
         self._refresh()
         if self._filled_for is not targets:
             self.builder.fill_errors(targets)

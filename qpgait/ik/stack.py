@@ -13,6 +13,8 @@ A stack is read from YAML (the top-level ``tasks/`` folder ships ``fjacobian.yam
       right_hand: {weight: 1.0}
       head: {weight: 1.0, mask: [0, 1]}      # rows kept (here x and y)
       posture: {weight: 1.0e-4}
+    frames:                                  # optional: tasks on any model frame
+      left_elbow: {frame: arm_left_4_link, type: position, weight: 1.0, converge: false}
 
 Weights multiply squared errors in SI units (m for positions, rad for angles).
 """
@@ -23,7 +25,7 @@ from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from qpgait.errors import InputError, UnknownNameError
 
@@ -60,6 +62,22 @@ class TaskSpec(BaseModel):
     converge: bool = True
 
 
+FRAME_TASK_ROWS = {"position": 3, "orientation": 3, "pose": 6}
+
+
+class FrameTaskSpec(TaskSpec):
+    """A task on any frame of the model (for task-space control beyond the chapter's blocks).
+
+    Attributes:
+        frame: frame name in the robot model.
+        type: ``position`` (3 rows, m), ``orientation`` (3 rows, rad) or ``pose`` (6: position then
+            orientation), all in the world frame with the stance foot as root.
+    """
+
+    frame: str
+    type: Literal["position", "orientation", "pose"] = "position"
+
+
 class TaskStack(BaseModel):
     """A validated task stack (see the module docstring)."""
 
@@ -67,8 +85,26 @@ class TaskStack(BaseModel):
 
     jacobian: Literal["fjacobian", "conventional"] = "fjacobian"
     regularization: float = Field(1e-6, ge=0, allow_inf_nan=False)
-    tasks: dict[str, TaskSpec]
+    tasks: dict[str, TaskSpec] = Field(default_factory=dict)
+    frames: dict[str, FrameTaskSpec] = Field(default_factory=dict)
     name: str = ""
+
+    @field_validator("frames")
+    @classmethod
+    def _frames(cls, frames: dict[str, FrameTaskSpec]) -> dict[str, FrameTaskSpec]:
+        for name, spec in frames.items():
+            if name in TASK_NAMES:
+                raise ValueError(f"frame task {name!r} clashes with a block task; pick another name")
+            rows = FRAME_TASK_ROWS[spec.type]
+            if spec.mask is not None and (
+                not spec.mask
+                or any(not 0 <= r < rows for r in spec.mask)
+                or len(set(spec.mask)) != len(spec.mask)
+            ):
+                raise ValueError(
+                    f"frame task {name}: mask must list distinct rows in 0..{rows - 1}, got {list(spec.mask)}"
+                )
+        return frames
 
     @field_validator("tasks")
     @classmethod
@@ -86,9 +122,13 @@ class TaskStack(BaseModel):
                     raise ValueError(
                         f"task {name}: mask must list distinct rows in 0..{rows - 1}, got {list(spec.mask)}"
                     )
-        if not tasks:
-            raise ValueError("a task stack needs at least one task")
         return tasks
+
+    @model_validator(mode="after")
+    def _not_empty(self) -> TaskStack:
+        if not self.tasks and not self.frames:
+            raise ValueError("a task stack needs at least one task")
+        return self
 
     def with_jacobian(self, kind: str) -> TaskStack:
         """Same stack with another Jacobian kind."""
@@ -123,9 +163,7 @@ def load_task_stack(name_or_path: str | Path) -> TaskStack:
         path = TASKS_DIR / path.name
     if not path.is_file():
         shipped = sorted(p.stem for p in TASKS_DIR.glob("*.yaml"))
-        raise UnknownNameError(
-            f"task stack not found: {name_or_path} (shipped: {', '.join(shipped)})"
-        )
+        raise UnknownNameError(f"task stack not found: {name_or_path} (shipped: {', '.join(shipped)})")
     try:
         doc = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:

@@ -17,6 +17,8 @@ class Targets:
         p_world_com: centre-of-mass position target [m], (3,).
         points: frame-origin position targets [m] by key (``left_hand``, ``right_hand``, ``head``).
         q_posture: posture regularisation target [rad], (nq,).
+        frames: targets of the stack's frame tasks by task name: (3,) position [m], 3×3
+            orientation or 4×4 pose, as the task's ``type``.
     """
 
     R_world_base: np.ndarray | None = None
@@ -24,3 +26,4 @@ class Targets:
     p_world_com: np.ndarray | None = None
     points: dict[str, np.ndarray] = field(default_factory=dict)
     q_posture: np.ndarray | None = None
+    frames: dict[str, np.ndarray] = field(default_factory=dict)

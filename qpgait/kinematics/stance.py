@@ -292,6 +292,43 @@ class StanceKinematics:
         out[3 * npos - 3 : 3 * npos] += R @ (self._com_scale * data.Jcom)
         return out
 
+    def frame_pose(self, frame_id: int) -> np.ndarray:
+        """World pose (4×4) of any model frame for the last update."""
+        self._require()
+        return self.T_world_base @ self.data.oMf[frame_id].homogeneous
+
+    def frame_jacobian(self, frame_id: int, kind: str = "fjacobian") -> np.ndarray:
+        """World-frame Jacobian (6, nv) of any model frame: origin velocity, then angular velocity.
+
+        With the stance foot ``S`` fixed, ``v = R_WB [v_x − v_S − ω_S × (x − p_S)]`` and
+        ``ω = R_WB (ω_x − ω_S)`` — the floating-base elimination, valid for every frame, the stance
+        leg's own included. ``kind="conventional"`` drops the stance-leg columns (eq. 18) unless
+        the frame itself is on the stance leg (its own chain).
+        """
+        if kind not in KINDS:
+            _check_kind(kind)
+        self._require()
+        model, data = self.model, self.data
+        J_x = pin.getFrameJacobian(model, data, frame_id, pin.LOCAL_WORLD_ALIGNED)
+        cols = self._support_cols[self.stance]
+        on_stance_leg = (
+            self._mask_stance[self.stance][
+                [model.idx_vs[j] for j in model.supports[model.frames[frame_id].parentJoint] if j > 0]
+            ].any()
+            if model.frames[frame_id].parentJoint > 0
+            else False
+        )
+        if kind == "fjacobian" or on_stance_leg:
+            J_s = pin.getFrameJacobian(model, data, self._foot_id[self.stance], pin.LOCAL_WORLD_ALIGNED)
+            lever = data.oMf[frame_id].translation - data.oMf[self._foot_id[self.stance]].translation
+            J = J_x - J_s
+            J[:3] += (lever @ _LEVI).reshape(3, 3) @ J_s[3:]  # −ω_S × (x − p_S) = [x − p_S]× ω_S
+        else:
+            J = J_x.copy()
+            J[:, cols] = 0.0
+        R = self.T_world_base[:3, :3]
+        return (R @ J.reshape(2, 3, -1)).reshape(6, -1)
+
     def row_blocks(self, kind: str = "fjacobian") -> dict[str, np.ndarray]:
         """The chapter's row blocks (world-frame Jacobians, each (rows, nv)) for the last update.
 

@@ -111,7 +111,18 @@ class _Checker:
         self._rows: dict[str, np.ndarray] = {}
         self._swing_rows = (slice(0, 3), slice(3, 6))
         self._thr_cache: dict[tuple[str, ...], tuple[np.ndarray, np.ndarray]] = {}
+        self._angular = {"base_orientation", "swing_foot_rot"}
+        self._split: set[str] = set()  # 6-row tasks reported as <name> (position) and <name>_rot
         if stack is not None:
+            names_frames = {n for n, sp in stack.frames.items() if sp.converge}
+            if self.names is not None:
+                self.names |= names_frames
+            for name, spec in stack.frames.items():
+                if spec.type == "orientation":
+                    self._angular.add(name)
+                elif spec.type == "pose" and spec.mask is None:
+                    self._split.add(name)
+                    self._angular.add(f"{name}_rot")
             for name, spec in stack.tasks.items():
                 if spec.mask is None:
                     continue
@@ -131,6 +142,10 @@ class _Checker:
                 p, r = e[self._swing_rows[0]], e[self._swing_rows[1]]
                 out["swing_foot"] = sqrt(p.dot(p))
                 out["swing_foot_rot"] = sqrt(r.dot(r))
+            elif name in self._split:
+                p, r = e[:3], e[3:]
+                out[name] = sqrt(p.dot(p))
+                out[f"{name}_rot"] = sqrt(r.dot(r))
             else:
                 if name in rows:
                     e = e[rows[name]]
@@ -144,9 +159,10 @@ class _Checker:
         error dictionary of :meth:`WalkingIK.measure`.
         """
         fast = getattr(ik, "error_norms", None)
-        if fast is None:
+        result = None if fast is None else fast(targets)
+        if result is None:
             return self.check(self.norms(ik.measure(targets)))
-        names, norms = fast(targets)
+        names, norms = result
         thr, pos = self._thresholds(names)
         return bool((norms <= thr).all()), float((norms * pos).max())
 
@@ -167,10 +183,10 @@ class _Checker:
         """(all under tolerance, largest checked position error [m])."""
         ok, worst = True, 0.0
         for name, v in norms.items():
-            base = "swing_foot" if name == "swing_foot_rot" else name
+            base = name[:-4] if name.endswith("_rot") else name
             if self.names is not None and base not in self.names:
                 continue
-            angular = name in ("base_orientation", "swing_foot_rot")
+            angular = name in self._angular
             if angular:
                 ok = ok and v <= self.ang_tol
             else:

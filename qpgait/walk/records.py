@@ -134,11 +134,7 @@ class WalkResult:
         drift = [k.stance_drift_m for k in self.knots]
         viol = [k.limit_violation_rad for k in self.knots]
         swing_final = [k.p_world_com for k in self.knots if k.p_world_com is not None]
-        walked = (
-            (swing_final[-1][:2] - swing_final[0][:2]).tolist()
-            if len(swing_final) > 1
-            else [0.0, 0.0]
-        )
+        walked = (swing_final[-1][:2] - swing_final[0][:2]).tolist() if len(swing_final) > 1 else [0.0, 0.0]
         return {
             "robot": self.robot,
             "dof": self.dof,
@@ -151,9 +147,7 @@ class WalkResult:
             "moving_knots": len(moving),
             "iterations_total": self.iterations_total,
             "iterations_moving_knots": int(sum(k.updates for k in moving)),
-            "iterations_per_moving_knot": (sum(k.updates for k in moving) / len(moving))
-            if moving
-            else 0.0,
+            "iterations_per_moving_knot": (sum(k.updates for k in moving) / len(moving)) if moving else 0.0,
             "iterations_per_step": [int(v) for v in self.per_step("updates")],
             "iterations_per_knot_max": max((k.updates for k in self.knots), default=0),
             "compute_time_s": self.compute_time_s,

@@ -60,13 +60,15 @@ def test_updates_converge_quadratically(name, solver):
 
 
 @pytest.mark.parametrize("solver", QP_SOLVERS)
-def test_hard_limits_never_exceeded(solver):
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_hard_limits_never_exceeded(name, solver):
     """A target far out of reach drives joints into their limits: they stay inside to 1e-9."""
-    robot = robot_by_name("paper24")
+    robot = robot_by_name(name)
     stack = load_task_stack("fjacobian")
     ik = make_solver(solver, robot, stack)
     ik.start(robot.q_home, "left", np.eye(4))
-    tg = shifted_targets(robot, dx=0.3, dcom=0.1)
+    s = robot.leg_length / 0.281
+    tg = shifted_targets(robot, dx=0.3 * s, dcom=0.1 * s)
     for _ in range(15):
         ik.update(tg)
         q = ik.q

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from qpgait.ik.targets import Targets
 
 
-@dataclass(frozen=True)
-class UpdateInfo:
+class UpdateInfo(NamedTuple):
     """Timing and status of one IK update.
 
     Attributes:

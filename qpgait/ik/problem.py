@@ -61,7 +61,8 @@ class IKProblem:
         """``(H, g)`` of ``½ xᵀHx + gᵀx`` (the factor 2 dropped: same minimiser)."""
         Jw = self.J * self.w[:, None]
         H = Jw.T @ self.J
-        H.flat[:: H.shape[0] + 1] += self.mu
+        if self.mu:
+            H.ravel()[:: H.shape[0] + 1] += self.mu  # H is a fresh C-contiguous array: a view
         return H, -(Jw.T @ self.e)
 
     def objective(self, dq: np.ndarray) -> float:
@@ -139,6 +140,7 @@ class ProblemBuilder:
                 self._row_keep[rows] = 0.0
                 self._row_keep[rows[self._rows[name]]] = 1.0
         self._names = {n for n, _ in self.tasks}
+        self._block_names = ("swing_foot", *kin.point_keys, "com", "base_orientation", "swing_foot_rot")
         self._targets: Targets | None = None
         self.dense = not self.frame_tasks and all(
             spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
@@ -277,7 +279,7 @@ class ProblemBuilder:
     @property
     def block_names(self) -> tuple[str, ...]:
         """Names of the 3-row blocks of :meth:`fill_errors` (``swing_foot_rot`` = its orientation)."""
-        return ("swing_foot", *self.kin.point_keys, "com", "base_orientation", "swing_foot_rot")
+        return self._block_names
 
     def block_norms(self) -> np.ndarray:
         """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""

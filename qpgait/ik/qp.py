@@ -235,10 +235,11 @@ class BoxFirstBackend(QPBackend):
     def solve(self, problem: IKProblem) -> np.ndarray:
         H, g = problem.hessian()
         if problem.J_eq.shape[0] == 0 and not self._bound_active:
-            _c, x, info = self._posv(H.copy(), -g)
+            _c, x, info = self._posv(H, -g, overwrite_a=1, overwrite_b=1)  # factorises H in place
             if info == 0 and (x >= problem.lb).all() and (x <= problem.ub).all():
                 self.fast_solves += 1
                 return x
+            H, g = problem.hessian()
         self.fallback_solves += 1
         try:
             x = self.fallback.solve(problem, H, g)

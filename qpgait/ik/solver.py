@@ -56,6 +56,8 @@ class StanceIK(WalkingIK):
         self.kin = StanceKinematics(robot)
         self.builder = ProblemBuilder(self.kin, stack, step_limit=step_limit)
         self.project = isinstance(step, QPBackend) if project is None else project
+        self._q_min, self._q_max = robot.q_min, robot.q_max
+        self._is_qp = isinstance(step, QPBackend)
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -144,10 +146,10 @@ class StanceIK(WalkingIK):
         t0 = _clock()
         problem = self.build(targets)
         t1 = _clock()
-        dq = self.step.solve(problem) if isinstance(self.step, QPBackend) else self.step(problem)
+        dq = self.step.solve(problem) if self._is_qp else self.step(problem)
         q = self._q + dq
-        if self.project:
-            np.clip(q, self.robot.q_min, self.robot.q_max, out=q)
+        if self.project:  # onto the limits: they hold to round-off whatever the backend's tolerance
+            np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
         self._q = q
         self._fresh = False
         self.last_problem = problem

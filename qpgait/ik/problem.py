@@ -141,6 +141,10 @@ class ProblemBuilder:
                 self._row_keep[rows[self._rows[name]]] = 1.0
         self._names = {n for n, _ in self.tasks}
         self._block_names = ("swing_foot", *kin.point_keys, "com", "base_orientation", "swing_foot_rot")
+        self._point_rows = [(key, 1 + n) for n, key in enumerate(kin.point_keys)]
+        self._task_names = [n for n, _ in self.tasks]
+        self._P_buf = np.zeros((k + 2, 3))
+        self._pos_mask_buf = np.zeros(k + 2, dtype=bool)
         self._targets: Targets | None = None
         self.dense = not self.frame_tasks and all(
             spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
@@ -220,31 +224,39 @@ class ProblemBuilder:
     # ------------------------------------------------------------------ errors
     def _cache_targets(self, targets: Targets) -> None:
         """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
-        kin = self.kin
         names = self._names
-        P = np.zeros((self._k + 2, 3))
+        P = self._P_buf  # rewritten in full below; rows without a target are unused (mask)
+        T_sw, p_com, R_base = targets.T_world_swing, targets.p_world_com, targets.R_world_base
+        has_sw = T_sw is not None and "swing_foot" in names
+        has_com = p_com is not None and "com" in names
         has = {
-            "swing_foot": "swing_foot" in names and targets.T_world_swing is not None,
-            "com": "com" in names and targets.p_world_com is not None,
-            "base_orientation": "base_orientation" in names and targets.R_world_base is not None,
-            "posture": "posture" in names and targets.q_posture is not None,
+            "swing_foot": has_sw,
+            "com": has_com,
+            "base_orientation": R_base is not None and "base_orientation" in names,
+            "posture": targets.q_posture is not None and "posture" in names,
         }
-        if targets.T_world_swing is not None:
-            P[0] = targets.T_world_swing[:3, 3]
-            self._R_swing = np.asarray(targets.T_world_swing[:3, :3])
+        mask = self._pos_mask_buf
+        mask[0] = has_sw
+        if T_sw is not None:
+            P[0] = T_sw[:3, 3]
+            self._R_swing = T_sw[:3, :3]
+        points = targets.points
         self._points = []
-        for n, key in enumerate(kin.point_keys):
-            t = targets.points.get(key)
-            has[key] = key in names and t is not None
-            if has[key]:
-                P[1 + n] = t
-                self._points.append((key, 1 + n))
-        if targets.p_world_com is not None:
-            P[-1] = targets.p_world_com
-        self._R_base = None if targets.R_world_base is None else np.asarray(targets.R_world_base)
+        for key, row in self._point_rows:
+            t = points.get(key)
+            ok = t is not None and key in names
+            has[key] = ok
+            mask[row] = ok
+            if ok:
+                P[row] = t
+                self._points.append((key, row))
+        mask[-1] = has_com
+        if p_com is not None:
+            P[-1] = p_com
+        self._R_base = R_base
         # a task without a target asks to keep its quantity still: its error rows stay 0
-        self._pos_mask = np.repeat([has["swing_foot"]] + [has[k] for k in kin.point_keys] + [has["com"]], 3)
-        self._all_targets = all(has[n] for n, _ in self.tasks)
+        self._all_targets = all(has[n] for n in self._task_names)
+        self._pos_mask = np.repeat(mask, 3) if not self._all_targets else None
         self._has = has
         self._P = P
         self._targets = targets

@@ -348,3 +348,24 @@ def test_frame_task_validation():
         parse_task_stack({"frames": {"x": {"frame": "l_hand", "type": "position", "mask": [4]}}})
     with pytest.raises(InputError, match="clashes"):
         parse_task_stack({"frames": {"com": {"frame": "l_hand"}}})
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
+    """`qp` (fused unconstrained step, daqp when a bound is hit) gives daqp's solution exactly."""
+    robot = robot_by_name(name)
+    stack = load_task_stack("fjacobian")
+    s = robot.leg_length / 0.281
+    counts = []
+    for dx in (0.005 * s, 0.3 * s):  # reachable (no bound active), then far (bounds active)
+        tg = shifted_targets(robot, dx=dx, dcom=dx / 3)
+        fast, ref = make_solver("qp", robot, stack), make_solver("qp:daqp", robot, stack)
+        for ik in (fast, ref):
+            ik.start(robot.q_home, "left", np.eye(4))
+        for _ in range(6):
+            fast.update(tg)
+            ref.update(tg)
+            np.testing.assert_allclose(fast.q, ref.q, atol=1e-8)
+        counts.append((fast.step.fast_solves, fast.step.fallback_solves))
+    assert counts[0] == (6, 0)  # nothing active: the unconstrained step every time
+    assert counts[1][1] > 0  # a bound active: daqp solved the QP

@@ -134,6 +134,7 @@ class ProblemBuilder:
         self._frame_err: dict[str, np.ndarray] = {}
         self._E = np.zeros(3 * (k + 4))  # errors laid out like the stacked Jacobian rows
         self._row_keep = np.ones(3 * (k + 4))
+        self._block_sum = np.kron(np.eye(k + 4), np.ones((3, 1)))
         for name, spec in self.tasks:
             if name != "posture" and spec.mask is not None:
                 rows = self._layout[name]
@@ -296,7 +297,7 @@ class ProblemBuilder:
     def block_norms(self) -> np.ndarray:
         """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""
         Em = self._E * self._row_keep
-        return np.sqrt((Em * Em).reshape(-1, 3).sum(axis=1))
+        return np.sqrt((Em * Em) @ self._block_sum)  # sums each block's 3 squared rows
 
     def errors(self, targets: Targets) -> dict[str, np.ndarray]:
         """Errors (target − current, world frame) of the stack's tasks that have a target.
@@ -353,6 +354,26 @@ class ProblemBuilder:
             lb, ub = lo, hi
         return lb, ub
 
+    def dense_problem(self, S: np.ndarray) -> IKProblem:
+        """The dense problem (every task a soft, unmasked block) over ``S = kin.stacked()``.
+
+        Its ``J`` is ``S`` itself, its ``e`` the error array of :meth:`fill_errors` and its ``w``
+        per-row weights (0 for blocks the stack does not use): nothing is copied.
+        """
+        kin = self.kin
+        q = kin.q
+        lb, ub = self._bounds(q)
+        h_block = (self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None
+        problem = self._problem
+        if problem is None:
+            problem = self._problem = IKProblem(
+                q=q, J=S, e=self._E, w=self._w_full, J_eq=self._J_eq0, e_eq=self._e_eq0, lb=lb, ub=ub,
+                mu=self.stack.regularization, slices=self._dense_slices, hard=(), h_block=h_block,
+            )
+        else:
+            problem.q, problem.J, problem.lb, problem.ub, problem.h_block = q, S, lb, ub, h_block
+        return problem
+
     def build(self, targets: Targets, *, filled: bool = False) -> IKProblem:
         """Build the problem at the kinematics' current posture (call ``kin.update`` first).
 
@@ -364,29 +385,11 @@ class ProblemBuilder:
         S = kin.stacked(self.stack.jacobian)
         if not filled or targets is not self._targets:
             self.fill_errors(targets)
+        if self.dense:
+            return self.dense_problem(S)
         q = kin.q
         lb, ub = self._bounds(q)
         h_block = (self._h_rows, kin._support_cols[kin.stance]) if self._h_rows is not None else None
-        if self.dense:
-            problem = self._problem
-            if problem is None:
-                problem = self._problem = IKProblem(
-                    q=q,
-                    J=S,
-                    e=self._E,
-                    w=self._w_full,
-                    J_eq=self._J_eq0,
-                    e_eq=self._e_eq0,
-                    lb=lb,
-                    ub=ub,
-                    mu=self.stack.regularization,
-                    slices=self._dense_slices,
-                    hard=(),
-                    h_block=h_block,
-                )
-            else:
-                problem.q, problem.J, problem.lb, problem.ub, problem.h_block = q, S, lb, ub, h_block
-            return problem
         E = self._E
         ns = self._soft_src.size
         if ns:

@@ -240,6 +240,10 @@ class BoxFirstBackend(QPBackend):
                 self.fast_solves += 1
                 return x
             H, g = problem.hessian()
+        return self.solve_from(problem, H, g)
+
+    def solve_from(self, problem: IKProblem, H: np.ndarray, g: np.ndarray) -> np.ndarray:
+        """The wrapped backend's solution from a precomputed ``(H, g)``; tracks active bounds."""
         self.fallback_solves += 1
         try:
             x = self.fallback.solve(problem, H, g)

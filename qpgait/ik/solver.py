@@ -9,7 +9,7 @@ import numpy as np
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.pinv import PinvStep
 from qpgait.ik.problem import IKProblem, ProblemBuilder
-from qpgait.ik.qp import QPBackend
+from qpgait.ik.qp import BoxFirstBackend, QPBackend
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, other_side
@@ -58,6 +58,13 @@ class StanceIK(WalkingIK):
         self.project = isinstance(step, QPBackend) if project is None else project
         self._q_min, self._q_max = robot.q_min, robot.q_max
         self._is_qp = isinstance(step, QPBackend)
+        # fused fast path: plain `qp` (box-first) on a dense stack with the projection on
+        self._fast = None
+        if isinstance(step, BoxFirstBackend) and self.builder.dense and self.project and step_limit is None:
+            from scipy.linalg.lapack import dposv
+
+            w = self.builder._w_full[:, None]
+            self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -143,6 +150,8 @@ class StanceIK(WalkingIK):
         return self.builder.build(targets, filled=filled)
 
     def update(self, targets: Targets) -> UpdateInfo:
+        if self._fast is not None:
+            return self._fast_update(targets)
         t0 = _clock()
         problem = self.build(targets)
         t1 = _clock()
@@ -155,3 +164,43 @@ class StanceIK(WalkingIK):
         self.last_problem = problem
         t2 = _clock()
         return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)
+
+    def _fast_update(self, targets: Targets) -> UpdateInfo:
+        """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
+
+        Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
+        QP's solution when ``q + Δq`` stays inside the limits); otherwise, and while a bound stays
+        active, the wrapped backend solves the full QP from the same Hessian.
+        """
+        t0 = _clock()
+        if not self._fresh:
+            self._refresh()
+        builder, kin = self.builder, self.kin
+        if self._filled_for is not targets:
+            builder.fill_errors(targets)
+            self._filled_for = targets
+        S = kin.stacked(self.jacobian)
+        w, mu_diag, posv, backend = self._fast
+        Jw = S * w
+        H = Jw.T @ S
+        H += mu_diag
+        g = Jw.T @ builder._E  # = −(gradient): H Δq = Jᵀ W e
+        t1 = _clock()
+        q = self._q
+        if not backend._bound_active:
+            _c, dq, info = posv(H, g)
+            q_new = q + dq
+            if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
+                backend.fast_solves += 1
+                self._q = q_new
+                self._fresh = False
+                self.last_problem = None
+                return UpdateInfo(t1 - t0, _clock() - t1)
+        problem = builder.dense_problem(S)
+        dq = backend.solve_from(problem, H, -g)
+        q_new = q + dq
+        np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
+        self._q = q_new
+        self._fresh = False
+        self.last_problem = problem
+        return UpdateInfo(t1 - t0, _clock() - t1)

@@ -151,6 +151,7 @@ class StanceKinematics:
         self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
         self._X = np.zeros((len(self._point_ids) + 2, 3))
+        self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -288,8 +289,8 @@ class StanceKinematics:
         np.subtract(RJ[:3], pos, out=pos)
         out[3 * npos : 3 * npos + 3] = RJ_ang
         out[3 * npos + 3 :] = RJ_ang
-        out *= self._coefficients(self.stance, kind)
-        out[3 * npos - 3 : 3 * npos] += R @ (self._com_scale * data.Jcom)
+        out *= self._coef[self.stance][kind]
+        out[3 * npos - 3 : 3 * npos] += (self._com_scale * R) @ data.Jcom
         return out
 
     def frame_pose(self, frame_id: int) -> np.ndarray:

@@ -134,13 +134,15 @@ class StanceIK(WalkingIK):
         Returns the block names (``swing_foot``, hands/head, ``com``, ``base_orientation``,
         ``swing_foot_rot``) and their norms [m or rad].
         """
-        if self.builder.frame_tasks:
+        builder = self.builder
+        if builder.frame_tasks:
             return None  # frame tasks are checked through measure()'s dictionary
-        self._refresh()
+        if not self._fresh:
+            self._refresh()
         if self._filled_for is not targets:
-            self.builder.fill_errors(targets)
+            builder.fill_errors(targets)
             self._filled_for = targets
-        return self.builder.block_names, self.builder.block_norms()
+        return builder._block_names, builder.block_norms()
 
     def build(self, targets: Targets) -> IKProblem:
         """The problem of the next update (inspectable; arrays reused by the next build)."""

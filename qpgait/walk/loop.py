@@ -13,7 +13,7 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from math import sqrt
+from math import isfinite, sqrt
 
 import numpy as np
 import pinocchio as pin
@@ -111,6 +111,8 @@ class _Checker:
         self._rows: dict[str, np.ndarray] = {}
         self._swing_rows = (slice(0, 3), slice(3, 6))
         self._thr_cache: dict[tuple[str, ...], tuple[np.ndarray, np.ndarray]] = {}
+        self._last_names: tuple[str, ...] | None = None
+        self._last_thr: tuple[np.ndarray, np.ndarray] | None = None
         self._angular = {"base_orientation", "swing_foot_rot"}
         self._split: set[str] = set()  # 6-row tasks reported as <name> (position) and <name>_rot
         if stack is not None:
@@ -163,7 +165,10 @@ class _Checker:
         if result is None:
             return self.check(self.norms(ik.measure(targets)))
         names, norms = result
-        thr, pos = self._thresholds(names)
+        if names is not self._last_names:
+            self._last_names = names
+            self._last_thr = self._thresholds(names)
+        thr, pos = self._last_thr
         return bool((norms <= thr).all()), float((norms * pos).max())
 
     def _thresholds(self, names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
@@ -313,7 +318,7 @@ def _solve_knot(
         t0 = _clock()
         ok, worst = checker.evaluate(ik, targets)
         rec.measure_time_s += _clock() - t0
-        if not np.isfinite(worst):
+        if not isfinite(worst):
             rec.failure = "non-finite error (diverged)"
             ok = False
             break

@@ -18,14 +18,18 @@ from qpgait.gait.plan import GaitPlan
 __all__ = ["plot_swing_ankle", "plot_com_zmp"]
 
 _MM = 1e3
-_COLORS = {"left": "#1f77b4", "right": "#d62728"}
-_STYLE = {
+#: Colours of the left and right feet in every qpgait figure.
+SIDE_COLORS = {"left": "#1f77b4", "right": "#d62728"}
+_COLORS = SIDE_COLORS
+#: Matplotlib rc settings shared by qpgait's figures (paper-sized text).
+FIGURE_STYLE = {
     "font.size": 8,
     "axes.titlesize": 9,
     "axes.labelsize": 8,
     "legend.fontsize": 7,
     "lines.linewidth": 1.2,
 }
+_STYLE = FIGURE_STYLE
 
 
 def _save(fig: Figure, path: str | Path) -> Path:

@@ -15,6 +15,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from qpgait.gait import GaitPlan
+from qpgait.gait.figures import FIGURE_STYLE, SIDE_COLORS
 from qpgait.walk import WalkResult
 
 __all__ = [
@@ -31,14 +32,8 @@ __all__ = [
 HUMAN_STEP_S = 0.55
 _MM = 1e3
 _DPI = 150
-_COLORS = {"left": "#1f77b4", "right": "#d62728"}
-_STYLE = {
-    "font.size": 8,
-    "axes.titlesize": 9,
-    "axes.labelsize": 8,
-    "legend.fontsize": 7,
-    "lines.linewidth": 1.2,
-}
+_COLORS = SIDE_COLORS
+_STYLE = FIGURE_STYLE
 
 #: File names written by :func:`write_run_figures`, keyed by the chapter's figure number.
 FIGURE_FILES = {

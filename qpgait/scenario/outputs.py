@@ -157,6 +157,11 @@ def _error_header(name: str) -> str:
     return f"error_{name}_{'rad' if name in _ANGULAR else 'm'}"
 
 
+def _knot_id(k) -> dict[str, Any]:
+    """The columns that identify a knot in every CSV: index, step, knot, time, stance."""
+    return {"index": k.index, "step": k.step, "knot": k.knot_in_step, "time": k.time, "stance": k.stance}
+
+
 def _xyz(prefix: str, v: np.ndarray | None) -> dict[str, float]:
     vals = [math.nan] * 3 if v is None else [float(x) for x in v[:3]]
     return {f"{prefix}_{a}_m": val for a, val in zip("xyz", vals)}
@@ -168,11 +173,7 @@ def knot_rows(result: WalkResult) -> list[dict[str, Any]]:
     rows = []
     for k in result.knots:
         row: dict[str, Any] = {
-            "index": k.index,
-            "step": k.step,
-            "knot": k.knot_in_step,
-            "time": k.time,
-            "stance": k.stance,
+            **_knot_id(k),
             "stationary": int(k.stationary),
             "updates": k.updates,
             "converged": int(k.converged),
@@ -221,13 +222,7 @@ def _write_joints(path: Path, setup: RunSetup, result: WalkResult) -> Path:
     header = ["index", "step", "knot", "time", "stance", *names]
     rows = []
     for k in result.knots:
-        row: dict[str, Any] = {
-            "index": k.index,
-            "step": k.step,
-            "knot": k.knot_in_step,
-            "time": k.time,
-            "stance": k.stance,
-        }
+        row: dict[str, Any] = _knot_id(k)
         q = k.q if k.q is not None else np.full(len(names), math.nan)
         row.update({n: float(v) for n, v in zip(names, q)})
         rows.append(row)

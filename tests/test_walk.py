@@ -88,12 +88,18 @@ def test_error_history_decreases_and_records_per_knot():
     ]
 
 
-def test_unreachable_walk_marks_failures_and_continues():
+def unreachable_plan():
+    """Two paper24 steps of 0.6 m: far beyond its 0.281 m legs."""
     robot = robot_by_name("paper24")
     l0, r0 = initial_footholds(robot, robot.q_home)
     offset, z_c = home_com_offset(robot, robot.q_home)
     params = GaitParameters(steps=2, step_length=-0.6, step_width=0.08)
-    plan = build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
+    return build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
+
+
+def test_unreachable_walk_marks_failures_and_continues():
+    robot = robot_by_name("paper24")
+    plan = unreachable_plan()
     stack = load_task_stack("fjacobian")
     res = walk(
         plan,
@@ -111,13 +117,7 @@ def test_unreachable_walk_marks_failures_and_continues():
 
 def test_strict_stops_at_first_failure_and_keeps_results():
     robot = robot_by_name("paper24")
-    l0, r0 = initial_footholds(robot, robot.q_home)
-    offset, z_c = home_com_offset(robot, robot.q_home)
-    plan = build_gait_plan(
-        plan_footsteps(GaitParameters(steps=2, step_length=-0.6, step_width=0.08), l0, r0),
-        PreviewController(0.005, z_c),
-        com_offset=offset,
-    )
+    plan = unreachable_plan()
     stack = load_task_stack("fjacobian")
     res = walk(
         plan,

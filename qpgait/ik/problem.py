@@ -74,10 +74,6 @@ class IKProblem:
 _log3 = pin.log3
 
 
-def orientation_error(R_target: np.ndarray, R: np.ndarray) -> np.ndarray:
-    """World-frame rotation error log(R* Rᵀ) [rad], (3,)."""
-    return pin.log3(R_target @ R.T)
-
 
 class ProblemBuilder:
     """Turns (kinematics, stack, targets) into :class:`IKProblem` s with preallocated arrays.

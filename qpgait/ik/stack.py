@@ -65,6 +65,12 @@ class TaskSpec(BaseModel):
 FRAME_TASK_ROWS = {"position": 3, "orientation": 3, "pose": 6}
 
 
+def _check_mask(label: str, mask: tuple[int, ...] | None, rows: int) -> None:
+    """A mask must list distinct row indices of a task with ``rows`` rows (None = all rows)."""
+    if mask is not None and (not mask or any(not 0 <= r < rows for r in mask) or len(set(mask)) != len(mask)):
+        raise ValueError(f"{label}: mask must list distinct rows in 0..{rows - 1}, got {list(mask)}")
+
+
 class FrameTaskSpec(TaskSpec):
     """A task on any frame of the model (for task-space control beyond the chapter's blocks).
 
@@ -95,15 +101,7 @@ class TaskStack(BaseModel):
         for name, spec in frames.items():
             if name in TASK_NAMES:
                 raise ValueError(f"frame task {name!r} clashes with a block task; pick another name")
-            rows = FRAME_TASK_ROWS[spec.type]
-            if spec.mask is not None and (
-                not spec.mask
-                or any(not 0 <= r < rows for r in spec.mask)
-                or len(set(spec.mask)) != len(spec.mask)
-            ):
-                raise ValueError(
-                    f"frame task {name}: mask must list distinct rows in 0..{rows - 1}, got {list(spec.mask)}"
-                )
+            _check_mask(f"frame task {name}", spec.mask, FRAME_TASK_ROWS[spec.type])
         return frames
 
     @field_validator("tasks")
@@ -112,16 +110,8 @@ class TaskStack(BaseModel):
         for name, spec in tasks.items():
             if name not in TASK_NAMES:
                 raise ValueError(f"unknown task {name!r}; allowed: {', '.join(TASK_NAMES)}")
-            if spec.mask is not None and name in TASK_ROWS:
-                rows = TASK_ROWS[name]
-                if (
-                    not spec.mask
-                    or any(not 0 <= r < rows for r in spec.mask)
-                    or len(set(spec.mask)) != len(spec.mask)
-                ):
-                    raise ValueError(
-                        f"task {name}: mask must list distinct rows in 0..{rows - 1}, got {list(spec.mask)}"
-                    )
+            if name in TASK_ROWS:
+                _check_mask(f"task {name}", spec.mask, TASK_ROWS[name])
         return tasks
 
     @model_validator(mode="after")

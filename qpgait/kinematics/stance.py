@@ -220,11 +220,6 @@ class StanceKinematics:
             points=points,
         )
 
-    def positions(self) -> np.ndarray:
-        """World positions of swing foot, hand/head points and CoM, shape (2 + len(point_keys), 3)."""
-        self._require()
-        return self.W
-
     # ------------------------------------------------------------------ jacobians
     def _coefficients(self, stance: str, kind: str) -> np.ndarray:
         """Column coefficients (+1 own chain, −1 stance re-rooting, 0 none) of the stacked rows.

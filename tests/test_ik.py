@@ -45,7 +45,8 @@ def max_position_error(errors):
 def test_updates_converge_quadratically(name, solver):
     robot = robot_by_name(name)
     stack = load_task_stack("fjacobian")
-    ik = make_solver(solver, robot, stack)
+    options = {"reuse_jacobian": False} if solver == "qp" else None  # full Newton steps
+    ik = make_solver(solver, robot, stack, options)
     ik.start(robot.q_home, "left", np.eye(4))
     tg = shifted_targets(robot)
     errs = []
@@ -57,6 +58,40 @@ def test_updates_converge_quadratically(name, solver):
     assert errs[1] < 1e-4  # one Newton step on the coupled system: second-order residual
     assert errs[2] < 1e-7
     assert errs[3] < 1e-9
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_reused_jacobian_steps_contract_and_rebuild_when_they_stop(name):
+    """`qp`'s simplified-Newton steps: cheap, contracting, never used across targets or stances."""
+    robot = robot_by_name(name)
+    stack = load_task_stack("fjacobian")
+    ik = make_solver("qp", robot, stack)
+    newton = make_solver("qp", robot, stack, {"reuse_jacobian": False})
+    for solver in (ik, newton):
+        solver.start(robot.q_home, "left", np.eye(4))
+    tg = shifted_targets(robot)
+    errs = [max_position_error(ik.measure(tg))]
+    for _ in range(4):
+        ik.update(tg)
+        newton.update(tg)
+        errs.append(max_position_error(ik.measure(tg)))
+    assert ik.reused_updates >= 2  # the steps after the first one reused its Jacobian
+    assert errs[1] < 1e-4  # the first step is the full Newton step
+    # linear convergence, but fast: every reused step shrinks the error at least 4×
+    assert all(b < 0.25 * a for a, b in zip(errs[1:4], errs[2:5]))
+    assert errs[-1] < 1e-8
+    # the same checked-task solution as full Newton steps (postures may differ by ~1e-6 rad along
+    # directions only the light, conflicting tasks see: the least-squares fixed points J₀ᵀWe = 0
+    # and J(q)ᵀWe = 0 differ by O(‖J − J₀‖·‖residual‖))
+    assert max_position_error(newton.measure(tg)) < 1e-8
+    # new targets (a new knot): a full step again, never the old factorisation
+    before = ik.reused_updates
+    tg2 = shifted_targets(robot, dx=0.004)
+    ik.update(tg2)
+    assert ik.reused_updates == before
+    ik.set_stance("right")
+    ik.update(tg2)
+    assert ik.reused_updates == before
 
 
 @pytest.mark.parametrize("solver", QP_SOLVERS)
@@ -359,7 +394,8 @@ def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
     counts = []
     for dx in (0.005 * s, 0.3 * s):  # reachable (no bound active), then far (bounds active)
         tg = shifted_targets(robot, dx=dx, dcom=dx / 3)
-        fast, ref = make_solver("qp", robot, stack), make_solver("qp:daqp", robot, stack)
+        fast = make_solver("qp", robot, stack, {"reuse_jacobian": False})
+        ref = make_solver("qp:daqp", robot, stack)
         for ik in (fast, ref):
             ik.start(robot.q_home, "left", np.eye(4))
         for _ in range(6):

@@ -33,13 +33,12 @@ def plan_for(name: str, steps: int = 9, scale_step: float = 1.0):
     return build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
 
 
-def run(name, solver, kind, steps=9, **settings):
+def run(name, solver, kind, steps=9, options=None, **settings):
     robot = robot_by_name(name)
     stack = load_task_stack(kind if name == "paper24" else "humanoid").with_jacobian(kind)
     plan = plan_for(name, steps)
-    return walk(
-        plan, make_solver(solver, robot, stack), robot, stack=stack, settings=WalkSettings(**settings)
-    )
+    ik = make_solver(solver, robot, stack, options)
+    return walk(plan, ik, robot, stack=stack, settings=WalkSettings(**settings))
 
 
 @pytest.mark.parametrize("solver", ["rdls", "qp"])
@@ -60,9 +59,15 @@ def test_chapter_experiment_fjacobian_one_update_per_knot(solver):
 
 
 def test_tighter_tolerance_costs_conventional_more():
-    """Fig. 15 shape: conventional totals grow with log(1/ε), F-Jacobian's stay near the knot count."""
-    fj = [run("paper24", "qp", "fjacobian", steps=3, tolerance_m=t).iterations_total for t in (2e-4, 2e-6)]
-    cv = [run("paper24", "qp", "conventional", steps=3, tolerance_m=t).iterations_total for t in (2e-4, 2e-6)]
+    """Fig. 15 shape: conventional totals grow with log(1/ε), F-Jacobian's stay near the knot count.
+
+    Full Newton steps, as the chapter's updates (reused-Jacobian steps converge linearly: at 2 µm
+    they cost more, cheaper, updates).
+    """
+    newton = {"reuse_jacobian": False}
+    tols = (2e-4, 2e-6)
+    fj = [run("paper24", "qp", "fjacobian", 3, newton, tolerance_m=t).iterations_total for t in tols]
+    cv = [run("paper24", "qp", "conventional", 3, newton, tolerance_m=t).iterations_total for t in tols]
     knots = 3 * 27
     assert fj[1] <= 2.2 * knots
     assert cv[1] - cv[0] > fj[1] - fj[0]

@@ -17,7 +17,8 @@ class UpdateInfo(NamedTuple):
     Attributes:
         build_time_s: kinematics + building the problem [s].
         solve_time_s: solving it and integrating [s].
-        status: "ok" or a short solver status.
+        status: "ok", "reused" (a step that reused an earlier update's Jacobian and factorisation)
+            or a short solver status.
     """
 
     build_time_s: float
@@ -58,6 +59,14 @@ class WalkingIK(ABC):
     @abstractmethod
     def measure(self, targets: Targets) -> dict[str, np.ndarray]:
         """Task errors (target − current) for the current posture."""
+
+    def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray] | None:
+        """Optional vectorised check: (block names, error norms [m or rad]) or None.
+
+        The knot loop uses it instead of :meth:`measure` when a solver offers it (qpgait's own
+        does; names as ``StanceIK.error_norms``). None, the default, means "use measure()".
+        """
+        return None
 
     @abstractmethod
     def update(self, targets: Targets) -> UpdateInfo:

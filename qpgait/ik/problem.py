@@ -136,12 +136,17 @@ class ProblemBuilder:
                 rows = self._layout[name]
                 self._row_keep[rows] = 0.0
                 self._row_keep[rows[self._rows[name]]] = 1.0
+        self._keep_all = bool((self._row_keep == 1.0).all())
         self._names = {n for n, _ in self.tasks}
         self._block_names = ("swing_foot", *kin.point_keys, "com", "base_orientation", "swing_foot_rot")
         self._point_rows = [(key, 1 + n) for n, key in enumerate(kin.point_keys)]
         self._task_names = [n for n, _ in self.tasks]
-        self._P_buf = np.zeros((k + 2, 3))
-        self._pos_mask_buf = np.zeros(k + 2, dtype=bool)
+        self._P = np.zeros((k + 2, 3))  # position targets laid out like kin.W
+        self._n_pos = 3 * (k + 2)
+        self._E_pos = self._E[: self._n_pos].reshape(k + 2, 3)  # views into the error array
+        self._E_base = self._E[3 * (k + 2) : 3 * (k + 3)]
+        self._E_swing_rot = self._E[3 * (k + 3) :]
+        self._target_layouts: dict[tuple[bool, ...], tuple] = {}
         self._targets: Targets | None = None
         self.dense = not self.frame_tasks and all(
             spec.priority == "soft" and spec.mask is None and name != "posture" for name, spec in self.tasks
@@ -221,42 +226,55 @@ class ProblemBuilder:
     # ------------------------------------------------------------------ errors
     def _cache_targets(self, targets: Targets) -> None:
         """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
-        names = self._names
-        P = self._P_buf  # rewritten in full below; rows without a target are unused (mask)
         T_sw, p_com, R_base = targets.T_world_swing, targets.p_world_com, targets.R_world_base
-        has_sw = T_sw is not None and "swing_foot" in names
-        has_com = p_com is not None and "com" in names
-        has = {
-            "swing_foot": has_sw,
-            "com": has_com,
-            "base_orientation": R_base is not None and "base_orientation" in names,
-            "posture": targets.q_posture is not None and "posture" in names,
-        }
-        mask = self._pos_mask_buf
-        mask[0] = has_sw
+        points = targets.points
+        given = [points.get(key) for key, _ in self._point_rows]
+        signature = (
+            T_sw is not None,
+            p_com is not None,
+            R_base is not None,
+            targets.q_posture is not None,
+            *(t is not None for t in given),
+        )
+        layout = self._target_layouts.get(signature)
+        if layout is None:
+            layout = self._target_layouts[signature] = self._layout_for(signature)
+        self._has, self._all_targets, self._pos_mask, self._points = layout
+        P = self._P  # rows without a target are unused (masked)
         if T_sw is not None:
             P[0] = T_sw[:3, 3]
             self._R_swing = T_sw[:3, :3]
-        points = targets.points
-        self._points = []
-        for key, row in self._point_rows:
-            t = points.get(key)
-            ok = t is not None and key in names
-            has[key] = ok
-            mask[row] = ok
-            if ok:
+        for (_key, row), t in zip(self._point_rows, given):
+            if t is not None:
                 P[row] = t
-                self._points.append((key, row))
-        mask[-1] = has_com
         if p_com is not None:
             P[-1] = p_com
         self._R_base = R_base
-        # a task without a target asks to keep its quantity still: its error rows stay 0
-        self._all_targets = all(has[n] for n in self._task_names)
-        self._pos_mask = np.repeat(mask, 3) if not self._all_targets else None
-        self._has = has
-        self._P = P
+        self._has_base = self._has["base_orientation"]
+        self._has_swing = self._has["swing_foot"]
         self._targets = targets
+
+    def _layout_for(self, signature: tuple[bool, ...]) -> tuple[dict, bool, np.ndarray | None, list]:
+        """Which tasks have a target, for one pattern of given targets (see :meth:`_cache_targets`)."""
+        names = self._names
+        has_sw, has_com, has_base, has_posture, *has_points = signature
+        has = {
+            "swing_foot": has_sw and "swing_foot" in names,
+            "com": has_com and "com" in names,
+            "base_orientation": has_base and "base_orientation" in names,
+            "posture": has_posture and "posture" in names,
+        }
+        mask = np.zeros(self._k + 2, dtype=bool)
+        mask[0] = has["swing_foot"]
+        mask[-1] = has["com"]
+        points = []
+        for (key, row), given in zip(self._point_rows, has_points):
+            has[key] = mask[row] = given and key in names
+            if has[key]:
+                points.append((key, row))
+        # a task without a target asks to keep its quantity still: its error rows stay 0
+        all_targets = all(has[n] for n in self._task_names)
+        return has, all_targets, (None if all_targets else np.repeat(mask, 3)), points
 
     def fill_errors(self, targets: Targets) -> np.ndarray:
         """Write the errors (target − current, world frame) into the stacked layout; returns it.
@@ -268,22 +286,18 @@ class ProblemBuilder:
         if targets is not self._targets:
             self._cache_targets(targets)
         kin = self.kin
-        has = self._has
-        k = self._k
-        E = self._E
-        Epos = E[: 3 * (k + 2)]
-        np.subtract(self._P, kin.W, out=Epos.reshape(k + 2, 3))
+        np.subtract(self._P, kin.W, out=self._E_pos)
         if not self._all_targets:
-            Epos *= self._pos_mask
-        if has["base_orientation"]:
-            E[3 * (k + 2) : 3 * (k + 3)] = _log3(self._R_base @ kin.T_world_base[:3, :3].T)
+            self._E[: self._n_pos] *= self._pos_mask
+        if self._has_base:
+            self._E_base[:] = _log3(self._R_base @ kin.R_world_base.T)
         else:
-            E[3 * (k + 2) : 3 * (k + 3)] = 0.0
-        if has["swing_foot"]:
-            E[3 * (k + 3) :] = _log3(self._R_swing @ kin.R_world_swing.T)
+            self._E_base[:] = 0.0
+        if self._has_swing:
+            self._E_swing_rot[:] = _log3(self._R_swing @ kin.R_world_swing.T)
         else:
-            E[3 * (k + 3) :] = 0.0
-        return E
+            self._E_swing_rot[:] = 0.0
+        return self._E
 
     @property
     def block_names(self) -> tuple[str, ...]:
@@ -292,7 +306,7 @@ class ProblemBuilder:
 
     def block_norms(self) -> np.ndarray:
         """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""
-        Em = self._E * self._row_keep
+        Em = self._E if self._keep_all else self._E * self._row_keep
         return np.sqrt((Em * Em) @ self._block_sum)  # sums each block's 3 squared rows
 
     def errors(self, targets: Targets) -> dict[str, np.ndarray]:

@@ -42,7 +42,8 @@ def make_solver(
         robot: the robot.
         stack: the task stack (Jacobian kind inside; ignored by the floating-base peers).
         options: solver options (backend settings; ``step_limit`` [rad]; RDLS ``alpha0``, ``h_s``,
-            ``schedule``; ...).
+            ``schedule``; for plain ``qp``, ``reuse_jacobian`` (default True: the further updates
+            of a knot reuse its first update's Jacobian and factorisation); ...).
     """
     from qpgait.ik.solver import StanceIK
 
@@ -52,11 +53,12 @@ def make_solver(
         backend = DEFAULT_QP if name == "qp" else name.split(":", 1)[1]
         if backend not in qp_backend_names():
             raise UnknownNameError(f"unknown solver {name!r}; available: {', '.join(available_solvers())}")
+        reuse = bool(opts.pop("reuse_jacobian", True)) if name == "qp" else False
         qp = make_backend(backend, **opts)
         if name == "qp":  # exact fast path: unconstrained Cholesky step when no bound is active
             qp = BoxFirstBackend(qp)
         label = "qp" if name == "qp" else f"qp:{backend}"
-        return StanceIK(robot, stack, qp, name=label, step_limit=step_limit)
+        return StanceIK(robot, stack, qp, name=label, step_limit=step_limit, reuse_jacobian=reuse)
     if name in METHODS:
         return StanceIK(
             robot,

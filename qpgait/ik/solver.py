@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from scipy.linalg.lapack import dpotrs as _potrs
 
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.pinv import PinvStep
@@ -29,6 +30,9 @@ class StanceIK(WalkingIK):
         project: clip ``q + Δq`` onto the joint limits after each update (QP mode: always on, so
             limits hold to round-off whatever the backend's tolerance).
         step_limit: optional per-update bound on |Δq_i| [rad].
+        reuse_jacobian: on the fused plain-``qp`` path, let the further updates of one target
+            reuse the Jacobian and Cholesky factor of its first update (a simplified-Newton step:
+            see :meth:`_fast_update`). Other solvers always rebuild.
 
     Example::
 
@@ -47,6 +51,7 @@ class StanceIK(WalkingIK):
         name: str = "qp",
         project: bool | None = None,
         step_limit: float | np.ndarray | None = None,
+        reuse_jacobian: bool = False,
     ):
         self.robot = robot
         self.stack = stack
@@ -65,6 +70,9 @@ class StanceIK(WalkingIK):
 
             w = self.builder._w_full[:, None]
             self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
+        self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
+        self._reuse: tuple | None = None  # (targets, J_wᵀ, Cholesky factor, ‖g‖²) of the last full step
+        self.reused_updates = 0
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -87,6 +95,7 @@ class StanceIK(WalkingIK):
             self._filled_for = None
 
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
+        self._reuse = None
         self._q = np.array(q0, dtype=float)
         self.stance = stance
         self.T_world_stance = np.array(T_world_stance, dtype=float)
@@ -103,6 +112,7 @@ class StanceIK(WalkingIK):
         self.stance = stance
         self.T_world_stance = T_new
         self._fresh = False
+        self._reuse = None
 
     def pose(self) -> Pose:
         self._refresh()
@@ -167,12 +177,25 @@ class StanceIK(WalkingIK):
         t2 = _clock()
         return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)
 
+    #: a reused step is taken only if ‖g‖² has shrunk at least this much since the full step, i.e.
+    #: if that step contracted the error well (the stale Jacobian is then still a good one)
+    REUSE_CONTRACTION = 0.25
+
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
         Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
         QP's solution when ``q + Δq`` stays inside the limits); otherwise, and while a bound stays
         active, the wrapped backend solves the full QP from the same Hessian.
+
+        With ``reuse_jacobian``, the update right after a full one, towards the *same* targets
+        object, first tries the simplified-Newton step ``Δq = H₀⁻¹ J₀ᵀW e``: the weighted
+        Jacobian ``J₀`` and the Cholesky factor of ``H₀`` of that full step, the error ``e``
+        measured at the current posture; no Jacobian, Hessian or factorisation is rebuilt. It is
+        taken if it stays inside the limits and the full step contracted the error well
+        (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step); the
+        update after it is a full one again (Newton and simplified steps alternate: Shamanskii's
+        method, cubic per Jacobian). The knot loop measures every update as usual.
         """
         t0 = _clock()
         if not self._fresh:
@@ -181,19 +204,38 @@ class StanceIK(WalkingIK):
         if self._filled_for is not targets:
             builder.fill_errors(targets)
             self._filled_for = targets
+        reuse = self._reuse
+        if reuse is not None:
+            self._reuse = None
+            reuse_targets, Jw_t, factor, gg_prev = reuse
+            if reuse_targets is targets:
+                g = Jw_t @ builder._E
+                gg = g @ g
+                if gg <= self.REUSE_CONTRACTION * gg_prev:
+                    t1 = _clock()
+                    dq, info = _potrs(factor, g)
+                    q_new = self._q + dq
+                    if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
+                        self.reused_updates += 1
+                        self._q = q_new
+                        self._fresh = False
+                        self.last_problem = None
+                        return UpdateInfo(t1 - t0, _clock() - t1, "reused")
         S = kin.stacked(self.jacobian)
         w, mu_diag, posv, backend = self._fast
-        Jw = S * w
-        H = Jw.T @ S
+        Jw_t = (S * w).T
+        H = Jw_t @ S
         H += mu_diag
-        g = Jw.T @ builder._E  # = −(gradient): H Δq = Jᵀ W e
+        g = Jw_t @ builder._E  # = −(gradient): H Δq = Jᵀ W e
         t1 = _clock()
         q = self._q
         if not backend._bound_active:
-            _c, dq, info = posv(H, g)
+            factor, dq, info = posv(H, g)
             q_new = q + dq
             if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
                 backend.fast_solves += 1
+                if self.reuse_jacobian:
+                    self._reuse = (targets, Jw_t, factor, g @ g)
                 self._q = q_new
                 self._fresh = False
                 self.last_problem = None

@@ -150,11 +150,17 @@ class StanceKinematics:
         # frames whose origin is a task point, per stance: swing foot first, then hands/head
         self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
-        self._X = np.zeros((len(self._point_ids) + 2, 3))
+        self._X = np.zeros((len(self._point_ids) + 2, 3))  # task points then CoM, base coordinates
+        self._X_com = self._X[-1]
+        self.W = np.zeros_like(self._X)  # the same points in the world
+        self.X = self._X
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
         self.stance = "left"
-        self.T_world_stance = np.eye(4)
+        self.T_world_stance = _EYE4
+        self.T_world_base = np.eye(4)
+        self.R_world_base = self.T_world_base[:3, :3]
+        self.p_world_base = self.T_world_base[:3, 3]
         self.q = None
         self._valid = False
 
@@ -179,21 +185,29 @@ class StanceKinematics:
         pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
         pin.updateFramePlacements(model, data)
         pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
-        a = self._com_scale
-        # whole-robot CoM, root link included (base coordinates)
-        self.p_base_com = a * data.com[0] + self._com_root_term
-        T_wb = T_world_stance @ data.oMf[self._foot_id[stance]].inverse().homogeneous
-        self.T_world_base = T_wb
-        # task points (swing foot origin, hands/head, CoM): base and world coordinates, once
         oMf = data.oMf
+        T_wb = self.T_world_base = T_world_stance @ oMf[self._foot_id[stance]].inverse().homogeneous
+        R = self.R_world_base = T_wb[:3, :3]
+        p = self.p_world_base = T_wb[:3, 3]
+        # task points (swing foot origin, hands/head, CoM): base and world coordinates, once
         X = self._X
-        for n, i in enumerate(self._pt_ids[stance]):
-            X[n] = oMf[i].translation
-        X[-1] = self.p_base_com
-        self.X = X
-        self.W = X @ T_wb[:3, :3].T + T_wb[:3, 3]
-        self.R_world_swing = T_wb[:3, :3] @ oMf[self._foot_id[_OTHER[stance]]].rotation
+        ids = self._pt_ids[stance]
+        M_swing = oMf[ids[0]]
+        X[0] = M_swing.translation
+        for n in range(1, len(ids)):
+            X[n] = oMf[ids[n]].translation
+        # whole-robot CoM, root link included (base coordinates)
+        np.multiply(data.com[0], self._com_scale, out=self._X_com)
+        self._X_com += self._com_root_term
+        W = np.matmul(X, R.T, out=self.W)
+        W += p
+        self.R_world_swing = R @ M_swing.rotation
         self._valid = True
+
+    @property
+    def p_base_com(self) -> np.ndarray:
+        """Whole-robot CoM [m] in base coordinates for the last :meth:`update` (a fresh array)."""
+        return self._X_com.copy()
 
     def _require(self) -> None:
         if not self._valid:
@@ -268,8 +282,7 @@ class StanceKinematics:
             _check_kind(kind)
         self._require()
         data = self.data
-        T_wb = self.T_world_base
-        R = T_wb[:3, :3]
+        R = self.R_world_base
         nv = self.model.nv
         # joint twists (WORLD convention, base coordinates: [v at base origin; ω]) rotated to the
         # world once; lever arms are then the points relative to the base origin, in the world
@@ -280,7 +293,7 @@ class StanceKinematics:
         pos = out[: 3 * npos].reshape(npos, 3, nv)
         # velocity of a point x rigidly moved by every joint: J_lin − x × ω; own-chain columns
         # use it with +1, stance columns with −1: −ω_j × (x − p_j) (eq. 24, lever arm included)
-        np.matmul(((self.W - T_wb[:3, 3]) @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
+        np.matmul(((self.W - self.p_world_base) @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
         np.subtract(RJ[:3], pos, out=pos)
         out[3 * npos : 3 * npos + 3] = RJ_ang
         out[3 * npos + 3 :] = RJ_ang

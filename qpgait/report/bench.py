@@ -157,10 +157,21 @@ class TimedIK(WalkingIK):
     def measure(self, targets) -> dict[str, np.ndarray]:
         t0 = _clock()
         out = self.inner.measure(targets)
+        self._close_tick(t0)
+        return out
+
+    def error_norms(self, targets):
+        """The inner solver's vectorised check (the knot loop's fast path), timed like measure()."""
+        t0 = _clock()
+        out = self.inner.error_norms(targets)
+        if out is not None:
+            self._close_tick(t0)
+        return out
+
+    def _close_tick(self, t0: float) -> None:
         if self._pending is not None:
             self.ticks_s.append(self._pending + _clock() - t0)
             self._pending = None
-        return out
 
     def pose(self) -> Pose:
         return self.inner.pose()

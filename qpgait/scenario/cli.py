@@ -121,8 +121,9 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
     s = result.summary()
     tol_mm = setup.settings.tolerance_m * 1e3
     dx, dy = distance_walked(setup.plan, result)
+    reused = f", {s['iterations_reused']} reusing a Jacobian" if s["iterations_reused"] else ""
     figures = (
-        f"{s['iterations_total']} updates ({s['iterations_per_moving_knot']:.2f} per moving knot), "
+        f"{s['iterations_total']} updates ({s['iterations_per_moving_knot']:.2f} per moving knot{reused}), "
         f"IK {s['compute_time_s'] * 1e3:.1f} ms, walked ({dx:+.3f}, {dy:+.3f}) m"
     )
     what = f"{setup.name} ({result.robot}, {result.solver}, {result.jacobian})"

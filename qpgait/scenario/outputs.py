@@ -176,6 +176,7 @@ def knot_rows(result: WalkResult) -> list[dict[str, Any]]:
             **_knot_id(k),
             "stationary": int(k.stationary),
             "updates": k.updates,
+            "reused_updates": k.reused_updates,
             "converged": int(k.converged),
             "failure": k.failure or "",
         }
@@ -200,7 +201,8 @@ def knot_rows(result: WalkResult) -> list[dict[str, Any]]:
 
 
 def _knot_header(result: WalkResult) -> list[str]:
-    head = ["index", "step", "knot", "time", "stance", "stationary", "updates", "converged", "failure"]
+    head = ["index", "step", "knot", "time", "stance", "stationary", "updates", "reused_updates", "converged",
+            "failure"]
     head += [_error_header(n) for n in _error_columns(result)]
     for prefix in ("target_swing", "target_com", "swing", "com"):
         head += [f"{prefix}_{a}_m" for a in "xyz"]

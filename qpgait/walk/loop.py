@@ -110,9 +110,9 @@ class _Checker:
         self.tol, self.ang_tol = tol, ang_tol
         self._rows: dict[str, np.ndarray] = {}
         self._swing_rows = (slice(0, 3), slice(3, 6))
-        self._thr_cache: dict[tuple[str, ...], tuple[np.ndarray, np.ndarray]] = {}
+        self._thr_cache: dict[tuple[str, ...], tuple[tuple[float, ...], tuple[bool, ...]]] = {}
         self._last_names: tuple[str, ...] | None = None
-        self._last_thr: tuple[np.ndarray, np.ndarray] | None = None
+        self._last_thr: tuple[tuple[float, ...], tuple[bool, ...]] | None = None
         self._angular = {"base_orientation", "swing_foot_rot"}
         self._split: set[str] = set()  # 6-row tasks reported as <name> (position) and <name>_rot
         if stack is not None:
@@ -169,9 +169,18 @@ class _Checker:
             self._last_names = names
             self._last_thr = self._thresholds(names)
         thr, pos = self._last_thr
-        return bool((norms <= thr).all()), float((norms * pos).max())
+        ok, worst = True, 0.0
+        values = norms.tolist()  # a handful of blocks: Python floats are faster than NumPy here
+        for v, t, p in zip(values, thr, pos):
+            if not v <= t:  # NaN fails too
+                ok = False
+            if p and v > worst:
+                worst = v
+        if not ok and any(v != v for v in values):
+            worst = float("nan")  # diverged: the loop stops on a non-finite error
+        return ok, worst
 
-    def _thresholds(self, names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    def _thresholds(self, names: tuple[str, ...]) -> tuple[tuple[float, ...], tuple[bool, ...]]:
         cached = self._thr_cache.get(names)
         if cached is None:
             thr, pos = [], []
@@ -179,9 +188,9 @@ class _Checker:
                 base = "swing_foot" if name == "swing_foot_rot" else name
                 checked = self.names is None or base in self.names
                 angular = name in ("base_orientation", "swing_foot_rot")
-                thr.append((self.ang_tol if angular else self.tol) if checked else np.inf)
-                pos.append(1.0 if checked and not angular else 0.0)
-            cached = self._thr_cache[names] = (np.array(thr), np.array(pos))
+                thr.append((self.ang_tol if angular else self.tol) if checked else float("inf"))
+                pos.append(checked and not angular)
+            cached = self._thr_cache[names] = (tuple(thr), tuple(pos))
         return cached
 
     def check(self, norms: dict[str, float]) -> tuple[bool, float]:
@@ -312,6 +321,8 @@ def _solve_knot(
             log.warning("knot %d: %s", rec.index, exc)
             break
         rec.updates += 1
+        if info.status == "reused":
+            rec.reused_updates += 1
         rec.build_time_s += info.build_time_s
         rec.solve_time_s += info.solve_time_s
         rec.update_times_s.append(info.build_time_s + info.solve_time_s)

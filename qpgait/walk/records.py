@@ -14,6 +14,8 @@ class KnotRecord:
     Attributes:
         index, step, knot_in_step, time [s], stance, stationary: from the gait knot.
         updates: IK updates spent on this knot.
+        reused_updates: of those, simplified-Newton steps that reused an earlier update's
+            Jacobian (plain ``qp``'s ``reuse_jacobian``; status "reused").
         converged: all checked errors under the acceptable error after the last update.
         failure: None, or why the knot failed ("max updates", a solver error message).
         errors: per task, the error norm after the last update [m for positions, rad for angles];
@@ -35,6 +37,7 @@ class KnotRecord:
     stance: str
     stationary: bool
     updates: int = 0
+    reused_updates: int = 0
     converged: bool = False
     failure: str | None = None
     errors: dict[str, float] = field(default_factory=dict)
@@ -146,6 +149,7 @@ class WalkResult:
             "knots_solved": len(self.knots),
             "moving_knots": len(moving),
             "iterations_total": self.iterations_total,
+            "iterations_reused": int(sum(k.reused_updates for k in self.knots)),
             "iterations_moving_knots": int(sum(k.updates for k in moving)),
             "iterations_per_moving_knot": (sum(k.updates for k in moving) / len(moving)) if moving else 0.0,
             "iterations_per_step": [int(v) for v in self.per_step("updates")],

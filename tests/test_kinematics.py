@@ -259,3 +259,28 @@ def test_frame_jacobian_of_any_frame_matches_finite_differences(name):
     kin.update(q, "left", T_ws)
     J_cv = kin.frame_jacobian(robot.frame_ids["left_hand"], "conventional")
     assert np.all(J_cv[:, robot.limb_index["left_leg"]] == 0.0)
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_pinocchio_arrays_read_in_place_equal_fresh_reads(name):
+    """StanceKinematics reads pinocchio's arrays through views fetched once (they are live on this
+    install); the path that fetches them at every update gives bit-identical results."""
+    robot = robot_by_name(name)
+    live, fetched = StanceKinematics(robot), StanceKinematics(robot)
+    assert live._live
+    fetched._live = False
+    rng = np.random.default_rng(3)
+    T_ws = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, 0.4), np.array([0.3, -0.1, 0.0])).homogeneous
+    for _ in range(20):
+        q = random_posture(robot, rng)
+        stance = str(rng.choice(["left", "right"]))
+        for kin in (live, fetched):
+            kin.update(q, stance, T_ws)
+        for attr in ("W", "R_world_base", "p_world_base", "R_world_swing", "T_world_base"):
+            np.testing.assert_array_equal(getattr(live, attr), getattr(fetched, attr))
+        np.testing.assert_array_equal(live.stacked("fjacobian"), fetched.stacked("fjacobian"))
+        # and both agree with pinocchio's accessors read now
+        ws = live.world_state()
+        np.testing.assert_allclose(ws.T_world_stance, T_ws, atol=1e-12)
+        fid = robot.frame_ids[f"{live.swing}_foot"]
+        np.testing.assert_allclose(live.W[0], (live.T_world_base @ live.data.oMf[fid].homogeneous)[:3, 3])

@@ -154,15 +154,63 @@ class StanceKinematics:
         self._X_com = self._X[-1]
         self.W = np.zeros_like(self._X)  # the same points in the world
         self.X = self._X
+        self._X_pts = self._X[:-1].reshape(-1)  # the task points' rows, flat (a view)
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
         self.stance = "left"
         self.T_world_stance = _EYE4
-        self.T_world_base = np.eye(4)
-        self.R_world_base = self.T_world_base[:3, :3]
-        self.p_world_base = self.T_world_base[:3, 3]
+        self.R_world_base = np.eye(3)
+        self.p_world_base = np.zeros(3)
         self.q = None
         self._valid = False
+        self._views = self._fetch_views()
+        self._live = self._views_are_live(robot.q_home)
+
+    # ------------------------------------------------------------------ pinocchio's arrays
+    def _fetch_views(self) -> dict:
+        """The arrays of ``self.data`` that :meth:`update` reads, as pinocchio's bindings give them.
+
+        Per stance: the task points' translations (swing foot, hands/head), the stance foot's
+        rotation and translation, the swing foot's rotation (all base coordinates); plus the
+        CoM of joints 1.. and the joint and CoM Jacobians.
+        """
+        oMf = self.data.oMf
+        views = {"com": self.data.com[0], "J": self.data.J, "Jcom": self.data.Jcom}
+        for s in _SIDES:
+            views[s] = (
+                [oMf[i].translation for i in self._pt_ids[s]],
+                oMf[self._foot_id[s]].rotation,
+                oMf[self._foot_id[s]].translation,
+                oMf[self._foot_id[_OTHER[s]]].rotation,
+            )
+        return views
+
+    def _views_are_live(self, q: np.ndarray) -> bool:
+        """Whether the fetched arrays are views that pinocchio's algorithms rewrite in place.
+
+        pinocchio's Python bindings (eigenpy) map ``data.oMf[i].translation``, ``data.J``, ... to
+        the C++ memory, so they can be fetched once instead of at every update (a few µs per
+        update). Checked here at two postures; if a binding returns copies, :meth:`update` fetches
+        them again each time instead.
+        """
+        views = self._views
+        rng = np.random.default_rng(0)
+        for dq in (np.zeros_like(q), rng.uniform(-0.1, 0.1, size=q.shape)):
+            pin.computeJointJacobians(self.model, self.data, q + dq)
+            pin.updateFramePlacements(self.model, self.data)
+            pin.jacobianCenterOfMass(self.model, self.data, False)
+            fresh = self._fetch_views()
+            for key in ("com", "J", "Jcom"):
+                if not np.array_equal(views[key], fresh[key]):
+                    return False
+            for s in _SIDES:
+                for a, b in zip(views[s][1:], fresh[s][1:], strict=True):
+                    if not np.array_equal(a, b):
+                        return False
+                for a, b in zip(views[s][0], fresh[s][0], strict=True):
+                    if not np.array_equal(a, b):
+                        return False
+        return True
 
     # ------------------------------------------------------------------ kinematics
     def update(self, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None) -> None:
@@ -185,24 +233,28 @@ class StanceKinematics:
         pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
         pin.updateFramePlacements(model, data)
         pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
-        oMf = data.oMf
-        T_wb = self.T_world_base = T_world_stance @ oMf[self._foot_id[stance]].inverse().homogeneous
-        R = self.R_world_base = T_wb[:3, :3]
-        p = self.p_world_base = T_wb[:3, 3]
+        views = self._views if self._live else self._fetch_views()
+        translations, R_base_stance, p_base_stance, R_base_swing = views[stance]
+        # base pose from the stance leg: T_WB = T_WS T_BS⁻¹
+        R = self.R_world_base = T_world_stance[:3, :3] @ R_base_stance.T
+        p = self.p_world_base = T_world_stance[:3, 3] - R @ p_base_stance
         # task points (swing foot origin, hands/head, CoM): base and world coordinates, once
-        X = self._X
-        ids = self._pt_ids[stance]
-        M_swing = oMf[ids[0]]
-        X[0] = M_swing.translation
-        for n in range(1, len(ids)):
-            X[n] = oMf[ids[n]].translation
+        np.concatenate(translations, out=self._X_pts)
         # whole-robot CoM, root link included (base coordinates)
-        np.multiply(data.com[0], self._com_scale, out=self._X_com)
+        np.multiply(views["com"], self._com_scale, out=self._X_com)
         self._X_com += self._com_root_term
-        W = np.matmul(X, R.T, out=self.W)
+        W = np.matmul(self._X, R.T, out=self.W)
         W += p
-        self.R_world_swing = R @ M_swing.rotation
+        self.R_world_swing = R @ R_base_swing
         self._valid = True
+
+    @property
+    def T_world_base(self) -> np.ndarray:
+        """World pose (4×4) of the base for the last :meth:`update` (a fresh array)."""
+        T = np.eye(4)
+        T[:3, :3] = self.R_world_base
+        T[:3, 3] = self.p_world_base
+        return T
 
     @property
     def p_base_com(self) -> np.ndarray:
@@ -281,12 +333,12 @@ class StanceKinematics:
         if kind not in KINDS:
             _check_kind(kind)
         self._require()
-        data = self.data
         R = self.R_world_base
         nv = self.model.nv
         # joint twists (WORLD convention, base coordinates: [v at base origin; ω]) rotated to the
         # world once; lever arms are then the points relative to the base origin, in the world
-        RJ = (R @ data.J.reshape(2, 3, nv)).reshape(6, nv)
+        views = self._views if self._live else self._fetch_views()
+        RJ = (R @ views["J"].reshape(2, 3, nv)).reshape(6, nv)
         RJ_ang = RJ[3:]
         npos = self._X.shape[0]
         out = self._S
@@ -298,7 +350,7 @@ class StanceKinematics:
         out[3 * npos : 3 * npos + 3] = RJ_ang
         out[3 * npos + 3 :] = RJ_ang
         out *= self._coef[self.stance][kind]
-        out[3 * npos - 3 : 3 * npos] += (self._com_scale * R) @ data.Jcom
+        out[3 * npos - 3 : 3 * npos] += (self._com_scale * R) @ views["Jcom"]
         return out
 
     def frame_pose(self, frame_id: int) -> np.ndarray:

@@ -153,10 +153,12 @@ class StanceKinematics:
         self._X = np.zeros((len(self._point_ids) + 2, 3))  # task points then CoM, base coordinates
         self._X_com = self._X[-1]
         self.W = np.zeros_like(self._X)  # the same points in the world
+        self._XR = np.zeros_like(self._X)  # W minus the base origin
         self.X = self._X
         self._X_pts = self._X[:-1].reshape(-1)  # the task points' rows, flat (a view)
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
+        self._RJ = np.zeros((2, 3, nv))  # joint twists in world axes: linear, angular
         self.stance = "left"
         self.T_world_stance = _EYE4
         self.R_world_base = np.eye(3)
@@ -243,8 +245,8 @@ class StanceKinematics:
         # whole-robot CoM, root link included (base coordinates)
         np.multiply(views["com"], self._com_scale, out=self._X_com)
         self._X_com += self._com_root_term
-        W = np.matmul(self._X, R.T, out=self.W)
-        W += p
+        np.matmul(self._X, R.T, out=self._XR)  # points relative to the base origin, world axes
+        np.add(self._XR, p, out=self.W)
         self.R_world_swing = R @ R_base_swing
         self._valid = True
 
@@ -338,17 +340,17 @@ class StanceKinematics:
         # joint twists (WORLD convention, base coordinates: [v at base origin; ω]) rotated to the
         # world once; lever arms are then the points relative to the base origin, in the world
         views = self._views if self._live else self._fetch_views()
-        RJ = (R @ views["J"].reshape(2, 3, nv)).reshape(6, nv)
-        RJ_ang = RJ[3:]
+        RJ = self._RJ
+        np.matmul(R, views["J"].reshape(2, 3, nv), out=RJ)
+        RJ_ang = RJ[1]
         npos = self._X.shape[0]
         out = self._S
         pos = out[: 3 * npos].reshape(npos, 3, nv)
         # velocity of a point x rigidly moved by every joint: J_lin − x × ω; own-chain columns
         # use it with +1, stance columns with −1: −ω_j × (x − p_j) (eq. 24, lever arm included)
-        np.matmul(((self.W - self.p_world_base) @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
-        np.subtract(RJ[:3], pos, out=pos)
-        out[3 * npos : 3 * npos + 3] = RJ_ang
-        out[3 * npos + 3 :] = RJ_ang
+        np.matmul((self._XR @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
+        np.subtract(RJ[0], pos, out=pos)
+        out[3 * npos :].reshape(2, 3, nv)[:] = RJ_ang  # base and swing-foot orientation rows
         out *= self._coef[self.stance][kind]
         out[3 * npos - 3 : 3 * npos] += (self._com_scale * R) @ views["Jcom"]
         return out

@@ -194,3 +194,28 @@ def test_vectorised_check_matches_dictionary_check():
     for ka, kb in zip(a.knots, b.knots, strict=True):
         np.testing.assert_allclose(ka.error_history, kb.error_history, atol=1e-15)
     assert not a.failed_knots
+
+
+@pytest.mark.parametrize("vectorised", [True, False])
+def test_a_diverged_update_fails_its_knot_and_the_walk_goes_on(vectorised):
+    """An update that leaves non-finite joints: the knot fails as diverged, whichever check path."""
+    robot = robot_by_name("paper24")
+    stack = load_task_stack("fjacobian")
+    ik = make_solver("qp", robot, stack)
+    real_update = ik.update
+    calls = []
+
+    def broken_update(targets):
+        info = real_update(targets)
+        calls.append(1)
+        if len(calls) == 3:  # the third update blows up
+            ik._q = np.full_like(ik.q, np.nan)
+        return info
+
+    ik.update = broken_update
+    if not vectorised:
+        ik.error_norms = lambda targets: None  # the dictionary path of measure()
+    result = walk(plan_for("paper24", 1), ik, robot, stack=stack)
+    failed = [k for k in result.knots if k.failure]
+    assert failed and failed[0].failure == "non-finite error (diverged)"
+    assert len(result.knots) == result.n_planned  # not strict: the walk went on

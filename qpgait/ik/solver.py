@@ -71,7 +71,7 @@ class StanceIK(WalkingIK):
             w = self.builder._w_full[:, None]
             self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
-        self._reuse: tuple | None = None  # (targets, J_wᵀ, Cholesky factor, ‖g‖²) of the last full step
+        self._reuse: tuple | None = None  # (targets, (WJ)ᵀ, Cholesky factor, g) of the last full step
         self.reused_updates = 0
         self._q = robot.q_home.copy()
         self.stance = "left"
@@ -207,11 +207,10 @@ class StanceIK(WalkingIK):
         reuse = self._reuse
         if reuse is not None:
             self._reuse = None
-            reuse_targets, Jw_t, factor, gg_prev = reuse
+            reuse_targets, Jw_t, factor, g_prev = reuse
             if reuse_targets is targets:
                 g = Jw_t @ builder._E
-                gg = g @ g
-                if gg <= self.REUSE_CONTRACTION * gg_prev:
+                if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
                     t1 = _clock()
                     dq, info = _potrs(factor, g)
                     q_new = self._q + dq
@@ -235,7 +234,7 @@ class StanceIK(WalkingIK):
             if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
-                    self._reuse = (targets, Jw_t, factor, g @ g)
+                    self._reuse = (targets, Jw_t, factor, g)
                 self._q = q_new
                 self._fresh = False
                 self.last_problem = None

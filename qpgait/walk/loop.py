@@ -206,6 +206,8 @@ class _Checker:
             else:
                 ok = ok and v <= self.tol
                 worst = max(worst, v)
+        if not ok and any(v != v for v in norms.values()):
+            worst = float("nan")  # diverged: the loop stops on a non-finite error
         return ok, worst
 
 

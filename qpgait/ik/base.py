@@ -68,6 +68,9 @@ class WalkingIK(ABC):
         """
         return None
 
+    def set_tolerance(self, tolerance_m: float | None) -> None:  # noqa: B027 - optional hook
+        """Optional hint: the acceptable position error [m] the caller checks (default: ignored)."""
+
     @abstractmethod
     def update(self, targets: Targets) -> UpdateInfo:
         """One IK update towards ``targets``; changes the posture."""

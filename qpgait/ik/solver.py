@@ -71,8 +71,17 @@ class StanceIK(WalkingIK):
             w = self.builder._w_full[:, None]
             self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
-        self._reuse: tuple | None = None  # (targets, (WJ)ᵀ, Cholesky factor, g) of the last full step
+        # (targets, (WJ)ᵀ, Cholesky factor, g, checked error before) of the last full step
+        self._reuse: tuple | None = None
         self.reused_updates = 0
+        self.tolerance_m: float | None = None  # the knot loop's acceptable error, if it said
+        self._seen: tuple[Targets, np.ndarray] | None = None  # last error_norms at this posture
+        angular = ("base_orientation", "swing_foot_rot")
+        self._checked_positions = [
+            i
+            for i, n in enumerate(self.builder._block_names)
+            if n in stack.tasks and stack.tasks[n].converge and n not in angular
+        ]
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -93,6 +102,22 @@ class StanceIK(WalkingIK):
             self._fresh = True
             self._errors = None
             self._filled_for = None
+            self._seen = None
+
+    def set_tolerance(self, tolerance_m: float | None) -> None:
+        """The acceptable position error [m] the caller checks against (the knot loop tells).
+
+        Only used to decide when a reused-Jacobian step is worth taking (see :meth:`_fast_update`).
+        """
+        self.tolerance_m = tolerance_m
+
+    def _seen_error(self, targets: Targets) -> float | None:
+        """Largest checked position error [m] of the last :meth:`error_norms` here, if current."""
+        seen = self._seen
+        if seen is None or seen[0] is not targets or not self._checked_positions:
+            return None
+        norms = seen[1]
+        return max(norms.item(i) for i in self._checked_positions)
 
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
         self._reuse = None
@@ -152,7 +177,9 @@ class StanceIK(WalkingIK):
         if self._filled_for is not targets:
             builder.fill_errors(targets)
             self._filled_for = targets
-        return builder._block_names, builder.block_norms()
+        norms = builder.block_norms()
+        self._seen = (targets, norms)
+        return builder._block_names, norms
 
     def build(self, targets: Targets) -> IKProblem:
         """The problem of the next update (inspectable; arrays reused by the next build)."""
@@ -181,6 +208,22 @@ class StanceIK(WalkingIK):
     #: if that step contracted the error well (the stale Jacobian is then still a good one)
     REUSE_CONTRACTION = 0.25
 
+    def _reuse_pays(self, targets: Targets, e_before: float | None) -> bool:
+        """Whether a reused step should bring the checked errors under the tolerance.
+
+        A full step took the error from ``e_before`` to ``e_now``; a simplified-Newton step then
+        contracts it by about the same ratio, to ``e_now² / e_before``. Without a tolerance or
+        the two errors (library use, dictionary checks) only the contraction test decides.
+        """
+        tol = self.tolerance_m
+        if tol is None or not e_before:
+            return True
+        e_now = self._seen_error(targets)
+        return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
+
+    #: a reused step is taken when its predicted residual is at most this fraction of the tolerance
+    REUSE_MARGIN = 0.5
+
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
@@ -192,10 +235,13 @@ class StanceIK(WalkingIK):
         object, first tries the simplified-Newton step ``Δq = H₀⁻¹ J₀ᵀW e``: the weighted
         Jacobian ``J₀`` and the Cholesky factor of ``H₀`` of that full step, the error ``e``
         measured at the current posture; no Jacobian, Hessian or factorisation is rebuilt. It is
-        taken if it stays inside the limits and the full step contracted the error well
-        (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step); the
-        update after it is a full one again (Newton and simplified steps alternate: Shamanskii's
-        method, cubic per Jacobian). The knot loop measures every update as usual.
+        taken if it stays inside the limits, the full step contracted the error well
+        (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step) and,
+        when the caller gave its tolerance (:meth:`set_tolerance`; the knot loop does), the
+        step is predicted to end under it (:meth:`_reuse_pays`) — else the full step, which
+        converges quadratically, needs fewer updates. The update after a reused one is a full one
+        again (Newton and simplified steps alternate: Shamanskii's method). The knot loop measures
+        every update as usual.
         """
         t0 = _clock()
         if not self._fresh:
@@ -207,8 +253,8 @@ class StanceIK(WalkingIK):
         reuse = self._reuse
         if reuse is not None:
             self._reuse = None
-            reuse_targets, Jw_t, factor, g_prev = reuse
-            if reuse_targets is targets:
+            reuse_targets, Jw_t, factor, g_prev, e_before = reuse
+            if reuse_targets is targets and self._reuse_pays(targets, e_before):
                 g = Jw_t @ builder._E
                 if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
                     t1 = _clock()
@@ -234,7 +280,7 @@ class StanceIK(WalkingIK):
             if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
-                    self._reuse = (targets, Jw_t, factor, g)
+                    self._reuse = (targets, Jw_t, factor, g, self._seen_error(targets))
                 self._q = q_new
                 self._fresh = False
                 self.last_problem = None

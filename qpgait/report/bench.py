@@ -137,6 +137,9 @@ class TimedIK(WalkingIK):
         self._stance = stance
         self.inner.set_stance(stance)
 
+    def set_tolerance(self, tolerance_m: float | None) -> None:
+        self.inner.set_tolerance(tolerance_m)
+
     def update(self, targets) -> UpdateInfo:
         self._pending = None
         t0 = _clock()

@@ -259,6 +259,9 @@ def walk(
     if not knots:
         return result
     first = knots[0]
+    hint = getattr(ik, "set_tolerance", None)
+    if hint is not None:
+        hint(settings.tolerance_m)
     ik.start(q0, first.stance, first.T_world_stance)
     T_corr = np.eye(4)
     T_root = np.array(first.T_world_stance, dtype=float)

@@ -222,13 +222,13 @@ def test_a_diverged_update_fails_its_knot_and_the_walk_goes_on(vectorised):
 
 
 def test_reused_jacobian_steps_only_where_they_finish_the_knot():
-    """`qp`'s reused-Jacobian steps, told the tolerance by the knot loop, cost no extra updates at
-    the walking tolerance and few at a 100× tighter one (where full Newton steps win)."""
+    """`qp`'s reused-Jacobian steps, told the tolerance by the knot loop, cost (almost) no extra
+    updates, at the walking tolerance and at a 100× tighter one, where full Newton steps win."""
     for tol in (2e-4, 2e-6):
         reuse = run("paper24", "qp", "fjacobian", 3, tolerance_m=tol)
         newton = run("paper24", "qp", "fjacobian", 3, {"reuse_jacobian": False}, tolerance_m=tol)
         assert reuse.ok and newton.ok
-        assert reuse.iterations_total <= 1.12 * newton.iterations_total
+        assert reuse.iterations_total <= 1.02 * newton.iterations_total
         assert sum(k.reused_updates for k in newton.knots) == 0
     # the records count the reused steps
     assert sum(k.reused_updates for k in reuse.knots) == reuse.summary()["iterations_reused"] > 0

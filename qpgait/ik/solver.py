@@ -222,7 +222,7 @@ class StanceIK(WalkingIK):
         return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
 
     #: a reused step is taken when its predicted residual is at most this fraction of the tolerance
-    REUSE_MARGIN = 0.5
+    REUSE_MARGIN = 0.1
 
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.

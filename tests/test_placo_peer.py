@@ -270,3 +270,33 @@ def test_placo_errors(fjacobian):
 def test_pink_unknown_backend(fjacobian):
     with pytest.raises(UnknownNameError, match="available"):
         _pink_ik(robot_by_name("paper24"), fjacobian, qp_solver="no_such_solver")
+
+
+@pytest.mark.parametrize("peer", sorted(PEERS))
+def test_vectorised_check_equals_measure_and_qpgaits(peer, fjacobian):
+    """The peers' error_norms: the norms of measure()'s errors, in StanceIK's block order, and the
+    same numbers qpgait's own solver reports at the same posture (the knot loop compares them)."""
+    from qpgait.ik import make_solver
+
+    robot = robot_by_name("talos")
+    ik = PEERS[peer](robot, fjacobian)
+    ours = make_solver("qp", robot, fjacobian)
+    ik.start(robot.q_home, "left", np.eye(4))
+    ws = world_state(robot, robot.q_home, "left")
+    targets = _targets(ws, d_swing=(0.01, 0.0, 0.02), d_com=(0.003, 0.0, 0.0))
+    ik.update(targets)
+    names, norms = ik.error_norms(targets)
+    errors = ik.measure(targets)
+    expected = {k: errors[k] for k in ("left_hand", "right_hand", "head", "com", "base_orientation")}
+    expected |= {"swing_foot": errors["swing_foot"][:3], "swing_foot_rot": errors["swing_foot"][3:]}
+    assert set(names) == set(expected)
+    for name, v in zip(names, norms, strict=True):
+        assert v == pytest.approx(np.linalg.norm(expected[name]), abs=1e-15), name
+    # qpgait's own check at the peer's posture: the same block names and norms
+    ours.start(ik.q, "left", ik.pose().T_world_stance)
+    ours_names, ours_norms = ours.error_norms(targets)
+    assert ours_names == names
+    np.testing.assert_allclose(ours_norms, norms, atol=1e-9)
+    # a masked stack: the dictionary path
+    masked = parse_task_stack({"tasks": {"com": {"weight": 1e3, "mask": [0, 1]}}})
+    assert PEERS[peer](robot, masked).error_norms(targets) is None

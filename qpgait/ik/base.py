@@ -129,3 +129,47 @@ def world_errors(
     if "posture" in tasks and targets.q_posture is not None:
         out["posture"] = targets.q_posture - q
     return out
+
+
+def block_names(point_keys) -> tuple[str, ...]:
+    """Names of the blocks of a vectorised check (:meth:`WalkingIK.error_norms`), in order."""
+    return ("swing_foot", *point_keys, "com", "base_orientation", "swing_foot_rot")
+
+
+def world_error_norms(
+    tasks,
+    targets: Targets,
+    *,
+    T_world_frame,
+    base_frame,
+    swing_frame,
+    p_world_com,
+    point_frames: dict,
+) -> np.ndarray:
+    """The norms of :func:`world_errors`' errors as one array, in :func:`block_names` order.
+
+    For the floating-base peers' ``error_norms``: the same errors (a task without a target or not
+    in ``tasks`` has norm 0, masks are not applied), without building the dictionary, so that
+    the knot loop's check costs the peers what it costs qpgait. Positions [m], angles [rad].
+    """
+    import pinocchio as pin
+
+    sq = np.zeros(len(point_frames) + 4)
+    T_sw = targets.T_world_swing
+    if T_sw is not None and "swing_foot" in tasks:
+        T = T_world_frame(swing_frame)
+        d = T_sw[:3, 3] - T[:3, 3]
+        r = pin.log3(T_sw[:3, :3] @ T[:3, :3].T)
+        sq[0], sq[-1] = d @ d, r @ r
+    for n, (key, frame) in enumerate(point_frames.items(), start=1):
+        target = targets.points.get(key)
+        if target is not None and key in tasks:
+            d = target - T_world_frame(frame)[:3, 3]
+            sq[n] = d @ d
+    if targets.p_world_com is not None and "com" in tasks:
+        d = targets.p_world_com - p_world_com()
+        sq[-3] = d @ d
+    if targets.R_world_base is not None and "base_orientation" in tasks:
+        r = pin.log3(targets.R_world_base @ T_world_frame(base_frame)[:3, :3].T)
+        sq[-2] = r @ r
+    return np.sqrt(sq)

@@ -47,7 +47,7 @@ from qpgait.errors import (
     UnknownNameError,
     check_finite,
 )
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, world_errors
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, block_names, world_error_norms, world_errors
 from qpgait.ik.stack import TaskSpec, TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.robot import Robot
@@ -310,8 +310,7 @@ class PlacoIK(WalkingIK):
             self._tasks["posture"] = t
         self._swing_spec = specs.get("swing_foot")
         # the vectorised check (error_norms): StanceIK's block names, masks through measure()
-        self._block_names = ("swing_foot", *self._point_frames, "com", "base_orientation", "swing_foot_rot")
-        self._sq = np.zeros(len(self._block_names))
+        self._block_names = block_names(self._point_frames)
         self._masked = any(spec.mask is not None for spec in specs.values())
         self._foot_tasks: list[Any] = []
         self._stance_pos = self._stance_ori = self._swing_pos = self._swing_ori = None
@@ -433,36 +432,23 @@ class PlacoIK(WalkingIK):
     def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray] | None:
         """The knot loop's vectorised check from placo's kinematics, as ``StanceIK.error_norms``.
 
-        Same block names and the same errors as :meth:`measure` (a task without a target or not in
-        the stack has norm 0), without building the dictionary, so that both solvers pay the same
-        for the loop's check. None (use :meth:`measure`) when a task has a mask.
+        The errors of :meth:`measure` as block norms (:func:`~qpgait.ik.base.world_error_norms`);
+        None (use :meth:`measure`) when a task has a mask.
         """
         if self._masked:
             return None
         self._require()
         self._kinematics()
-        get = self.wrapper.get_T_world_frame
-        tasks = self.stack.tasks
-        sq = self._sq
-        sq[:] = 0.0
-        T_sw = targets.T_world_swing
-        if T_sw is not None and "swing_foot" in tasks:
-            T = get(self._foot[_other(self.stance)])
-            d = T_sw[:3, 3] - T[:3, 3]
-            r = pin.log3(T_sw[:3, :3] @ T[:3, :3].T)
-            sq[0], sq[-1] = d @ d, r @ r
-        for n, (key, frame) in enumerate(self._point_frames.items(), start=1):
-            target = targets.points.get(key)
-            if target is not None and key in tasks:
-                d = target - get(frame)[:3, 3]
-                sq[n] = d @ d
-        if targets.p_world_com is not None and "com" in tasks:
-            d = targets.p_world_com - self.wrapper.com_world()
-            sq[-3] = d @ d
-        if targets.R_world_base is not None and "base_orientation" in tasks:
-            r = pin.log3(targets.R_world_base @ get(self._base_frame)[:3, :3].T)
-            sq[-2] = r @ r
-        return self._block_names, np.sqrt(sq)
+        w = self.wrapper
+        return self._block_names, world_error_norms(
+            self.stack.tasks,
+            targets,
+            T_world_frame=w.get_T_world_frame,
+            base_frame=self._base_frame,
+            swing_frame=self._foot[_other(self.stance)],
+            p_world_com=w.com_world,
+            point_frames=self._point_frames,
+        )
 
     def update(self, targets: Targets) -> UpdateInfo:
         """Set the targets, update placo's kinematics, solve and integrate (one placo tick).

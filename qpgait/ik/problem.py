@@ -20,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import UnknownNameError
+from qpgait.ik.base import block_names
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics
@@ -138,7 +139,7 @@ class ProblemBuilder:
                 self._row_keep[rows[self._rows[name]]] = 1.0
         self._keep_all = bool((self._row_keep == 1.0).all())
         self._names = {n for n, _ in self.tasks}
-        self._block_names = ("swing_foot", *kin.point_keys, "com", "base_orientation", "swing_foot_rot")
+        self._block_names = block_names(kin.point_keys)
         self._point_rows = [(key, 1 + n) for n, key in enumerate(kin.point_keys)]
         self._task_names = [n for n, _ in self.tasks]
         self._P = np.zeros((k + 2, 3))  # position targets laid out like kin.W

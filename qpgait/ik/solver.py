@@ -207,9 +207,11 @@ class StanceIK(WalkingIK):
     #: a reused step is taken only if ‖g‖² has shrunk at least this much since the full step, i.e.
     #: if that step contracted the error well (the stale Jacobian is then still a good one)
     REUSE_CONTRACTION = 0.25
+    #: ... and, with a tolerance, if its predicted residual is at most this fraction of it
+    REUSE_MARGIN = 0.1
 
     def _reuse_pays(self, targets: Targets, e_before: float | None) -> bool:
-        """Whether a reused step should bring the checked errors under the tolerance.
+        """Whether a reused step should bring the checked errors well under the tolerance.
 
         A full step took the error from ``e_before`` to ``e_now``; a simplified-Newton step then
         contracts it by about the same ratio, to ``e_now² / e_before``. Without a tolerance or
@@ -220,9 +222,6 @@ class StanceIK(WalkingIK):
             return True
         e_now = self._seen_error(targets)
         return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
-
-    #: a reused step is taken when its predicted residual is at most this fraction of the tolerance
-    REUSE_MARGIN = 0.1
 
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
@@ -238,10 +237,10 @@ class StanceIK(WalkingIK):
         taken if it stays inside the limits, the full step contracted the error well
         (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step) and,
         when the caller gave its tolerance (:meth:`set_tolerance`; the knot loop does), the
-        step is predicted to end under it (:meth:`_reuse_pays`) — else the full step, which
-        converges quadratically, needs fewer updates. The update after a reused one is a full one
-        again (Newton and simplified steps alternate: Shamanskii's method). The knot loop measures
-        every update as usual.
+        step is predicted to end under :attr:`REUSE_MARGIN` times it (:meth:`_reuse_pays`) —
+        else the full step, which converges quadratically, would need fewer updates. The update
+        after a reused one is a full one again (Newton and simplified steps alternate:
+        Shamanskii's method). The knot loop measures every update as usual.
         """
         t0 = _clock()
         if not self._fresh:

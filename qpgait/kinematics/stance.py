@@ -111,6 +111,11 @@ class StanceKinematics:
     Holds its own ``pinocchio.Data`` and the index arrays that do not change between updates, so
     that one :meth:`update` plus :meth:`row_blocks` costs a few tens of microseconds.
 
+    After :meth:`update`: ``W`` (world) and ``X`` (base coordinates) hold the task points — swing
+    foot origin, hands/head (``point_keys``), then the CoM — as rows [m]; ``R_world_base``,
+    ``p_world_base`` and ``R_world_swing`` the base pose and the swing foot's orientation. ``W``
+    and ``X`` are the object's own buffers, rewritten by the next update (copy them to keep them).
+
     Example::
 
         kin = StanceKinematics(robot)

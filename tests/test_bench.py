@@ -26,7 +26,8 @@ from qpgait.report.html import bench_document
 
 ROOT = Path(__file__).resolve().parents[1]
 PAPER24 = ROOT / "scenarios" / "paper24.yaml"
-ROW_KEYS = {"solver", "jacobian", "status", "message", "runs", "iterations_total", "failed_knots",
+ROW_KEYS = {"solver", "jacobian", "status", "message", "runs", "iterations_total", "iterations_reused",
+            "failed_knots",
             "time_per_update_s", "time_per_update_p95_s", "update_call_s", "compute_time_s",
             "time_per_update_vs_placo", "compute_time_vs_placo", "speedup_vs_pink_daqp"}
 

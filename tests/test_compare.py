@@ -25,7 +25,7 @@ from qpgait.report.compare import (
 ROOT = Path(__file__).resolve().parents[1]
 PAPER24 = ROOT / "scenarios" / "paper24.yaml"
 ROW_KEYS = {
-    "solver", "jacobian", "status", "message", "iterations_total", "compute_time_s",
+    "solver", "jacobian", "status", "message", "iterations_total", "iterations_reused", "compute_time_s",
     "time_per_update_s", "time_per_update_p95_s", "update_call_s", "failed_knots", "max_error_m",
     "joint_limit_violations", "max_limit_violation_rad", "iterations_per_step",
     "compute_time_per_step_s", "time_per_update_vs_placo", "compute_time_vs_placo", "runs",
@@ -89,6 +89,8 @@ def test_json_has_every_row_and_the_sweep(report):
         assert r["time_per_update_p95_s"] >= r["time_per_update_s"] > 0
         assert r["max_error_m"]["swing_foot"] < 1e-3
         assert r["joint_limit_violations"] == 0
+        assert 0 <= r["iterations_reused"] <= r["iterations_total"]
+    assert rows[("placo", "floating")]["iterations_reused"] == 0
     assert rows[("placo", "floating")]["time_per_update_vs_placo"] == pytest.approx(1.0)
     # the F-Jacobian needs fewer updates than the conventional Jacobian on the same knots
     assert rows[("qp", "fjacobian")]["iterations_total"] < rows[("qp", "conventional")]["iterations_total"]

@@ -208,9 +208,9 @@ class MethodRun:
         """The JSON row (numbers None when the method did not run)."""
         row: dict[str, Any] = {"solver": self.method.solver, "jacobian": self.method.jacobian,
                                "status": self.status, "message": self.message}
-        keys = ("knots_solved", "iterations_total", "iterations_per_moving_knot", "iterations_per_step",
-                "iterations_per_knot_max", "compute_time_s", "compute_time_per_step_s", "build_time_s",
-                "solve_time_s", "failed_knots", "max_error_m", "joint_limit_violations",
+        keys = ("knots_solved", "iterations_total", "iterations_reused", "iterations_per_moving_knot",
+                "iterations_per_step", "iterations_per_knot_max", "compute_time_s", "compute_time_per_step_s",
+                "build_time_s", "solve_time_s", "failed_knots", "max_error_m", "joint_limit_violations",
                 "max_limit_violation_rad", "stance_drift_max_m", "stopped")
         s = self.result.summary() if self.result is not None else {}
         row.update({k: s.get(k) for k in keys})
@@ -349,6 +349,7 @@ def _bench_row(method: Method, runs: list[MethodRun]) -> dict[str, Any]:
                                     "time_per_update_p95_s", "update_call_s", "compute_time_s"))
     row["status"] = rows[-1]["status"]
     row["iterations_total"] = rows[0]["iterations_total"]
+    row["iterations_reused"] = rows[0]["iterations_reused"]
     row["failed_knots"] = len(rows[0]["failed_knots"])
     for key in ("time_per_update_s", "time_per_update_p95_s", "update_call_s", "compute_time_s",
                 "build_time_s", "solve_time_s"):

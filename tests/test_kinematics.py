@@ -284,3 +284,39 @@ def test_pinocchio_arrays_read_in_place_equal_fresh_reads(name):
         np.testing.assert_allclose(ws.T_world_stance, T_ws, atol=1e-12)
         fid = robot.frame_ids[f"{live.swing}_foot"]
         np.testing.assert_allclose(live.W[0], (live.T_world_base @ live.data.oMf[fid].homogeneous)[:3, 3])
+
+
+def test_copies_compute_with_their_own_pinocchio_data():
+    """A deep copy (or pickle) of StanceKinematics binds its own views: it computes what a fresh
+    object computes, from the copied posture on, and leaves the original alone."""
+    import copy
+    import pickle
+
+    from qpgait.ik import load_task_stack
+    from qpgait.ik.problem import ProblemBuilder
+    from qpgait.ik.targets import Targets
+
+    robot = robot_by_name("talos")
+    rng = np.random.default_rng(5)
+    kin = StanceKinematics(robot)
+    q0 = random_posture(robot, rng)
+    kin.update(q0, "right")
+    for clone in (copy.deepcopy(kin), pickle.loads(pickle.dumps(kin))):
+        np.testing.assert_array_equal(clone.W, kin.W)  # the copied posture
+        q1 = random_posture(robot, rng)
+        clone.update(q1, "left")
+        fresh = StanceKinematics(robot)
+        fresh.update(q1, "left")
+        np.testing.assert_array_equal(clone.W, fresh.W)
+        np.testing.assert_array_equal(clone.stacked(), fresh.stacked())
+        assert kin.q is q0 and kin.stance == "right"
+    # the problem builder's error views too (errors away from zero, so a detached view shows)
+    builder = ProblemBuilder(kin, load_task_stack("fjacobian"))
+    twin = copy.deepcopy(builder)
+    ws = kin.world_state()
+    T_swing = ws.T_world_swing.copy()
+    T_swing[:3, 3] += [0.01, -0.02, 0.03]
+    targets = Targets(R_world_base=np.eye(3), T_world_swing=T_swing, p_world_com=ws.p_world_com + 0.01)
+    expected = builder.fill_errors(targets).copy()
+    assert np.abs(expected).max() > 1e-3
+    np.testing.assert_array_equal(twin.fill_errors(targets), expected)

@@ -144,9 +144,7 @@ class ProblemBuilder:
         self._task_names = [n for n, _ in self.tasks]
         self._P = np.zeros((k + 2, 3))  # position targets laid out like kin.W
         self._n_pos = 3 * (k + 2)
-        self._E_pos = self._E[: self._n_pos].reshape(k + 2, 3)  # views into the error array
-        self._E_base = self._E[3 * (k + 2) : 3 * (k + 3)]
-        self._E_swing_rot = self._E[3 * (k + 3) :]
+        self._bind_views()
         self._target_layouts: dict[tuple[bool, ...], tuple] = {}
         self._targets: Targets | None = None
         self.dense = not self.frame_tasks and all(
@@ -169,6 +167,23 @@ class ProblemBuilder:
                 else None
             )
         self._problem: IKProblem | None = None
+
+    def _bind_views(self) -> None:
+        """Views into the error array by block (a copy binds its own: see __setstate__)."""
+        k = self._k
+        self._E_pos = self._E[: self._n_pos].reshape(k + 2, 3)
+        self._E_base = self._E[3 * (k + 2) : 3 * (k + 3)]
+        self._E_swing_rot = self._E[3 * (k + 3) :]
+
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        for key in ("_E_pos", "_E_base", "_E_swing_rot"):
+            state.pop(key, None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._bind_views()
 
     def _rows_of(self, name: str) -> int:
         if name in self.stack.frames:

@@ -156,11 +156,9 @@ class StanceKinematics:
         self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
         self._X = np.zeros((len(self._point_ids) + 2, 3))  # task points then CoM, base coordinates
-        self._X_com = self._X[-1]
         self.W = np.zeros_like(self._X)  # the same points in the world
         self._XR = np.zeros_like(self._X)  # W minus the base origin
-        self.X = self._X
-        self._X_pts = self._X[:-1].reshape(-1)  # the task points' rows, flat (a view)
+        self._bind_views()
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
         self._RJ = np.zeros((2, 3, nv))  # joint twists in world axes: linear, angular
@@ -172,6 +170,27 @@ class StanceKinematics:
         self._valid = False
         self._views = self._fetch_views()
         self._live = self._views_are_live(robot.q_home)
+
+    def _bind_views(self) -> None:
+        """Views into this object's own buffers (a copy must bind its own: see __setstate__)."""
+        self.X = self._X
+        self._X_com = self._X[-1]
+        self._X_pts = self._X[:-1].reshape(-1)  # the task points' rows, flat
+
+    def __getstate__(self) -> dict:
+        # views into this object's buffers and pinocchio.Data are not copied: a copy binds its own
+        state = self.__dict__.copy()
+        for key in ("_views", "X", "_X_com", "_X_pts"):
+            state.pop(key, None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._bind_views()
+        self._views = self._fetch_views()
+        self._live = self._views_are_live(self.robot.q_home)
+        if self._valid:  # the liveness check ran the algorithms: recompute the copied posture
+            self.update(self.q, self.stance, self.T_world_stance)
 
     # ------------------------------------------------------------------ pinocchio's arrays
     def _fetch_views(self) -> dict:

@@ -318,6 +318,7 @@ class PlacoIK(WalkingIK):
         self.T_stance_ref = np.eye(4)
         self._started = False
         self._dirty = True
+        self._targets_set: Targets | None = None  # targets object placo's tasks hold (all given)
 
     # ------------------------------------------------------------------ setup helpers
     @staticmethod
@@ -334,6 +335,7 @@ class PlacoIK(WalkingIK):
     def _make_foot_tasks(self) -> None:
         """(Re)create the stance and swing foot tasks for ``self.stance``."""
         solver = self.solver
+        self._targets_set = None  # new foot tasks: the next update sets every target again
         for t in self._foot_tasks:
             solver.remove_task(t)
         self._foot_tasks = []
@@ -460,8 +462,27 @@ class PlacoIK(WalkingIK):
         """
         self._require()
         t0 = time.perf_counter()
+        self._kinematics()  # placo solves from up-to-date kinematics (skipped if measure just did)
+        if targets is not self._targets_set:  # the same targets object: placo's tasks still hold it
+            self._set_targets(targets)
+        t1 = time.perf_counter()
+        try:
+            self.solver.solve(True)
+        except Exception as exc:  # placo raises RuntimeError (QPError) from C++
+            self._dirty = True
+            hard = [n for n, sp in self.stack.tasks.items() if sp.priority == "hard"]
+            if self.stance_priority == "hard":
+                hard.insert(0, "stance_foot")
+            raise SolverError(
+                f"placo failed: {exc}", problem=self.solver.problem, output=str(exc), tasks=hard
+            ) from None
+        t2 = time.perf_counter()
+        self._dirty = True
+        return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)
+
+    def _set_targets(self, targets: Targets) -> None:
+        """Write ``targets`` into placo's tasks (a missing one: the task's current value)."""
         w = self.wrapper
-        w.update_kinematics()
         tasks = self._tasks
         t = tasks.get("base_orientation")
         if t is not None:
@@ -484,24 +505,19 @@ class PlacoIK(WalkingIK):
             if t is not None:
                 p = targets.points.get(key)
                 t.target_world = p if p is not None else w.get_T_world_frame(frame)[:3, 3]
-        t = tasks.get("posture")
-        if t is not None:
+        posture = tasks.get("posture")
+        if posture is not None:
             qp = targets.q_posture if targets.q_posture is not None else self.q
-            t.set_joints({j: float(qp[i]) for j, i in zip(self._posture_joints, self._posture_rows)})
-        t1 = time.perf_counter()
-        try:
-            self.solver.solve(True)
-        except Exception as exc:  # placo raises RuntimeError (QPError) from C++
-            self._dirty = True
-            hard = [n for n, sp in self.stack.tasks.items() if sp.priority == "hard"]
-            if self.stance_priority == "hard":
-                hard.insert(0, "stance_foot")
-            raise SolverError(
-                f"placo failed: {exc}", problem=self.solver.problem, output=str(exc), tasks=hard
-            ) from None
-        t2 = time.perf_counter()
-        self._dirty = True
-        return UpdateInfo(build_time_s=t1 - t0, solve_time_s=t2 - t1)
+            posture.set_joints({j: float(qp[i]) for j, i in zip(self._posture_joints, self._posture_rows)})
+        # a missing target means "the current value", which moves with every update: set it again
+        static = (
+            targets.R_world_base is not None
+            and targets.T_world_swing is not None
+            and targets.p_world_com is not None
+            and all(targets.points.get(k) is not None for k in self._point_frames)
+            and (posture is None or targets.q_posture is not None)
+        )
+        self._targets_set = targets if static else None
 
     def pose(self) -> Pose:
         """Actual world poses after the last update (placo's floating-base kinematics)."""

@@ -345,8 +345,9 @@ def _bench_row(method: Method, runs: list[MethodRun]) -> dict[str, Any]:
     row: dict[str, Any] = {"solver": method.solver, "jacobian": method.jacobian, "status": last.status,
                            "message": last.message, "runs": len(ran)}
     if not rows:
-        return row | dict.fromkeys(("iterations_total", "failed_knots", "time_per_update_s",
-                                    "time_per_update_p95_s", "update_call_s", "compute_time_s"))
+        return row | dict.fromkeys(("iterations_total", "iterations_reused", "failed_knots",
+                                    "time_per_update_s", "time_per_update_p95_s", "update_call_s",
+                                    "compute_time_s"))
     row["status"] = rows[-1]["status"]
     row["iterations_total"] = rows[0]["iterations_total"]
     row["iterations_reused"] = rows[0]["iterations_reused"]

@@ -3,8 +3,9 @@
 :func:`run_method` is the one way every report times a method: a throw-away warm-up walk on the
 first knots, then a fresh solver walks the whole plan with Python's garbage collector paused
 (timeit's convention) while :class:`TimedIK` records each update. A *full update* is the solver's
-``update`` call plus the error measurement that follows it: qpgait refreshes its kinematics in that
-measurement, placo inside ``update``, so only the sum compares solvers fairly. The total IK time to
+``update`` call plus the error measurement that follows it: the solvers refresh their kinematics
+in one or the other (qpgait and placo in the measurement, pink in ``update``), so only the sum
+compares solvers fairly. The total IK time to
 tolerance is the walk's ``compute_time_s`` (every measurement, build and solve).
 
 :func:`bench` measures, in one run, each solver on each scenario ``repeat`` times (rounds

@@ -182,8 +182,8 @@ def comparison_document(data: dict[str, Any]) -> Document:
             + (f"; {r['failed_update_time_s'] * 1e3:.1f} ms spent in updates that raised (not in total IK)"
                if r.get("failed_update_time_s") else "")
             for r in rows if r["message"]])
-    doc.p("**update** = the solver's `update` call plus the error measurement after it (qpgait updates "
-          "its kinematics there, placo inside `update`); **update call** = the `update` call alone; "
+    doc.p("**update** = the solver's `update` call plus the error measurement after it (the solvers "
+          "refresh their kinematics in one or the other); **update call** = the `update` call alone; "
           "**total IK** = every measurement, build and solve of the walk.")
     tasks = list(dict.fromkeys(t for r in rows if r["max_error_m"] for t in r["max_error_m"]))
     doc.h("Largest error per task after each knot [mm; rad for orientations]", 3)

@@ -102,17 +102,17 @@ def unreachable_plan():
     return build_gait_plan(plan_footsteps(params, l0, r0), PreviewController(0.005, z_c), com_offset=offset)
 
 
-def test_unreachable_walk_marks_failures_and_continues():
+def walk_unreachable(**settings):
+    """paper24 on the unreachable plan with the F-Jacobian stack: (plan, result)."""
     robot = robot_by_name("paper24")
     plan = unreachable_plan()
     stack = load_task_stack("fjacobian")
-    res = walk(
-        plan,
-        make_solver("qp", robot, stack),
-        robot,
-        stack=stack,
-        settings=WalkSettings(max_updates_per_knot=5),
-    )
+    ik = make_solver("qp", robot, stack)
+    return plan, walk(plan, ik, robot, stack=stack, settings=WalkSettings(**settings))
+
+
+def test_unreachable_walk_marks_failures_and_continues():
+    plan, res = walk_unreachable(max_updates_per_knot=5)
     assert len(res.knots) == len(plan)  # ran to the end
     assert res.failed_knots and not res.ok
     failed = res.knots[res.failed_knots[0]]
@@ -121,16 +121,7 @@ def test_unreachable_walk_marks_failures_and_continues():
 
 
 def test_strict_stops_at_first_failure_and_keeps_results():
-    robot = robot_by_name("paper24")
-    plan = unreachable_plan()
-    stack = load_task_stack("fjacobian")
-    res = walk(
-        plan,
-        make_solver("qp", robot, stack),
-        robot,
-        stack=stack,
-        settings=WalkSettings(max_updates_per_knot=3, strict=True),
-    )
+    plan, res = walk_unreachable(max_updates_per_knot=3, strict=True)
     assert res.stopped and res.stopped.startswith("strict")
     assert 0 < len(res.knots) < len(plan)
     assert res.knots[-1].failure

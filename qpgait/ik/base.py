@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import NamedTuple
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -85,16 +86,51 @@ class WalkingIK(ABC):
         """Current joint positions [rad], (nq,)."""
 
 
+@dataclass(frozen=True)
+class WorldFrames:
+    """How a floating-base peer reads its own world-frame kinematics (for its errors).
+
+    Attributes:
+        T_world_frame: callable frame handle → 4×4 world pose.
+        base_frame: handle of the base frame.
+        feet: ``{"left": handle, "right": handle}`` of the sole frames.
+        p_world_com: callable → CoM position [m].
+        point_frames: task key (``left_hand``, ``right_hand``, ``head``) → frame handle.
+    """
+
+    T_world_frame: Callable[[Any], np.ndarray]
+    base_frame: Any
+    feet: dict
+    p_world_com: Callable[[], np.ndarray]
+    point_frames: dict
+
+
+def _world_error_blocks(tasks, targets: Targets, frames: WorldFrames, swing: str):
+    """``(block name, target − current)`` of every task with a target, from world-frame kinematics.
+
+    Blocks as :func:`block_names` (the swing foot as ``swing_foot`` position and ``swing_foot_rot``);
+    orientations as ``log3(R* Rᵀ)`` [rad], positions [m].
+    """
+    import pinocchio as pin
+
+    pose = frames.T_world_frame
+    if "base_orientation" in tasks and targets.R_world_base is not None:
+        yield "base_orientation", pin.log3(targets.R_world_base @ pose(frames.base_frame)[:3, :3].T)
+    if "swing_foot" in tasks and targets.T_world_swing is not None:
+        T = pose(frames.feet[swing])
+        Ts = targets.T_world_swing
+        yield "swing_foot", Ts[:3, 3] - T[:3, 3]
+        yield "swing_foot_rot", pin.log3(Ts[:3, :3] @ T[:3, :3].T)
+    if "com" in tasks and targets.p_world_com is not None:
+        yield "com", targets.p_world_com - frames.p_world_com()
+    for key, frame in frames.point_frames.items():
+        target = targets.points.get(key)
+        if key in tasks and target is not None:
+            yield key, target - pose(frame)[:3, 3]
+
+
 def world_errors(
-    tasks,
-    targets: Targets,
-    *,
-    T_world_frame,
-    base_frame,
-    swing_frame,
-    p_world_com,
-    point_frames: dict,
-    q: np.ndarray,
+    tasks, targets: Targets, frames: WorldFrames, swing: str, q: np.ndarray
 ) -> dict[str, np.ndarray]:
     """Task errors ``target − current`` from a solver's own world-frame forward kinematics.
 
@@ -104,28 +140,13 @@ def world_errors(
     Args:
         tasks: the stack's task names (a mapping or set).
         targets: the targets.
-        T_world_frame: callable frame → 4×4 world pose.
-        base_frame, swing_frame: frame handles passed to ``T_world_frame``.
-        p_world_com: callable → CoM position [m].
-        point_frames: task key (``left_hand``, ``right_hand``, ``head``) → frame handle.
+        frames: the peer's kinematics accessors.
+        swing: the swinging foot, "left" or "right".
         q: current joint positions [rad] (posture task).
     """
-    import pinocchio as pin
-
-    out: dict[str, np.ndarray] = {}
-    if "base_orientation" in tasks and targets.R_world_base is not None:
-        R = T_world_frame(base_frame)[:3, :3]
-        out["base_orientation"] = pin.log3(targets.R_world_base @ R.T)
-    if "swing_foot" in tasks and targets.T_world_swing is not None:
-        T = T_world_frame(swing_frame)
-        Ts = targets.T_world_swing
-        out["swing_foot"] = np.concatenate([Ts[:3, 3] - T[:3, 3], pin.log3(Ts[:3, :3] @ T[:3, :3].T)])
-    if "com" in tasks and targets.p_world_com is not None:
-        out["com"] = targets.p_world_com - p_world_com()
-    for key, frame in point_frames.items():
-        target = targets.points.get(key)
-        if key in tasks and target is not None:
-            out[key] = target - T_world_frame(frame)[:3, 3]
+    out = dict(_world_error_blocks(tasks, targets, frames, swing))
+    if "swing_foot" in out:  # the 6-row swing foot task: position then orientation
+        out["swing_foot"] = np.concatenate([out["swing_foot"], out.pop("swing_foot_rot")])
     if "posture" in tasks and targets.q_posture is not None:
         out["posture"] = targets.q_posture - q
     return out
@@ -136,40 +157,15 @@ def block_names(point_keys) -> tuple[str, ...]:
     return ("swing_foot", *point_keys, "com", "base_orientation", "swing_foot_rot")
 
 
-def world_error_norms(
-    tasks,
-    targets: Targets,
-    *,
-    T_world_frame,
-    base_frame,
-    swing_frame,
-    p_world_com,
-    point_frames: dict,
-) -> np.ndarray:
+def world_error_norms(tasks, targets: Targets, frames: WorldFrames, swing: str) -> np.ndarray:
     """The norms of :func:`world_errors`' errors as one array, in :func:`block_names` order.
 
     For the floating-base peers' ``error_norms``: the same errors (a task without a target or not
     in ``tasks`` has norm 0, masks are not applied), without building the dictionary, so that
     the knot loop's check costs the peers what it costs qpgait. Positions [m], angles [rad].
     """
-    import pinocchio as pin
-
-    sq = np.zeros(len(point_frames) + 4)
-    T_sw = targets.T_world_swing
-    if T_sw is not None and "swing_foot" in tasks:
-        T = T_world_frame(swing_frame)
-        d = T_sw[:3, 3] - T[:3, 3]
-        r = pin.log3(T_sw[:3, :3] @ T[:3, :3].T)
-        sq[0], sq[-1] = d @ d, r @ r
-    for n, (key, frame) in enumerate(point_frames.items(), start=1):
-        target = targets.points.get(key)
-        if target is not None and key in tasks:
-            d = target - T_world_frame(frame)[:3, 3]
-            sq[n] = d @ d
-    if targets.p_world_com is not None and "com" in tasks:
-        d = targets.p_world_com - p_world_com()
-        sq[-3] = d @ d
-    if targets.R_world_base is not None and "base_orientation" in tasks:
-        r = pin.log3(targets.R_world_base @ T_world_frame(base_frame)[:3, :3].T)
-        sq[-2] = r @ r
+    index = {name: i for i, name in enumerate(block_names(frames.point_frames))}
+    sq = np.zeros(len(index))
+    for name, e in _world_error_blocks(tasks, targets, frames, swing):
+        sq[index[name]] = e @ e
     return np.sqrt(sq)

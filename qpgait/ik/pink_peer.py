@@ -44,7 +44,15 @@ from qpgait.errors import (
     UnknownNameError,
     check_finite,
 )
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, block_names, world_error_norms, world_errors
+from qpgait.ik.base import (
+    Pose,
+    UpdateInfo,
+    WalkingIK,
+    WorldFrames,
+    block_names,
+    world_error_norms,
+    world_errors,
+)
 from qpgait.ik.placo_peer import (
     POINT_KEYS,
     _check_stance,
@@ -203,6 +211,7 @@ class PinkIK(WalkingIK):
         self._point_frames = {k: robot.frames[k] for k in POINT_KEYS if robot.frames.get(k)}
         self._block_names = block_names(self._point_frames)
         self._masked = any(spec.mask is not None for spec in stack.tasks.values())
+        self._frames = WorldFrames(self._T, self._base_frame, self._foot, self._com, self._point_frames)
         self._fid = {
             f: model.getFrameId(f)
             for f in [*self._foot.values(), self._base_frame, *self._point_frames.values()]
@@ -318,31 +327,15 @@ class PinkIK(WalkingIK):
     def measure(self, targets: Targets) -> dict[str, np.ndarray]:
         """Errors ``target − current`` (world frame) of the stack's tasks that have a target."""
         self._require()
-        return world_errors(
-            self.stack.tasks,
-            targets,
-            T_world_frame=self._T,
-            base_frame=self._base_frame,
-            swing_frame=self._foot[_other(self.stance)],
-            p_world_com=self._com,
-            point_frames=self._point_frames,
-            q=self.q,
-        )
+        return world_errors(self.stack.tasks, targets, self._frames, _other(self.stance), self.q)
 
     def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray] | None:
         """The knot loop's vectorised check from pink's kinematics (see ``PlacoIK.error_norms``)."""
         if self._masked:
             return None
         self._require()
-        return self._block_names, world_error_norms(
-            self.stack.tasks,
-            targets,
-            T_world_frame=self._T,
-            base_frame=self._base_frame,
-            swing_frame=self._foot[_other(self.stance)],
-            p_world_com=self._com,
-            point_frames=self._point_frames,
-        )
+        norms = world_error_norms(self.stack.tasks, targets, self._frames, _other(self.stance))
+        return self._block_names, norms
 
     def update(self, targets: Targets) -> UpdateInfo:
         """Set the targets, build pink's QP, solve it and integrate (one pink tick).

@@ -47,7 +47,15 @@ from qpgait.errors import (
     UnknownNameError,
     check_finite,
 )
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, block_names, world_error_norms, world_errors
+from qpgait.ik.base import (
+    Pose,
+    UpdateInfo,
+    WalkingIK,
+    WorldFrames,
+    block_names,
+    world_error_norms,
+    world_errors,
+)
 from qpgait.ik.stack import TaskSpec, TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.robot import Robot
@@ -311,6 +319,9 @@ class PlacoIK(WalkingIK):
         self._swing_spec = specs.get("swing_foot")
         # the vectorised check (error_norms): StanceIK's block names, masks through measure()
         self._block_names = block_names(self._point_frames)
+        self._frames = WorldFrames(
+            w.get_T_world_frame, self._base_frame, self._foot, w.com_world, self._point_frames
+        )
         self._masked = any(spec.mask is not None for spec in specs.values())
         self._foot_tasks: list[Any] = []
         self._stance_pos = self._stance_ori = self._swing_pos = self._swing_ori = None
@@ -419,17 +430,7 @@ class PlacoIK(WalkingIK):
         """
         self._require()
         self._kinematics()
-        w = self.wrapper
-        return world_errors(
-            self.stack.tasks,
-            targets,
-            T_world_frame=w.get_T_world_frame,
-            base_frame=self._base_frame,
-            swing_frame=self._foot[_other(self.stance)],
-            p_world_com=w.com_world,
-            point_frames=self._point_frames,
-            q=self.q,
-        )
+        return world_errors(self.stack.tasks, targets, self._frames, _other(self.stance), self.q)
 
     def error_norms(self, targets: Targets) -> tuple[tuple[str, ...], np.ndarray] | None:
         """The knot loop's vectorised check from placo's kinematics, as ``StanceIK.error_norms``.
@@ -441,16 +442,8 @@ class PlacoIK(WalkingIK):
             return None
         self._require()
         self._kinematics()
-        w = self.wrapper
-        return self._block_names, world_error_norms(
-            self.stack.tasks,
-            targets,
-            T_world_frame=w.get_T_world_frame,
-            base_frame=self._base_frame,
-            swing_frame=self._foot[_other(self.stance)],
-            p_world_com=w.com_world,
-            point_frames=self._point_frames,
-        )
+        norms = world_error_norms(self.stack.tasks, targets, self._frames, _other(self.stance))
+        return self._block_names, norms
 
     def update(self, targets: Targets) -> UpdateInfo:
         """Set the targets, update placo's kinematics, solve and integrate (one placo tick).

@@ -71,7 +71,7 @@ class StanceIK(WalkingIK):
             w = self.builder._w_full[:, None]
             self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
-        # (targets, (WJ)ᵀ, Cholesky factor, g, checked error before) of the last full step
+        # (targets, (WJ)ᵀ, Cholesky factor, g, block norms before) of the last full step
         self._reuse: tuple | None = None
         self.reused_updates = 0
         self.tolerance_m: float | None = None  # the knot loop's acceptable error, if it said
@@ -111,12 +111,15 @@ class StanceIK(WalkingIK):
         """
         self.tolerance_m = tolerance_m
 
-    def _seen_error(self, targets: Targets) -> float | None:
-        """Largest checked position error [m] of the last :meth:`error_norms` here, if current."""
+    def _seen_norms(self, targets: Targets) -> np.ndarray | None:
+        """The block norms of the last :meth:`error_norms` here, if for ``targets`` at this posture."""
         seen = self._seen
-        if seen is None or seen[0] is not targets or not self._checked_positions:
+        return seen[1] if seen is not None and seen[0] is targets else None
+
+    def _checked_error(self, norms: np.ndarray | None) -> float | None:
+        """Largest checked position error [m] among block ``norms`` (None without norms)."""
+        if norms is None or not self._checked_positions:
             return None
-        norms = seen[1]
         return max(norms.item(i) for i in self._checked_positions)
 
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
@@ -210,7 +213,7 @@ class StanceIK(WalkingIK):
     #: ... and, with a tolerance, if its predicted residual is at most this fraction of it
     REUSE_MARGIN = 0.1
 
-    def _reuse_pays(self, targets: Targets, e_before: float | None) -> bool:
+    def _reuse_pays(self, targets: Targets, norms_before: np.ndarray | None) -> bool:
         """Whether a reused step should bring the checked errors well under the tolerance.
 
         A full step took the error from ``e_before`` to ``e_now``; a simplified-Newton step then
@@ -218,9 +221,10 @@ class StanceIK(WalkingIK):
         the two errors (library use, dictionary checks) only the contraction test decides.
         """
         tol = self.tolerance_m
+        e_before = self._checked_error(norms_before)
         if tol is None or not e_before:
             return True
-        e_now = self._seen_error(targets)
+        e_now = self._checked_error(self._seen_norms(targets))
         return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
 
     def _fast_update(self, targets: Targets) -> UpdateInfo:
@@ -252,8 +256,8 @@ class StanceIK(WalkingIK):
         reuse = self._reuse
         if reuse is not None:
             self._reuse = None
-            reuse_targets, Jw_t, factor, g_prev, e_before = reuse
-            if reuse_targets is targets and self._reuse_pays(targets, e_before):
+            reuse_targets, Jw_t, factor, g_prev, norms_before = reuse
+            if reuse_targets is targets and self._reuse_pays(targets, norms_before):
                 g = Jw_t @ builder._E
                 if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
                     t1 = _clock()
@@ -279,7 +283,7 @@ class StanceIK(WalkingIK):
             if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
-                    self._reuse = (targets, Jw_t, factor, g, self._seen_error(targets))
+                    self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))
                 self._q = q_new
                 self._fresh = False
                 self.last_problem = None

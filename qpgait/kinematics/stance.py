@@ -105,6 +105,15 @@ class WorldState:
         return self.T_world_swing[:3, :3]
 
 
+def _arrays(views: dict) -> list[np.ndarray]:
+    """Every array of :meth:`StanceKinematics._fetch_views`' dictionary, in a fixed order."""
+    out = [views["com"], views["J"], views["Jcom"]]
+    for s in _SIDES:
+        translations, *rest = views[s]
+        out += [*translations, *rest]
+    return out
+
+
 class StanceKinematics:
     """Stance-rooted forward kinematics and row-block Jacobians of one robot, reusable.
 
@@ -225,17 +234,9 @@ class StanceKinematics:
             pin.computeJointJacobians(self.model, self.data, q + dq)
             pin.updateFramePlacements(self.model, self.data)
             pin.jacobianCenterOfMass(self.model, self.data, False)
-            fresh = self._fetch_views()
-            for key in ("com", "J", "Jcom"):
-                if not np.array_equal(views[key], fresh[key]):
-                    return False
-            for s in _SIDES:
-                for a, b in zip(views[s][1:], fresh[s][1:], strict=True):
-                    if not np.array_equal(a, b):
-                        return False
-                for a, b in zip(views[s][0], fresh[s][0], strict=True):
-                    if not np.array_equal(a, b):
-                        return False
+            pairs = zip(_arrays(views), _arrays(self._fetch_views()), strict=True)
+            if not all(np.array_equal(kept, fresh) for kept, fresh in pairs):
+                return False
         return True
 
     # ------------------------------------------------------------------ kinematics
@@ -300,13 +301,13 @@ class StanceKinematics:
         self._require()
         data = self.data
         T_wb = self.T_world_base
-        R, p = T_wb[:3, :3], T_wb[:3, 3]
+        R, p = self.R_world_base, self.p_world_base
         T_world_swing = T_wb @ data.oMf[self._foot_id[self.swing]].homogeneous
         points = {k: R @ data.oMf[i].translation + p for k, i in zip(self.point_keys, self._point_ids)}
         return WorldState(
             stance=self.stance,
             T_world_stance=T_wb @ data.oMf[self._foot_id[self.stance]].homogeneous,
-            T_world_base=T_wb.copy(),
+            T_world_base=T_wb,
             T_world_swing=T_world_swing,
             p_world_com=R @ self.p_base_com + p,
             points=points,
@@ -413,8 +414,7 @@ class StanceKinematics:
         else:
             J = J_x.copy()
             J[:, cols] = 0.0
-        R = self.T_world_base[:3, :3]
-        return (R @ J.reshape(2, 3, -1)).reshape(6, -1)
+        return (self.R_world_base @ J.reshape(2, 3, -1)).reshape(6, -1)
 
     def row_blocks(self, kind: str = "fjacobian") -> dict[str, np.ndarray]:
         """The chapter's row blocks (world-frame Jacobians, each (rows, nv)) for the last update.

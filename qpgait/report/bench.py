@@ -189,6 +189,13 @@ class TimedIK(WalkingIK):
     def q(self) -> np.ndarray:
         return self.inner.q
 
+    def __getattr__(self, name: str) -> Any:
+        """The inner solver's optional hooks (``warm_start``, ``set_motion_bounds``,
+        ``set_posture_pull``, ...), so that a timed walk runs with the settings of an untimed one."""
+        if name == "inner":
+            raise AttributeError(name)
+        return getattr(self.inner, name)
+
 
 @dataclass
 class MethodRun:

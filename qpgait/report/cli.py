@@ -83,6 +83,17 @@ def add_commands(sub) -> None:
     b.add_argument("--balanced", action="store_true", help=_BALANCED_HELP)
     b.add_argument("--out", metavar="DIR", default="runs/bench", help="output directory (default runs/bench)")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.add_argument("--second-stage", action="store_true",
+                   help="also time the second preview stage of each scenario in its own plan (the default "
+                   "mode of qpgait run): time per pass (walk + whole-body analysis + correction) and the "
+                   "number of passes, --repeat runs each; in bench.json, bench.md and the table")
+    s = b.add_argument_group("cost growth with DOF (--scaling)")
+    s.add_argument("--scaling", action="store_true",
+                   help="time a full update of qp and placo on robots of 13 to 55 DOF (built-in, example and "
+                   "robots with more joints free), --max-steps steps each (default 2), --repeat rounds "
+                   "interleaved; fit the growth exponent; writes DIR/scaling.json, scaling.csv, scaling.png")
+    s.add_argument("--robots", metavar="LIST",
+                   help="with --scaling: comma-separated robots (default: all; see qpgait.report.scaling)")
     from qpgait.online.bench_cli import add_online_arguments
 
     add_online_arguments(b)  # --online, --commands, --rate: qpgait.online.bench
@@ -208,6 +219,18 @@ def _print_rows(data: dict[str, Any]) -> None:
 
 def cmd_bench(args: argparse.Namespace) -> int:
     """``qpgait bench``: exit 0 (the table is the result; targets are reported, not enforced)."""
+    scaling, second = getattr(args, "scaling", False), getattr(args, "second_stage", False)
+    if getattr(args, "robots", None) is not None and not scaling:
+        raise InputError("--robots: only an option of --scaling")
+    if scaling or (second and getattr(args, "online", False)):
+        clash = [f for f, on in (("--online", getattr(args, "online", False)), ("--second-stage", second),
+                                 ("scenario files", bool(args.scenarios))) if on]
+        if scaling and clash:
+            raise InputError(f"{', '.join(clash)}: not with --scaling (it walks its own robots and "
+                             "scenarios)")
+        if not scaling:
+            raise InputError("--second-stage: not an option of --online")
+        return cmd_bench_scaling(args)
     if getattr(args, "online", False):
         from qpgait.online.bench_cli import cmd_bench_online
 
@@ -238,9 +261,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
         setups = [load_setup(p, max_steps=args.max_steps, chapter=not args.balanced) for p in paths]
         data = bench(setups, solvers, jacobian=args.jacobian, repeat=args.repeat, tolerance_m=tol,
                      warmup_knots=args.warmup_knots, progress=say)
+        if second:
+            _add_second_stage(data, paths, args, say)
         with _deferred():
             html.write_json(out.path / "bench.json", data)
-            out.write_text("bench.md", html.bench_document(data).to_markdown())
+            out.write_text("bench.md", html.bench_document(data).to_markdown() + _second_stage_markdown(data))
     finally:
         out.close(keep=out.has_files())
     out = out.path
@@ -252,6 +277,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print("  " + "  ".join(h.rjust(w) for h, w in zip(headers, widths)))
         for r in rows:
             print("  " + "  ".join(c.rjust(w) for c, w in zip(r, widths)))
+        if rob.get("second_stage") is not None:
+            print("  " + _second_stage_line(rob["second_stage"]))
     names = {"time_per_update_vs_placo": "update {v}× placo", "compute_time_vs_placo": "total {v}× placo",
              "speedup_vs_pink_daqp": "{v}× faster than pink+daqp"}
     by_solver: dict[str, list[str]] = {}
@@ -265,3 +292,114 @@ def cmd_bench(args: argparse.Namespace) -> int:
         print(f"targets on Talos, {solver}: " + "; ".join(items))
     print(f"wrote {out / 'bench.json'} and {out / 'bench.md'}")
     return 0
+
+
+# ------------------------------------------------------------------ --second-stage
+def _add_second_stage(data: dict[str, Any], paths: list[str], args: argparse.Namespace, say) -> None:
+    """Time the second preview stage of each benched scenario (its own plan) into ``data``."""
+    from qpgait.report.bench import second_stage_bench
+
+    setups = [load_setup(p, max_steps=args.max_steps, chapter=False) for p in paths]
+    entries = second_stage_bench(setups, repeat=args.repeat, progress=say)
+    for rob, entry in zip(data["robots"], entries):
+        rob["second_stage"] = entry
+    for settings in (data["settings"], data["environment"]["settings"]):
+        settings["second_stage"] = ("each scenario's own plan (qpgait run's default mode), "
+                                    f"{args.repeat} runs, rounds interleaved")
+
+
+def _ms(v: float | None) -> str:
+    return "–" if v is None else f"{v * 1e3:.0f}"
+
+
+def _second_stage_line(e: dict[str, Any]) -> str:
+    if e["status"] == "off":
+        return f"second preview stage: off ({e['message']})"
+    spread = e["pass_time_rounds_s"]
+    return (f"second preview stage ({e['scenario']}'s own plan, {e['knots']} knots): {e['passes']} passes "
+            f"({e['corrections']} corrections, pass {e['kept_pass']} kept), "
+            f"per pass {_ms(e['pass_time_s'])} ms "
+            f"= walk {_ms(e['solve_time_s'])} + analysis {_ms(e['analysis_time_s'])} + correction "
+            f"{_ms(e['correction_time_s'])} ms (runs {_ms(spread['min'])}–{_ms(spread['max'])}), passes "
+            f"{_ms(e['second_stage_total_s'])} ms, whole run {e['run_total_s']:.2f} s"
+            + ("" if e["status"] == "ok" else f"; {e['status']}: {e['message']}"))
+
+
+def _second_stage_markdown(data: dict[str, Any]) -> str:
+    """The second preview stage section appended to ``bench.md`` ("" when not measured)."""
+    entries = [r["second_stage"] for r in data["robots"] if r.get("second_stage") is not None]
+    if not entries:
+        return ""
+    lines = ["", "## Second preview stage (each scenario's own plan)", "",
+             "Medians over every pass of every run; a pass = the IK walk + the whole-body analysis + the "
+             "correction's preview; the whole run includes the final analysis of the kept pass.", "",
+             "| scenario | knots | passes (kept) | per pass [ms] | walk [ms] | analysis [ms] "
+             "| correction [ms] | per pass, runs min–max [ms] | all passes [ms] | whole run [s] | status |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for e in entries:
+        if e["status"] == "off":
+            lines.append(f"| {e['scenario']} | {e['knots']} | off | | | | | | | | {e['message']} |")
+            continue
+        sp = e["pass_time_rounds_s"]
+        lines.append(f"| {e['scenario']} | {e['knots']} | {e['passes']} ({e['kept_pass']}) "
+                     f"| {_ms(e['pass_time_s'])} | {_ms(e['solve_time_s'])} | {_ms(e['analysis_time_s'])} "
+                     f"| {_ms(e['correction_time_s'])} "
+                     f"| {_ms(sp['min'])}–{_ms(sp['max'])} | {_ms(e['second_stage_total_s'])} "
+                     f"| {e['run_total_s']:.2f} | {e['status']} {e['message']} |")
+    return "\n".join(lines) + "\n"
+
+
+# ------------------------------------------------------------------ --scaling
+def cmd_bench_scaling(args: argparse.Namespace) -> int:
+    """``qpgait bench --scaling``: exit 0 once written, 1 when no robot could be timed at all."""
+    from qpgait.report import html
+    from qpgait.report.bench import canonical_solver, check_jacobians
+    from qpgait.report.compare import parse_list
+    from qpgait.report.scaling import (
+        DEFAULT_SCALING_SOLVERS,
+        fit_lines,
+        scaling,
+        scaling_csv,
+        scaling_table,
+        select_robots,
+        write_scaling_figure,
+    )
+
+    _check_int(args.repeat, "--repeat", 1)
+    _check_int(args.warmup_knots, "--warmup-knots", 0)
+    _check_int(args.max_steps, "--max-steps", 1)
+    tol = None if args.tolerance_mm is None else _mm_list(str(args.tolerance_mm), "--tolerance-mm")[0]
+    check_jacobians([args.jacobian])
+    solvers = parse_list(args.solvers) or list(DEFAULT_SCALING_SOLVERS)
+    for name in solvers:
+        canonical_solver(name)
+    robots = parse_list(args.robots) if args.robots is not None else None
+    if args.robots is not None and not robots:
+        raise InputError("needs at least one robot", field="--robots")
+    select_robots(robots)  # unknown names fail before the output directory is made
+    say = _progress(args)
+    out = OutputDir(args.out).open()
+    try:
+        data = scaling(robots, solvers, repeat=args.repeat, max_steps=args.max_steps or 2,
+                       jacobian=args.jacobian, tolerance_m=tol, warmup_knots=args.warmup_knots,
+                       chapter=not args.balanced, progress=say)
+        with _deferred():
+            out.clear(["scaling.json", "scaling.csv", "scaling.png"])
+            html.write_json(out.path / "scaling.json", data)
+            out.write_text("scaling.csv", scaling_csv(data))
+            write_scaling_figure(data, out.path / "scaling.png")
+    finally:
+        out.close(keep=out.has_files())
+    headers, rows = scaling_table(data)
+    s = data["settings"]
+    print(f"cost per full update vs DOF: {s['repeat']} rounds interleaved, {s['max_steps']} steps per "
+          f"robot, {s['plan']} plan; medians, min–max over the rounds")
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
+    for cells in [headers, *rows]:
+        print("  " + "  ".join(c.ljust(w) if i in (0, len(cells) - 1) else c.rjust(w)
+                               for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
+    for line in fit_lines(data):
+        print(line)
+    print(f"wrote {out.path / 'scaling.json'}, {out.path / 'scaling.csv'} and {out.path / 'scaling.png'}")
+    timed = any(p.get("time_per_update_s") for r in data["robots"] for p in r["solvers"].values())
+    return 0 if timed else 1

@@ -317,10 +317,11 @@ def _second_stage_line(e: dict[str, Any]) -> str:
         return f"second preview stage: off ({e['message']})"
     spread = e["pass_time_rounds_s"]
     return (f"second preview stage ({e['scenario']}'s own plan, {e['knots']} knots): {e['passes']} passes "
-            f"({e['corrections']} corrections, pass {e['kept_pass']} kept), "
-            f"per pass {_ms(e['pass_time_s'])} ms "
-            f"= walk {_ms(e['solve_time_s'])} + analysis {_ms(e['analysis_time_s'])} + correction "
-            f"{_ms(e['correction_time_s'])} ms (runs {_ms(spread['min'])}–{_ms(spread['max'])}), passes "
+            f"({e['corrections']} correction{'' if e['corrections'] == 1 else 's'}, "
+            f"pass {e['kept_pass']} kept), "
+            f"per pass {_ms(e['pass_time_s'])} ms (runs {_ms(spread['min'])}–{_ms(spread['max'])}; medians: "
+            f"walk {_ms(e['solve_time_s'])}, analysis {_ms(e['analysis_time_s'])}, correction "
+            f"{_ms(e['correction_time_s'])} ms), all passes "
             f"{_ms(e['second_stage_total_s'])} ms, whole run {e['run_total_s']:.2f} s"
             + ("" if e["status"] == "ok" else f"; {e['status']}: {e['message']}"))
 

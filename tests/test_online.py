@@ -17,12 +17,13 @@ from qpgait.online.commands import load_commands, parse_commands, play
 SCENARIO = "scenarios/paper24.yaml"
 
 
-@pytest.fixture(scope="module")
-def offline_walk():
-    """A 3-step constant-command walk and the scenario's offline plan of the same 3 steps."""
+@pytest.fixture(scope="module", params=["tick", "knots"])
+def offline_walk(request):
+    """A 3-step constant-command walk (each mode) and the scenario's offline plan of the same 3
+    steps."""
     from qpgait.scenario import load_scenario, prepare_run
 
-    walker, setup = Walker.from_scenario(SCENARIO)
+    walker, setup = Walker.from_scenario(SCENARIO, settings=WalkerSettings(mode=request.param))
     p = setup.plan.footsteps.params
     walker.command(p.step_length / p.step_period)
     walker.start()
@@ -45,41 +46,48 @@ def test_constant_command_reproduces_the_offline_plan(offline_walk):
             [b.swing_to.x, b.swing_to.y, b.swing_to.yaw],
             atol=1e-12,
         )
-    checked = 0
+    # tick mode solves every period to the tolerance; knots mode interpolates 45 ms knots (each
+    # solved to it) with fourth-order tangents, whose chord error adds up to ~0.1 mm at the sole
+    bound = setup.settings.tolerance_m * (1.0 if walker.settings.mode == "tick" else 1.5)
+    checked, sole = 0, []
     for knot in plan:
         i = int(round(knot.time / walker.dt)) - 1
         if i < 0 or abs(out[i].t - knot.time) > 1e-9:
             continue
         ws = world_state(setup.robot, out[i].q, knot.stance, knot.T_world_stance)
-        assert np.linalg.norm(ws.p_world_com - knot.p_world_com) < setup.settings.tolerance_m
-        assert (
-            np.linalg.norm(ws.T_world_swing[:3, 3] - knot.T_world_swing[:3, 3]) < setup.settings.tolerance_m
-        )
+        assert np.linalg.norm(ws.p_world_com - knot.p_world_com) < bound
+        sole.append(np.linalg.norm(ws.T_world_swing[:3, 3] - knot.T_world_swing[:3, 3]))
         checked += 1
     assert checked > 0.9 * len(plan)
+    assert max(sole) < bound and np.percentile(sole, 95) < setup.settings.tolerance_m
 
 
 def test_targets_equal_offline_knots():
     """The walker's targets at the knot times are the offline knots' (re-expressed from the
-    actual stance foot, as the knot loop does: off by the IK residual at the support switch)."""
+    actual stance foot, as the knot loop does: off by the IK residual at the support switch).
+    Tick mode: its targets are those of the output's time."""
     from qpgait.scenario import load_scenario, prepare_run
 
-    walker, setup = Walker.from_scenario(SCENARIO)
+    walker, setup = Walker.from_scenario(SCENARIO, settings=WalkerSettings(mode="tick"))
     p = setup.plan.footsteps.params
     walker.command(p.step_length / p.step_period)
     walker.start()
     walker.stop(after_steps=2)
     plan = prepare_run(load_scenario(SCENARIO), max_steps=2).plan
     times = {round(k.time / walker.dt): k for k in plan}
-    worst_com = worst_swing = 0.0
+    worst_com = worst_swing = fade = 0.0
     while walker.walking:
         o = walker.tick()
         k = times.get(round(o.t / walker.dt))
         if k is not None and walker.ik.stance == k.stance:
             tg = walker.last_targets
+            if o.t < walker.FADE_IN_S:  # the start's fade-in from rest into the pre-roll
+                fade = max(fade, np.abs(tg.p_world_com - k.p_world_com).max())
+                continue
             worst_com = max(worst_com, np.abs(tg.p_world_com - k.p_world_com).max())
             worst_swing = max(worst_swing, np.abs(tg.T_world_swing - k.T_world_swing).max())
     assert worst_com < 1e-5 and worst_swing < 1e-5
+    assert fade < 1e-3  # (paper24's pre-roll offset: 0.05 mm)
 
 
 def _midline(step, width: float) -> tuple[np.ndarray, float]:
@@ -121,7 +129,8 @@ def test_commands_followed_limits_kept_and_rest_at_the_end():
     # footsteps: each regular step's chord is the command in force before it started (a command
     # reaches the footsteps within one step: the next step to start is replanned with it)
     steps = [s for _, s in walker.log_steps]
-    cmd_at = lambda t: [v for te, v, _ in events if v is not None and te < t - 1e-9][-1]  # noqa: E731
+    lead = walker.lead_s  # (the plan runs this far ahead of the output)
+    cmd_at = lambda t: [v for te, v, _ in events if v is not None and te + lead < t - 1e-9][-1]  # noqa: E731
     for prev, step in zip(steps[1:-2], steps[2:-1]):
         (m0, th0), (m1, th1) = _midline(prev, p.step_width), _midline(step, p.step_width)
         vx, vy, w = cmd_at(step.t_start)
@@ -157,7 +166,10 @@ def test_velocity_and_acceleration_continuous_across_command_changes():
         around = slice(c - 2, c + 4)
         assert dqd[around].max() <= 2.0 * dqd[before].max() + 1e-3
         assert ddqd[around].max() <= 2.0 * ddqd[before].max() + 1e-3
-    assert out[change].replanned and out[change + 200].replanned
+    # the command is replanned at once (tick mode) or with the next knot's plan (knots mode)
+    within = 1 if walker.settings.mode == "tick" else int(round(walker.knot_spacing / walker.dt))
+    for c in (change, change + 200):
+        assert any(o.replanned for o in out[c : c + within])
 
 
 def test_stop_before_the_first_step_cancels_and_queue_is_used():
@@ -231,3 +243,22 @@ def test_stream_cli(tmp_path, capsys):
     assert "ticks of 5.0 ms" in capsys.readouterr().out
     assert main(["stream", SCENARIO, "--commands", str(cmds), "--out", str(out), "--rate", "1"]) == 2
     assert main(["stream", SCENARIO, "--commands", str(tmp_path / "nope.yaml"), "--out", str(out)]) == 2
+
+
+@pytest.mark.parametrize("mode", ["knots", "tick"])
+def test_smooth_start_from_rest(mode):
+    """The standing posture is the IK's own solution (the first period does not step by a
+    residual), and the CoM target fades from rest into the pre-rolled preview: the start's joint
+    accelerations are no larger than the walk's."""
+    walker, _ = Walker.from_scenario("scenarios/talos_walk.yaml", settings=WalkerSettings(mode=mode))
+    walker.command(0.1)
+    walker.start()
+    q_prev, out = walker.q0, []
+    for _ in range(700):  # 3.5 s: the start, the first step and part of the second
+        out.append(walker.tick())
+    first = np.abs(out[0].q - q_prev).max()
+    assert first < 1e-5  # [rad] in 5 ms: no step at the first period
+    q = np.array([walker.q0, *[o.q for o in out]])
+    acc = np.abs(np.diff(q, n=2, axis=0)).max(axis=1) / walker.dt**2  # [rad/s²]
+    start, walk = acc[: int(0.5 / walker.dt)].max(), acc[int(1.5 / walker.dt) :].max()
+    assert start <= walk

@@ -132,7 +132,9 @@ def test_talos_walks_and_stops_upright():
     m = r.metrics
     assert m["upright"], m["fall_reason"]
     assert m["online"]["at_rest_at_end"]
-    assert m["online"]["reference_jumps"] >= 1  # the start: the CoM target's pre-roll offset
+    # knots mode interpolates from the standing knots: no jump at the start (tick mode's first
+    # tick jumps by the CoM target's pre-roll offset, which the replay's guard absorbs)
+    assert m["online"]["reference_jumps"] == 0
     assert 0.95 < m["distance_ratio"] < 1.05
     assert m["foot_slip_max_m"] < 0.005
     assert m["torque_limit_ratio_max"] < 0.9

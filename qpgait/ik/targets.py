@@ -11,6 +11,7 @@ import numpy as np
 
 from qpgait.errors import ParameterError
 
+_NO_FRAMES: Mapping[str, np.ndarray] = MappingProxyType({})
 _SHAPES = {"R_world_base": (3, 3), "T_world_swing": (4, 4), "p_world_com": (3,), "q_posture": None}
 
 
@@ -73,6 +74,33 @@ class Targets:
                 for k, v in table.items()
             }
             object.__setattr__(self, name, MappingProxyType(copied))
+
+    @classmethod
+    def _owned(
+        cls,
+        R_world_base: np.ndarray,
+        T_world_swing: np.ndarray,
+        p_world_com: np.ndarray,
+        points: dict[str, np.ndarray],
+        q_posture: np.ndarray | None = None,
+    ) -> Targets:
+        """Targets from float64 arrays of the right shapes that nothing else refers to (the
+        knot loops' fresh results): made read-only in place instead of copied and checked."""
+        obj = object.__new__(cls)
+        for name, value in (
+            ("R_world_base", R_world_base),
+            ("T_world_swing", T_world_swing),
+            ("p_world_com", p_world_com),
+            ("q_posture", q_posture),
+        ):
+            if value is not None:
+                value.flags.writeable = False
+            object.__setattr__(obj, name, value)
+        for v in points.values():
+            v.flags.writeable = False
+        object.__setattr__(obj, "points", MappingProxyType(points))
+        object.__setattr__(obj, "frames", _NO_FRAMES)
+        return obj
 
     def replace(self, **changes) -> Targets:
         """A copy with some targets changed (the others shared: they are read-only)."""

@@ -35,7 +35,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--mode",
         choices=("tick", "knots"),
-        default="tick",
+        default="knots",
         help="tick: one IK update per control period; knots: IK knots, interpolated",
     )
     p.add_argument("--out", metavar="DIR", help="output directory (default runs/<scenario>-stream)")

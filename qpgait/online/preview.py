@@ -113,6 +113,80 @@ class OnlinePreview:
         self.sum_e = s
         self.jerk = u
 
+    def _batch(self, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Matrices of ``n`` closed-loop samples (cached per ``n``).
+
+        With the state ``z(k) = [X(k); s(k-1)]`` (4 rows, one column per axis), one sample is
+        ``z(k+1) = F z(k) + g_r r(k) + g_f f(k)``, ``f(k) = Σ_{j=1..N} G_d(j) r(k+j)`` the
+        preview sum, where
+
+            F = [[A − B (G_I C + G_x), −G_I B], [C, 1]],   g_r = [G_I B; −1],   g_f = [−B; 0].
+
+        Returns ``(P, M)`` with ``[z(k+1); ...; z(k+n)] = P z(k) + M [r(k); ...; r(k+n−1+N)]``,
+        shapes (4n, 4) and (4n, n + N).
+        """
+        cache = self.__dict__.setdefault("_batches", {})
+        mats = cache.get(n)
+        if mats is None:
+            N = self.N
+            A, Gi, Gx = self._A, self._Gi, self._Gx
+            B, C = np.asarray(self._B).reshape(3), np.asarray(self._C).reshape(3)
+            F = np.zeros((4, 4))
+            F[:3, :3] = A - np.outer(B, Gi * C + Gx)
+            F[:3, 3] = -Gi * B
+            F[3, :3] = C
+            F[3, 3] = 1.0
+            g_r = np.append(Gi * B, -1.0)
+            g_f = np.append(-B, 0.0)
+            powers = [np.eye(4)]
+            for _ in range(n):
+                powers.append(F @ powers[-1])
+            P = np.vstack(powers[1:])
+            M = np.zeros((4 * n, n + N))
+            for i in range(1, n + 1):
+                rows = slice(4 * (i - 1), 4 * i)
+                for j in range(i):
+                    Fp = powers[i - 1 - j]
+                    M[rows, j] += Fp @ g_r
+                    M[rows, j + 1 : j + 1 + N] += np.outer(Fp @ g_f, self._Gd)
+            mats = cache[n] = (P, M)
+        return mats
+
+    def step_many(self, r: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Advance ``n`` samples at once: the same law as ``n`` calls of :meth:`step` (to
+        round-off), in a few matrix products (see :meth:`_batch`).
+
+        Args:
+            r: the reference ``r(k), ..., r(k + n − 1 + N)`` in the world [m], shape (n + N, 2).
+            n: samples to advance (>= 1).
+
+        Returns:
+            ``(X_last, u_last)``: the world CoM state before the last sample [m, m/s, m/s²]
+            (3, 2) and the jerk over it [m/s³] (2,) — what :meth:`step`'s last call saw and applied.
+        """
+        N = self.N
+        if n == 1:
+            X = self.state()
+            self.step(r[: N + 1])
+            return X, self.jerk.copy()
+        r = r[: n + N] - self.origin
+        P, M = self._batch(n)
+        z = np.empty((4, 2))
+        z[:3] = self.X
+        z[3] = self.sum_e
+        Z = P @ z + M @ r  # (4n, 2): z(k+1) .. z(k+n)
+        z_prev = Z[4 * n - 8 : 4 * n - 4]  # z(k+n-1)
+        X_prev = z_prev[:3]
+        # u(k+n-1) = -G_I s(k+n-1) - G_x X - f(k+n-1), s(k+n-1) = s(k+n-2) + C X - r(k+n-1)
+        s_last = z_prev[3] + self._C @ X_prev - r[n - 1]
+        u = -self._Gi * s_last - self._Gx @ X_prev - self._Gd @ r[n : n + N]
+        self.X = Z[4 * n - 4 : 4 * n - 1].copy()
+        self.sum_e = Z[4 * n - 1].copy()
+        self.jerk = u
+        X_world = X_prev.copy()
+        X_world[0] += self.origin
+        return X_world, u
+
     def state(self) -> np.ndarray:
         """World CoM state ``[[x, y], [ẋ, ẏ], [ẍ, ÿ]]`` [m, m/s, m/s²] at the current sample."""
         out = self.X.copy()

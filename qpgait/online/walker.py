@@ -11,10 +11,15 @@ Per :meth:`Walker.tick` (control period ``dt``, 5 ms by default):
    stance frame, base heading, CoM of the preview, hands/head by
    :class:`~qpgait.walk.HomeReference`, re-expressed from the actual stance foot by
    :func:`~qpgait.walk.knot_targets`);
-4. the IK (any :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) takes one update
-   (``mode="tick"``, more if a checked error is over the tolerance), inside the joint limits and
-   ``q_prev ± v_max dt``; or (``mode="knots"``) IK knots are solved ``2 h`` ahead on a grid of
-   spacing ``h`` and the output is their cubic Hermite interpolation (Catmull–Rom tangents).
+4. ``mode="knots"`` (the default): IK knots on a grid of spacing ``h`` (9 control periods),
+   each solved in four time slices on four periods — its targets; the initial guess (linear
+   extrapolation of the last two knots) and the error there; one update of the IK (any
+   :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint limits and
+   ``q_prev ± v_max h``; the tolerance check (more updates while over it) — three knots ahead of
+   the output, which is the knots' cubic Hermite interpolation (Catmull–Rom tangents). No period
+   carries a whole solve, so the cost per period stays small and even.
+   ``mode="tick"``: one update every period (more while a checked error is over the tolerance),
+   inside ``q_prev ± v_max dt``: every period's targets met, at several times the cost.
 
 The step being walked is never changed by a replan, so the swing foot, the stance foot and the CoM
 (whose state is continuous) never jump: joint velocity and acceleration stay continuous across
@@ -49,8 +54,15 @@ __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings"]
 
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
-MODES = ("tick", "knots")
+MODES = ("knots", "tick")
 _ANGULAR = ("base_orientation", "swing_foot_rot")
+#: ``knots`` mode's initial guess: the last knot plus this fraction of the last knot-to-knot
+#: change. The whole change (1.0) would also carry on, for ever, whatever the redundant joints
+#: did in the tasks' null space (the update does not pull it back): at rest after a walk the
+#: arms of paper24 kept swinging at the velocity limit. 0.9 lets that motion die out
+#: geometrically and costs 10 % of the prediction (measured: 1.00 update per knot on Talos).
+#: Standing knots (idle, or after a walk's last step) are not extrapolated at all.
+_EXTRAPOLATION = 0.9
 
 
 @dataclass(frozen=True)
@@ -59,17 +71,23 @@ class WalkerSettings:
 
     Attributes:
         dt: control period [s]; must divide the preview controller's ``dt`` (5 ms by default).
-        mode: ``tick`` (one IK update per control period) or ``knots`` (IK knots ``knot_spacing``
-            apart, solved two knots ahead, cubic Hermite in between).
-        knot_spacing: knot spacing of ``knots`` mode [s]; default the gait's ``T / K``.
+        mode: ``knots`` (IK knots ``knot_spacing`` apart, each solved in four slices on four
+            control periods, three knots ahead of the output; cubic Hermite in between) or
+            ``tick`` (IK updates every control period until under the tolerance).
+        knot_spacing: knot spacing of ``knots`` mode [s], a multiple of ``dt``; default
+            :attr:`KNOT_TICKS` control periods (45 ms at 200 Hz).
         tolerance_m: acceptable position error [m]; angles: this / leg length [rad].
         max_updates: IK updates at most per tick (``tick``) or per knot (``knots``), >= 1.
         velocity_limits: per-joint speed bounds [rad/s] (shape (nq,)), or None.
         limits: per-step clamps of the command.
     """
 
+    #: default control periods per knot of ``knots`` mode: a knot's work takes four periods, so
+    #: five of nine periods do nothing but interpolate
+    KNOT_TICKS = 9
+
     dt: float = 0.005
-    mode: str = "tick"
+    mode: str = "knots"
     knot_spacing: float | None = None
     tolerance_m: float = 2e-4
     max_updates: int = 4
@@ -81,14 +99,28 @@ class WalkerSettings:
             raise ParameterError(f"got {self.dt!r}; must be in [1e-4, 0.1] s", field="dt")
         if self.mode not in MODES:
             raise ParameterError(f"got {self.mode!r}; allowed: {', '.join(MODES)}", field="mode")
-        if self.knot_spacing is not None and not (
-            math.isfinite(self.knot_spacing) and self.knot_spacing >= self.dt
-        ):
-            raise ParameterError(f"got {self.knot_spacing!r}; must be >= dt", field="knot_spacing")
+        if self.knot_spacing is not None:
+            ratio = self.knot_spacing / self.dt if math.isfinite(self.knot_spacing) else math.nan
+            if not (ratio >= 1 - 1e-9 and abs(ratio - round(ratio)) < 1e-6):
+                raise ParameterError(
+                    f"got {self.knot_spacing!r} s; must be a multiple of dt = {self.dt!r} s",
+                    field="knot_spacing",
+                )
         if not (math.isfinite(self.tolerance_m) and self.tolerance_m > 0):
             raise ParameterError(f"got {self.tolerance_m!r}; must be > 0 [m]", field="tolerance_m")
         if int(self.max_updates) != self.max_updates or self.max_updates < 1:
             raise ParameterError(f"got {self.max_updates!r}; must be an integer >= 1", field="max_updates")
+
+
+@dataclass
+class _KnotJob:
+    """A knot of ``knots`` mode under way: its time [s], targets and updates so far."""
+
+    t: float
+    targets: Targets
+    updates: int = 0
+    moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
+    stage: int = 0  # next unit: 0 the initial guess, 1 an update, 2 the check
 
 
 class TickOutput(NamedTuple):
@@ -205,6 +237,8 @@ class Walker:
         # command state
         self._command = Command()
         self._dirty = False
+        self._output_until = -math.inf  # plan time at which the last walk ended
+        self._fade: tuple | None = None  # the start's CoM fade-in (see _fade_in)
         self._idle_stance = "left" if params.first_swing == "right" else "right"
         self._swing_plans: dict[tuple, SwingPlan] = {}
         self._rel_cache: tuple | None = None
@@ -214,16 +248,25 @@ class Walker:
         self._stance = self._idle_stance
         self.ik.start(self.q0, self._stance, self.plan.feet[self._stance].T)
         self._T_corr = np.eye(4)
+        self._settle()
         self._q = self.q0.copy()
         self._q_prev = self.q0.copy()
         self._qd = np.zeros_like(self.q0)
         self.last_targets: Targets | None = None
         self.last_error_m = 0.0
         # knots mode
-        self._h = settings.knot_spacing or params.knot_spacing
-        self._lead = 2 * self._h if settings.mode == "knots" else 0.0
-        self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=5)
+        self._m = int(round((settings.knot_spacing or settings.KNOT_TICKS * settings.dt) / settings.dt))
+        self._h = self._m * settings.dt
+        #: spacing of the IK knots [s] (``knots`` mode; ``tick`` mode solves every period)
+        self.knot_spacing = self._h if settings.mode == "knots" else settings.dt
+        #: how far the plan runs ahead of the output [s]: a command reaches the footsteps not yet
+        #: started this much later (``knots`` mode: four knots; ``tick`` mode: 0)
+        self.lead_s = self._lead = 4 * self._h if settings.mode == "knots" else 0.0
+        self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=8)
         self._next_knot = 1
+        self._job: _KnotJob | None = None
+        self._warm = getattr(self.ik, "warm_start", None)
+        self._segment: tuple | None = None
         if settings.mode == "knots":
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
@@ -232,6 +275,29 @@ class Walker:
         self.replan_times_s: list[float] = []
         self._replanned = False
         self.log_steps: list = []  # (t_commit, Step) of every committed step, for tests/plots
+
+    #: updates at most, and the step [rad] under which the standing posture counts as settled
+    SETTLE_UPDATES, SETTLE_STEP = 30, 1e-9
+
+    def _settle(self) -> None:
+        """Make ``q0`` the IK's own solution of the standing targets.
+
+        The given posture is rarely the exact minimiser of the weighted tasks at their standing
+        targets (a knee off by 2 mrad on Talos); without this the first control period would
+        step by that residual — an acceleration of metres per second squared to the physics."""
+        targets = self.targets_at(0.0)[0]
+        q = self.ik.q.copy()
+        for _ in range(self.SETTLE_UPDATES):
+            try:
+                self.ik.update(targets)
+            except SolverError as exc:
+                log.warning("the standing posture does not settle: %s", exc)
+                break
+            q_new = self.ik.q.copy()
+            step, q = float(np.abs(q_new - q).max()), q_new
+            if step < self.SETTLE_STEP:
+                break
+        self.q0 = q
 
     # ------------------------------------------------------------------ construction helpers
     @classmethod
@@ -271,8 +337,9 @@ class Walker:
     # ------------------------------------------------------------------ commands
     @property
     def walking(self) -> bool:
-        """A walk is under way (from :meth:`start` until it has come to rest after :meth:`stop`)."""
-        return self.plan.walking
+        """A walk is under way (from :meth:`start` until its output has come to rest after
+        :meth:`stop`; in ``knots`` mode the plan ends its look-ahead earlier)."""
+        return self.plan.walking or self.t < self._output_until - 1e-9
 
     def command(self, vx: float, vy: float = 0.0, yaw_rate: float = 0.0) -> None:
         """Set the velocity command [m/s, m/s, rad/s] (walking frame); takes effect on the steps
@@ -303,7 +370,9 @@ class Walker:
         self.plan.replan(t0, self._command, self._horizon)
         if at_rest:
             # as the offline plan (track_from_rest): as if standing for one horizon before t = 0
+            rest = self.pv.state()
             self.pv.preroll(self.plan.zmp((self._k - self._N + np.arange(2 * self._N + 1)) * self.dt_p))
+            self._fade_in(t0, rest, self.pv.state())
         else:
             self.pv.rebase(self.plan.standing_point())
             log.info("start while the CoM still moves: no pre-roll")
@@ -323,17 +392,10 @@ class Walker:
     def _plan_time(self) -> float:
         return self.t + self._lead
 
-    def _refresh_reference(self, k0: int) -> None:
-        M = self._N + 2 + int(math.ceil(self.params.step_period / self.dt_p)) + 4
+    def _refresh_reference(self, k0: int, n: int = 1) -> None:
+        M = self._N + 2 + max(int(math.ceil(self.params.step_period / self.dt_p)), n) + 4
         self._ref_k0 = k0
         self._ref = self.plan.zmp((k0 + np.arange(M)) * self.dt_p)
-
-    def _window(self, k: int) -> np.ndarray:
-        a = k - self._ref_k0
-        if a < 0 or a + self._N + 1 > len(self._ref):
-            self._refresh_reference(k)
-            a = 0
-        return self._ref[a : a + self._N + 1]
 
     def _replan(self, t_plan: float) -> None:
         c0 = _clock()
@@ -344,10 +406,15 @@ class Walker:
         self._replanned = True
 
     def _advance_plan(self, t_plan: float) -> None:
-        """Commit/replan the footsteps and step the preview up to plan time ``t_plan`` [s]."""
+        """Commit/replan the footsteps and step the preview up to plan time ``t_plan`` [s].
+
+        The footstep events (a step starts, the walk ends, a command) are looked at sample by
+        sample; the preview samples between two events are stepped at once
+        (:meth:`~qpgait.online.preview.OnlinePreview.step_many`, the same law)."""
         plan = self.plan
-        while self._k * self.dt_p <= t_plan + 1e-9:
-            t_k = self._k * self.dt_p
+        k, pending = self._k, 0
+        while k * self.dt_p <= t_plan + 1e-9:
+            t_k = k * self.dt_p
             if plan.walking:
                 n = plan.n_committed
                 if plan.commit(t_k):
@@ -357,14 +424,29 @@ class Walker:
                 if plan.finished(t_k):
                     self._idle_stance = plan.planned[-1].step.stance
                     plan.end_walk()
+                    self._output_until = t_k
                     self._dirty = True
             if self._dirty:
+                self._flush(pending)  # the replan's reference starts at sample k
+                pending = 0
                 self._dirty = False
                 self._replan(t_k)
-            X = self.pv.state()
-            self.pv.step(self._window(self._k))
-            self._last = (self._k, X, self.pv.jerk.copy())
-            self._k += 1
+            pending += 1
+            k += 1
+        self._flush(pending)
+
+    def _flush(self, n: int) -> None:
+        """Step the preview ``n`` samples from sample ``self._k``."""
+        if n <= 0:
+            return
+        k = self._k
+        a = k - self._ref_k0
+        if a < 0 or a + n + self._N > len(self._ref):
+            self._refresh_reference(k, n)
+            a = 0
+        X, u = self.pv.step_many(self._ref[a : a + n + self._N], n)
+        self._last = (k + n - 1, X, u)
+        self._k = k + n
 
     def _swing_plan(self, step) -> SwingPlan:
         key = (step.index, step.t_start, step.swing_to)
@@ -376,24 +458,52 @@ class Walker:
         return sp
 
     def _relative(self, step, sp: SwingPlan, t: float) -> np.ndarray:
-        """Swing offset in the stance frame at t; in ``tick`` mode sampled once per step on the
-        tick grid (one vectorised spline evaluation instead of one per tick)."""
-        if self.settings.mode != "tick":
-            return sp.relative(t)
+        """Swing offset in the stance frame at t, sampled once per step on the grid of the
+        solves (ticks, or knots in ``knots`` mode): one vectorised spline evaluation instead of
+        one per solve."""
+        h = self._h if self.settings.mode == "knots" else self.dt
         cache = self._rel_cache
         if cache is None or cache[0] is not sp:
-            i0 = int(math.floor(step.t_start / self.dt)) - 1
-            i1 = int(math.ceil(step.t_end / self.dt)) + 2
-            cache = self._rel_cache = (sp, i0, sp.relative(np.arange(i0, i1) * self.dt))
-        j = int(round(t / self.dt)) - cache[1]
-        if abs(t - (j + cache[1]) * self.dt) > 1e-9 or not 0 <= j < len(cache[2]):
+            i0 = int(math.floor(step.t_start / h)) - 1
+            i1 = int(math.ceil(step.t_end / h)) + 2
+            cache = self._rel_cache = (sp, i0, sp.relative(np.arange(i0, i1) * h))
+        j = int(round(t / h)) - cache[1]
+        if abs(t - (j + cache[1]) * h) > 1e-9 or not 0 <= j < len(cache[2]):
             return sp.relative(t)
         return cache[2][j]
+
+    #: duration of the start's fade-in [s], at most half the standing time before the first step
+    FADE_IN_S = 0.5
+
+    def _fade_in(self, t0: float, rest: np.ndarray, pre: np.ndarray) -> None:
+        """Blend the CoM target from the robot at rest into the pre-rolled preview.
+
+        The pre-roll leaves the preview's CoM at t0 a little off the standing CoM and already
+        moving (on Talos 1.1 mm, 4.6 mm/s, 14 mm/s²: it anticipates the first weight shift), a
+        step the robot at rest cannot take. The target is the preview's CoM plus
+        ``c(s) = (1 − s)³ (A + B s + C s²)``, ``s = (t − t0) / T``: ``c`` cancels the offset,
+        velocity and acceleration at t0 and vanishes with its first two derivatives at
+        ``t0 + T`` (C², so no acceleration step either side)."""
+        T = min(self.FADE_IN_S, max(0.5 * self.params.start_standing, 10 * self.dt_p))
+        c0, c1, c2 = rest[0] - pre[0], (rest[1] - pre[1]) * T, (rest[2] - pre[2]) * T * T
+        A = c0
+        B = c1 + 3.0 * A
+        C = 0.5 * (c2 - 6.0 * A + 6.0 * B)
+        self._fade = (t0, T, A, B, C)
 
     def com_xy(self, t: float) -> np.ndarray:
         """The CoM commanded at plan time t [s] (within the current preview sample) [m] (2,)."""
         k, X, u = self._last
-        return self.pv.com_at(t - k * self.dt_p, X, u)
+        p = self.pv.com_at(t - k * self.dt_p, X, u)
+        fade = self._fade
+        if fade is not None:
+            t0, T, A, B, C = fade
+            s = (t - t0) / T
+            if s >= 1.0:
+                self._fade = None
+            elif s >= 0.0:
+                p = p + (1.0 - s) ** 3 * (A + s * (B + s * C))
+        return p
 
     def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
         """Targets at plan time t [s] (after :meth:`_advance_plan` to t): (targets, stance, phase,
@@ -502,20 +612,14 @@ class Walker:
             q = self.ik.q.copy()
             qd = (q - self._q) / self.dt
         else:
-            updates = 0
-            while self._next_knot * self._h <= t + self._lead + 1e-9:
-                tk = self._next_knot * self._h
-                self._advance_plan(tk)
-                targets, stance, phase, index = self.targets_at(tk)
-                self._q = self._knots[-1][1]
-                n, err = self._solve(targets, self._h)
-                updates += n
-                self._knots.append((tk, self.ik.q.copy()))
-                self.last_targets, self.last_error_m = targets, err
-                self._next_knot += 1
+            j = int(math.floor(t / self._h + 1e-9))
+            need = j + 3  # the newest knot the interpolation at t uses
+            updates = self._knot_work(need + 1)  # one unit of work on the knot after it
+            while self._next_knot <= need:  # (late: finish the needed knot now)
+                updates += self._knot_work(need)
             step, phase = self.plan.current(t)
             stance, index = (self._stance, -1) if step is None else (step.stance, step.index)
-            q, qd = self._interpolate(t)
+            q, qd = self._interpolate(t, j)
         self._q_prev, self._q, self._qd = self._q, q, qd
         elapsed = _clock() - c0
         self.tick_times_s.append(elapsed)
@@ -523,21 +627,90 @@ class Walker:
             t, q, qd, phase, index, stance, self.last_error_m, updates, self._replanned, elapsed
         )
 
-    def _interpolate(self, t: float) -> tuple[np.ndarray, np.ndarray]:
-        """Cubic Hermite between the knots around t, Catmull–Rom tangents: (q, qd)."""
-        ks = self._knots
-        h = self._h
-        j = int(math.floor(t / h + 1e-9))
-        base = j - int(round(ks[0][0] / h))
-        q_m, q0, q1, q2 = (ks[min(max(base + d, 0), len(ks) - 1)][1] for d in (-1, 0, 1, 2))
-        m0, m1 = (q1 - q_m) / 2.0, (q2 - q0) / 2.0  # tangents × h
-        s = t / h - j
-        s2, s3 = s * s, s * s * s
-        q = (2 * s3 - 3 * s2 + 1) * q0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * q1 + (s3 - s2) * m1
-        dq = (
-            (6 * s2 - 6 * s) * q0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * q1 + (3 * s2 - 2 * s) * m1
-        ) / h
-        return q, dq
+    def _knot_work(self, upto: int) -> int:
+        """One unit of ``knots`` mode's work on knot ``self._next_knot`` if it is <= ``upto``;
+        returns the IK updates taken.
+
+        A knot takes four units, on four control periods (time slicing: no period carries a
+        whole solve): (1) the plan to the knot's time and its targets; (2) the initial guess,
+        extrapolated from the last two knots, and the error there; (3) one IK update; (4) the
+        tolerance check — while a checked error is over the tolerance, (3) and (4) again, up to
+        ``max_updates``."""
+        if self._next_knot > upto:
+            return 0
+        job = self._job
+        if job is None:  # (1)
+            tk = self._next_knot * self._h
+            self._advance_plan(tk)
+            targets, _stance, phase, _index = self.targets_at(tk)
+            self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
+            return 0
+        if job.stage == 0:  # (2)
+            (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
+            lo, hi = self.robot.q_min, self.robot.q_max
+            if self._v_max is not None:
+                dq = self._v_max * self._h
+                lo, hi = np.maximum(lo, q_b - dq), np.minimum(hi, q_b + dq)
+                if self._bounds is not None:
+                    self._bounds(lo, hi)
+            if self._warm is not None and job.moving:
+                self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
+            self._check(job.targets)  # the kinematics and errors at the guess, for the update
+            job.stage = 1
+            return 0
+        if job.stage == 1:  # (3)
+            job.stage = 2
+            try:
+                self.ik.update(job.targets)
+            except SolverError as exc:
+                log.warning("t = %.3f s: %s", job.t, exc)
+                job.updates = self.settings.max_updates
+            else:
+                job.updates += 1
+            return 1
+        ok, worst = self._check(job.targets)  # (4)
+        if ok or job.updates >= self.settings.max_updates:
+            self.last_targets, self.last_error_m = job.targets, worst
+            self._knots.append((job.t, self.ik.q.copy()))
+            self._next_knot += 1
+            self._job = None
+        else:
+            job.stage = 1
+        return 0
+
+    def _interpolate(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
+        """Quintic Hermite between knots j and j + 1 (t in between): (q, qd).
+
+        At each knot the velocity and acceleration are the fourth-order central differences of
+        the knots around it (two on each side), so position, velocity and acceleration are
+        continuous from one interval to the next (C², the physics' feedforward sees no
+        acceleration steps) and the interpolation error is O(h⁴)."""
+        seg = self._segment
+        if seg is None or seg[0] != j:
+            ks = self._knots
+            base = j - int(round(ks[0][0] / self._h))
+            Q = [ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)]
+            q0, q1 = Q[2], Q[3]
+            # velocity × h and acceleration × h² at knots j (Q[0..4]) and j + 1 (Q[1..5])
+            v0 = (Q[0] - Q[4]) / 12.0 + (Q[3] - Q[1]) * (2.0 / 3.0)
+            v1 = (Q[1] - Q[5]) / 12.0 + (Q[4] - Q[2]) * (2.0 / 3.0)
+            a0 = (16.0 * (Q[1] + Q[3]) - (Q[0] + Q[4]) - 30.0 * Q[2]) / 12.0
+            a1 = (16.0 * (Q[2] + Q[4]) - (Q[1] + Q[5]) - 30.0 * Q[3]) / 12.0
+            d = q1 - q0
+            c3 = 10.0 * d - 6.0 * v0 - 4.0 * v1 - 1.5 * a0 + 0.5 * a1
+            c4 = -15.0 * d + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1
+            c5 = 6.0 * d - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1
+            seg = self._segment = (j, q0, v0, 0.5 * a0, c3, c4, c5)
+        _, q0, v0, c2, c3, c4, c5 = seg
+        s = t / self._h - j
+        q = q0 + s * (v0 + s * (c2 + s * (c3 + s * (c4 + s * c5))))
+        qd = (v0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5))))) / self._h
+        # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and hold
+        # the velocity inside the speed bounds the knots were solved with
+        np.clip(q, self.robot.q_min, self.robot.q_max, out=q)
+        if self._v_max is not None:
+            np.clip(qd, -self._v_max, self._v_max, out=qd)
+        return q, qd
 
     # ------------------------------------------------------------------ reports
     def latency(self) -> dict:

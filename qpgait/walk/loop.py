@@ -125,12 +125,8 @@ def knot_targets(
     T_swing = T_correction @ knot.T_world_swing  # = T_world_stance_actual @ T_stance_swing
     p_com = R_c @ knot.p_world_com + p_c
     R_base = R_c @ knot.R_world_base @ home.R_heading_base
-    return Targets(
-        R_world_base=R_base,
-        T_world_swing=T_swing,
-        p_world_com=p_com,
-        points=home.points(p_com, R_base),
-        q_posture=q_posture,
+    return Targets._owned(
+        R_base, T_swing, p_com, home.points(p_com, R_base), None if q_posture is None else q_posture.copy()
     )
 
 

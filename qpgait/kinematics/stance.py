@@ -59,6 +59,13 @@ _LEVI[0, 2, 1], _LEVI[0, 1, 2] = 1.0, -1.0
 _LEVI[1, 0, 2], _LEVI[1, 2, 0] = 1.0, -1.0
 _LEVI[2, 1, 0], _LEVI[2, 0, 1] = 1.0, -1.0
 _LEVI = _LEVI.reshape(3, 9)
+# [x, 1] @ _POINT_OP, reshaped (3, 6), is [I | −[x]×]: the velocity of point x is [I | −[x]×] of a
+# joint twist [v at the origin; ω] (v + ω × x = v − [x]× ω)
+_POINT_OP = np.zeros((4, 3, 6))
+_POINT_OP[3, :, :3] = np.eye(3)
+_POINT_OP[:3, :, 3:] = -_LEVI.reshape(3, 3, 3)
+_POINT_OP = _POINT_OP.reshape(4, 18)
+_ONE = np.ones(1)  # the homogeneous coordinate of the points (see StanceKinematics._fetch_views)
 POINT_KEYS = ("left_hand", "right_hand", "head")
 
 
@@ -107,10 +114,10 @@ class WorldState:
 
 def _arrays(views: dict) -> list[np.ndarray]:
     """Every array of :meth:`StanceKinematics._fetch_views`' dictionary, in a fixed order."""
-    out = [views["com"], views["J"], views["Jcom"]]
+    out = [views["J"], views["Jcom"]]
     for s in _SIDES:
-        translations, *rest = views[s]
-        out += [*translations, *rest]
+        homogeneous, *rest = views[s]
+        out += [*homogeneous, *rest]
     return out
 
 
@@ -121,9 +128,10 @@ class StanceKinematics:
     that one :meth:`update` plus :meth:`row_blocks` costs a few tens of microseconds.
 
     After :meth:`update`: ``W`` (world) and ``X`` (base coordinates) hold the task points — swing
-    foot origin, hands/head (``point_keys``), then the CoM — as rows [m]; ``R_world_base``,
-    ``p_world_base`` and ``R_world_swing`` the base pose and the swing foot's orientation. ``W``
-    and ``X`` are the object's own buffers, rewritten by the next update (copy them to keep them).
+    foot origin, hands/head (``point_keys``), then the CoM — as rows [m]; ``R_world_base`` (3×3),
+    ``p_world_base`` [m] and ``R_world_swing`` (3×3) the base pose and the swing foot's orientation.
+    ``W``, ``X``, ``R_world_base`` and ``p_world_base`` are views into the object's own buffers,
+    rewritten by the next update (copy them to keep them); ``R_world_swing`` is a fresh array.
 
     Example::
 
@@ -164,32 +172,59 @@ class StanceKinematics:
         # frames whose origin is a task point, per stance: swing foot first, then hands/head
         self._pt_ids = {s: [self._foot_id[other_side(s)], *self._point_ids] for s in ("left", "right")}
         self._coef_cache: dict[tuple[str, str], np.ndarray] = {}
-        self._X = np.zeros((len(self._point_ids) + 2, 3))  # task points then CoM, base coordinates
-        self.W = np.zeros_like(self._X)  # the same points in the world
-        self._XR = np.zeros_like(self._X)  # W minus the base origin
-        self._bind_views()
+        npos = len(self._point_ids) + 2  # task points (swing foot, hands/head), then the CoM
+        self._npos = npos
+        # homogeneous base coordinates [x, 1] [m]: row 0 pinocchio's CoM of joints 1.., then the
+        # task points, then the whole-robot CoM (rows 1.. are X)
+        self._Xh = np.ones((npos + 1, 4))
+        # [c, 1] @ _com_affine = the whole-robot CoM from pinocchio's one (root link added)
+        self._com_affine = np.vstack([self._com_scale * np.eye(3), self._com_root_term])
+        # [R_WBᵀ; p_WB]: [x, 1] @ _M is the world position R_WB x + p_WB of base point x
+        self._M = np.zeros((4, 3))
+        self._M[:3] = np.eye(3)
+        self.W = np.zeros((npos, 3))  # the task points in the world [m]
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
-        self._S = np.zeros((3 * (len(self._point_ids) + 4), nv))
-        self._RJ = np.zeros((2, 3, nv))  # joint twists in world axes: linear, angular
+        # per 3-row block of stacked(): the operator mapping a joint twist [v at the base origin;
+        # ω] (base axes) to the block's quantity, before rotation to the world — [I | −[x]×] for
+        # the points, [0 | I] for the two orientations; then R_WB times them (world axes). A last
+        # block [s I | 0] gives s R_WB, the CoM Jacobian's rotation (s: mass fraction of joints 1..)
+        self._A = np.zeros((npos + 3, 3, 6))
+        self._A[npos : npos + 2, :, 3:] = np.eye(3)
+        self._A[npos + 2, :, :3] = self._com_scale * np.eye(3)
+        self._Op = np.zeros_like(self._A)
+        self._S = np.zeros((3 * (npos + 2), nv))
+        self._com_term = np.zeros((3, nv))  # the CoM rows' own columns: s R_WB J_com
+        self._bind_views()
         self.stance = "left"
         self.T_world_stance = _EYE4
-        self.R_world_base = np.eye(3)
-        self.p_world_base = np.zeros(3)
         self.q = None
         self._valid = False
         self._views = self._fetch_views()
         self._live = self._views_are_live(robot.q_home)
 
+    _BOUND = ("_views", "X", "_Xh_read", "_Xh_pts", "_Xh_com", "R_world_base", "p_world_base",
+              "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com")  # fmt: skip
+
     def _bind_views(self) -> None:
         """Views into this object's own buffers (a copy must bind its own: see __setstate__)."""
-        self.X = self._X
-        self._X_com = self._X[-1]
-        self._X_pts = self._X[:-1].reshape(-1)  # the task points' rows, flat
+        npos = self._npos
+        Xh = self._Xh
+        self._Xh_read = Xh[:npos].reshape(-1)  # pinocchio's CoM and the task points, flat
+        self._Xh_pts = Xh[1:]  # the task points and the whole-robot CoM, homogeneous
+        self._Xh_com = Xh[npos, :3]
+        self.X = Xh[1:, :3]
+        self._Rt = self._M[:3]  # R_WBᵀ
+        self.R_world_base = self._Rt.T
+        self.p_world_base = self._M[3]
+        self._A_pts = self._A[:npos].reshape(npos, 18)
+        self._Op_rows = self._Op[: npos + 2].reshape(-1, 6)
+        self._sR = self._Op[npos + 2, :, :3]
+        self._S_com = self._S[3 * npos - 3 : 3 * npos]
 
     def __getstate__(self) -> dict:
         # views into this object's buffers and pinocchio.Data are not copied: a copy binds its own
         state = self.__dict__.copy()
-        for key in ("_views", "X", "_X_com", "_X_pts"):
+        for key in self._BOUND:
             state.pop(key, None)
         return state
 
@@ -205,15 +240,20 @@ class StanceKinematics:
     def _fetch_views(self) -> dict:
         """The arrays of ``self.data`` that :meth:`update` reads, as pinocchio's bindings give them.
 
-        Per stance: the task points' translations (swing foot, hands/head), the stance foot's
-        rotation and translation, the swing foot's rotation (all base coordinates); plus the
-        CoM of joints 1.. and the joint and CoM Jacobians.
+        Per stance: the CoM of joints 1.. and the task points' translations (swing foot,
+        hands/head), each followed by ``_ONE`` (the rows of ``_Xh``: one concatenation), the stance
+        foot's rotation and translation, the swing foot's rotation (all base coordinates); plus
+        the joint and CoM Jacobians.
         """
         oMf = self.data.oMf
-        views = {"com": self.data.com[0], "J": self.data.J, "Jcom": self.data.Jcom}
+        com = self.data.com[0]
+        views = {"J": self.data.J, "Jcom": self.data.Jcom}
         for s in _SIDES:
+            homogeneous = [com, _ONE]
+            for i in self._pt_ids[s]:
+                homogeneous += [oMf[i].translation, _ONE]
             views[s] = (
-                [oMf[i].translation for i in self._pt_ids[s]],
+                homogeneous,
                 oMf[self._foot_id[s]].rotation,
                 oMf[self._foot_id[s]].translation,
                 oMf[self._foot_id[_OTHER[s]]].rotation,
@@ -261,18 +301,17 @@ class StanceKinematics:
         pin.updateFramePlacements(model, data)
         pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         views = self._views if self._live else self._fetch_views()
-        translations, R_base_stance, p_base_stance, R_base_swing = views[stance]
-        # base pose from the stance leg: T_WB = T_WS T_BS⁻¹
-        R = self.R_world_base = T_world_stance[:3, :3] @ R_base_stance.T
-        p = self.p_world_base = T_world_stance[:3, 3] - R @ p_base_stance
-        # task points (swing foot origin, hands/head, CoM): base and world coordinates, once
-        np.concatenate(translations, out=self._X_pts)
-        # whole-robot CoM, root link included (base coordinates)
-        np.multiply(views["com"], self._com_scale, out=self._X_com)
-        self._X_com += self._com_root_term
-        np.matmul(self._X, R.T, out=self._XR)  # points relative to the base origin, world axes
-        np.add(self._XR, p, out=self.W)
-        self.R_world_swing = R @ R_base_swing
+        homogeneous, R_base_stance, p_base_stance, R_base_swing = views[stance]
+        # base pose from the stance leg: T_WB = T_WS T_BS⁻¹, kept as _M = [R_WBᵀ; p_WB]
+        Rt, p = self._Rt, self.p_world_base
+        np.dot(R_base_stance, T_world_stance[:3, :3].T, out=Rt)  # R_BS R_WSᵀ = R_WBᵀ
+        np.dot(p_base_stance, Rt, out=p)  # R_WB p_BS
+        np.subtract(T_world_stance[:3, 3], p, out=p)
+        # task points (swing foot origin, hands/head) and CoM: base and world coordinates, once
+        np.concatenate(homogeneous, out=self._Xh_read)
+        np.dot(self._Xh[0], self._com_affine, out=self._Xh_com)  # whole-robot CoM, root link in
+        np.dot(self._Xh_pts, self._M, out=self.W)
+        self.R_world_swing = np.dot(Rt.T, R_base_swing)
         self._valid = True
 
     @property
@@ -286,7 +325,7 @@ class StanceKinematics:
     @property
     def p_base_com(self) -> np.ndarray:
         """Whole-robot CoM [m] in base coordinates for the last :meth:`update` (a fresh array)."""
-        return self._X_com.copy()
+        return self._Xh_com.copy()
 
     def _require(self) -> None:
         if not self._valid:
@@ -360,24 +399,20 @@ class StanceKinematics:
         if kind not in KINDS:
             _check_kind(kind)
         self._require()
-        R = self.R_world_base
-        nv = self.model.nv
-        # joint twists (WORLD convention, base coordinates: [v at base origin; ω]) rotated to the
-        # world once; lever arms are then the points relative to the base origin, in the world
+        # joint twists J (WORLD convention, base coordinates: [v at the base origin; ω], one column
+        # per joint): a point x rigidly moved by joint j has the velocity v_j − x × ω_j, i.e.
+        # [I | −[x]×] J; in the world R_WB [I | −[x]×] J, the orientations R_WB [0 | I] J. One
+        # product for all the blocks, then own-chain columns count +1, stance columns −1:
+        # −ω_j × (x − p_j) (eq. 24, lever arm included)
         views = self._views if self._live else self._fetch_views()
-        RJ = self._RJ
-        np.matmul(R, views["J"].reshape(2, 3, nv), out=RJ)
-        RJ_ang = RJ[1]
-        npos = self._X.shape[0]
+        np.dot(self._Xh_pts, _POINT_OP, out=self._A_pts)  # [I | −[x]×] per point (base axes)
+        np.matmul(self.R_world_base, self._A, out=self._Op)
         out = self._S
-        pos = out[: 3 * npos].reshape(npos, 3, nv)
-        # velocity of a point x rigidly moved by every joint: J_lin − x × ω; own-chain columns
-        # use it with +1, stance columns with −1: −ω_j × (x − p_j) (eq. 24, lever arm included)
-        np.matmul((self._XR @ _LEVI).reshape(-1, 3, 3), RJ_ang, out=pos)
-        np.subtract(RJ[0], pos, out=pos)
-        out[3 * npos :].reshape(2, 3, nv)[:] = RJ_ang  # base and swing-foot orientation rows
-        out *= self._coef[self.stance][kind]
-        out[3 * npos - 3 : 3 * npos] += (self._com_scale * R) @ views["Jcom"]
+        np.dot(self._Op_rows, views["J"], out=out)
+        np.multiply(out, self._coef[self.stance][kind], out=out)
+        # the CoM rows' own columns: the fixed-base CoM Jacobian, root link included, in the world
+        np.dot(self._sR, views["Jcom"], out=self._com_term)
+        np.add(self._S_com, self._com_term, out=self._S_com)
         return out
 
     def frame_pose(self, frame_id: int) -> np.ndarray:

@@ -35,13 +35,21 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
         default=None,
         help="with --online: command file (.yaml, .yml or .csv, the qpgait stream format)",
     )
+    parser.add_argument(
+        "--mode",
+        choices=("knots", "tick"),
+        default=None,
+        help="with --online: the walker's mode (default knots: IK knots in time slices, "
+        "interpolated; tick: an IK update every control period)",
+    )
     offline = parser.get_default("func")
 
     def dispatch(args: argparse.Namespace) -> int:
         if args.online:
             return cmd_simulate_online(args)
-        if args.commands is not None:
-            raise InputError("--commands needs --online", field="--commands")
+        for name in ("commands", "mode"):
+            if getattr(args, name) is not None:
+                raise InputError(f"--{name} needs --online", field=f"--{name}")
         return offline(args)
 
     parser.set_defaults(func=dispatch)
@@ -55,6 +63,10 @@ def _settings(args: argparse.Namespace):
 
     model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
     settings = OnlineSimSettings(model=model, feedforward=not args.no_feedforward)
+    if getattr(args, "mode", None) is not None:
+        from qpgait.online import WalkerSettings
+
+        settings = replace(settings, walker=WalkerSettings(mode=args.mode))
     changes = {k: getattr(args, k) for k in ("settle", "hold") if getattr(args, k) is not None}
     return replace(settings, **changes) if changes else settings
 

@@ -20,6 +20,11 @@ from qpgait.outdir import OutputDir, safe_component
 log = logging.getLogger(__name__)
 
 
+_PREDICT_HELP = (
+    "start each knot from the posture extrapolated from the last two solved knots (qpgait's solvers: "
+    "the scenario's predict) instead of the chapter's last-knot posture; with the chapter's count, most "
+    "knots then take one update at tolerances where the chapter takes two"
+)
 _BALANCED_HELP = (
     "walk the scenario's own plan (standing knots, smooth swing timing, one update per knot, velocity "
     "bounds for qpgait's solvers; no second preview stage) instead of the chapter's plan and count"
@@ -58,6 +63,7 @@ def add_commands(sub) -> None:
                    help="timed walks per method; a row is the walk of median total time (default 3)")
     p.add_argument("--max-steps", type=int, metavar="N", help="walk only the first N steps")
     p.add_argument("--balanced", action="store_true", help=_BALANCED_HELP)
+    p.add_argument("--predict", action="store_true", help=_PREDICT_HELP)
     p.add_argument("--out", metavar="DIR", help="output directory (default runs/compare-<scenario>/)")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
     p.set_defaults(func=cmd_compare)
@@ -81,6 +87,7 @@ def add_commands(sub) -> None:
     b.add_argument("--warmup-knots", type=int, default=10, metavar="N", help="warm-up knots (default 10)")
     b.add_argument("--max-steps", type=int, metavar="N", help="walk only the first N steps")
     b.add_argument("--balanced", action="store_true", help=_BALANCED_HELP)
+    b.add_argument("--predict", action="store_true", help=_PREDICT_HELP)
     b.add_argument("--out", metavar="DIR", default="runs/bench", help="output directory (default runs/bench)")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
     b.add_argument("--second-stage", action="store_true",
@@ -137,16 +144,23 @@ def _check_int(value: int | None, field: str, minimum: int) -> None:
         raise InputError(f"got {value}; must be an integer >= {minimum}", field=field)
 
 
-def load_setup(path: str | Path, *, max_steps: int | None = None, chapter: bool = True) -> Any:
+def load_setup(
+    path: str | Path, *, max_steps: int | None = None, chapter: bool = True, predict: bool | None = None
+) -> Any:
     """The :class:`~qpgait.scenario.RunSetup` of a scenario file (shortened to ``max_steps``).
 
     Comparisons and benchmarks walk the chapter's plan and count by default (``chapter``): they are
     the chapter's experiment, every method on the same knots; ``--balanced`` walks the scenario's
-    own plan instead.
+    own plan instead. ``predict`` (``--predict``) overrides the walk's predicted initial guesses.
     """
+    from dataclasses import replace
+
     from qpgait.scenario import load_scenario, prepare_run
 
-    return prepare_run(load_scenario(path), max_steps=max_steps, chapter=chapter)
+    setup = prepare_run(load_scenario(path), max_steps=max_steps, chapter=chapter)
+    if predict is not None:
+        setup = replace(setup, settings=replace(setup.settings, predict=bool(predict)))
+    return setup
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
@@ -182,7 +196,8 @@ def default_compare_dir(name: str) -> Path:
 def _compare_into(out: OutputDir, args: argparse.Namespace, methods, sweep, tolerances) -> int:
     from qpgait.report.compare import compare, write_comparison
 
-    setup = load_setup(args.scenario, max_steps=args.max_steps, chapter=not args.balanced)
+    setup = load_setup(args.scenario, max_steps=args.max_steps, chapter=not args.balanced,
+                       predict=True if args.predict else None)
     say = _progress(args)
     if say:
         say(f"compare {setup.name}: {len(methods)} methods, sweep of {len(sweep)} methods × "
@@ -258,7 +273,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
         canonical_solver(name)  # unknown names fail before any scenario is planned
     out = OutputDir(args.out).open()  # checked, created and locked before any work
     try:
-        setups = [load_setup(p, max_steps=args.max_steps, chapter=not args.balanced) for p in paths]
+        setups = [load_setup(p, max_steps=args.max_steps, chapter=not args.balanced,
+                             predict=True if args.predict else None) for p in paths]
         data = bench(setups, solvers, jacobian=args.jacobian, repeat=args.repeat, tolerance_m=tol,
                      warmup_knots=args.warmup_knots, progress=say)
         if second:

@@ -311,7 +311,9 @@ class Scenario(_Section):
             joints keep to home; an unmeetable task does not drive the others onto their limits);
             0 = none (the chapter's).
         predict: start each knot from the posture extrapolated from the last two converged
-            knots (fewer updates; see docs/benchmarks.md for what it costs in smoothness).
+            knots (default; with ``min_updates_per_knot: 1`` every knot then takes exactly one
+            update on the built-in scenarios, and ends closer to its targets); false: from the
+            last knot's posture, as the chapter does.
         balance: whole-body balance analysis, second preview stage, joint velocity limits.
         strict: stop at the first failed knot.
         output: output directory and figures.
@@ -328,7 +330,7 @@ class Scenario(_Section):
     max_updates_per_knot: _bounded_int("max_updates_per_knot", 1) = 50
     min_updates_per_knot: StrictInt = Field(1, ge=0, le=1)
     strict: StrictBool = False
-    predict: StrictBool = False
+    predict: StrictBool = True
     posture_weight: Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0, le=1.0)] = 1e-4
     balance: BalanceSection = Field(default_factory=BalanceSection)
     output: OutputSection = Field(default_factory=OutputSection)

@@ -376,6 +376,12 @@ def walk(
     return result
 
 
+#: ``predict``'s extrapolation: this fraction of the last two knots' change per unit time. The
+#: whole change would also carry on whatever the redundant joints do in the tasks' null space
+#: (an update does not pull it back); 0.9 lets that die out and costs 10 % of the prediction.
+PREDICT_FRACTION = 0.9
+
+
 def _extrapolate(
     solved: list[tuple[float, np.ndarray]],
     t: float,
@@ -387,7 +393,7 @@ def _extrapolate(
     """The posture at time ``t`` extrapolated from the last two converged knots, inside the joint
     limits and the velocity bounds of the knot."""
     (t0, q0), (t1, q1) = solved
-    q = q1 + (q1 - q0) * ((t - t1) / (t1 - t0)) if t1 > t0 else q1.copy()
+    q = q1 + PREDICT_FRACTION * (q1 - q0) * ((t - t1) / (t1 - t0)) if t1 > t0 else q1.copy()
     lo, hi = robot.q_min, robot.q_max
     if v_max is not None and t_prev is not None:
         dq = v_max * max(t - t_prev, 0.0)

@@ -117,10 +117,10 @@ class _KnotJob:
     """A knot of ``knots`` mode under way: its time [s], targets and updates so far."""
 
     t: float
-    targets: Targets
+    targets: Targets | None = None
     updates: int = 0
     moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
-    stage: int = 0  # next unit: 0 the initial guess, 1 an update, 2 the check
+    stage: int = 0  # next slice: 0 the targets, 1 the initial guess, 2 an update, 3 the check
 
 
 class TickOutput(NamedTuple):
@@ -266,7 +266,7 @@ class Walker:
         self._next_knot = 1
         self._job: _KnotJob | None = None
         self._warm = getattr(self.ik, "warm_start", None)
-        self._segment: tuple | None = None
+        self._segments: dict[int, tuple] = {}
         if settings.mode == "knots":
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
@@ -614,9 +614,13 @@ class Walker:
         else:
             j = int(math.floor(t / self._h + 1e-9))
             need = j + 3  # the newest knot the interpolation at t uses
-            updates = self._knot_work(need + 1)  # one unit of work on the knot after it
+            updates = self._knot_work(need + 1)  # one slice of work on the knot after it
+            if updates < 0:  # nothing to do: the next interval's quintic, ahead of time
+                updates = 0
+                if self._next_knot > need + 1:
+                    self._segment_for(j + 1)
             while self._next_knot <= need:  # (late: finish the needed knot now)
-                updates += self._knot_work(need)
+                updates += max(self._knot_work(need), 0)
             step, phase = self.plan.current(t)
             stance, index = (self._stance, -1) if step is None else (step.stance, step.index)
             q, qd = self._interpolate(t, j)
@@ -628,24 +632,28 @@ class Walker:
         )
 
     def _knot_work(self, upto: int) -> int:
-        """One unit of ``knots`` mode's work on knot ``self._next_knot`` if it is <= ``upto``;
-        returns the IK updates taken.
+        """One slice of ``knots`` mode's work on knot ``self._next_knot`` if it is <= ``upto``;
+        returns the IK updates taken (or -1 if there was nothing to do).
 
-        A knot takes four units, on four control periods (time slicing: no period carries a
-        whole solve): (1) the plan to the knot's time and its targets; (2) the initial guess,
-        extrapolated from the last two knots, and the error there; (3) one IK update; (4) the
-        tolerance check — while a checked error is over the tolerance, (3) and (4) again, up to
-        ``max_updates``."""
+        A knot takes five slices, on five control periods (time slicing: no period carries a
+        whole solve): (1) the plan (footsteps, preview) to the knot's time; (2) its targets; (3)
+        the initial guess, extrapolated from the last two knots, and the error there; (4) one IK
+        update; (5) the tolerance check — while a checked error is over the tolerance, (4) and
+        (5) again, up to ``max_updates``."""
         if self._next_knot > upto:
-            return 0
+            return -1
         job = self._job
         if job is None:  # (1)
             tk = self._next_knot * self._h
             self._advance_plan(tk)
-            targets, _stance, phase, _index = self.targets_at(tk)
-            self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
+            self._job = _KnotJob(tk)
             return 0
         if job.stage == 0:  # (2)
+            job.targets, _stance, phase, _index = self.targets_at(job.t)
+            job.moving = phase in ("start", "step")
+            job.stage = 1
+            return 0
+        if job.stage == 1:  # (3)
             (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
@@ -656,10 +664,10 @@ class Walker:
             if self._warm is not None and job.moving:
                 self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
             self._check(job.targets)  # the kinematics and errors at the guess, for the update
-            job.stage = 1
-            return 0
-        if job.stage == 1:  # (3)
             job.stage = 2
+            return 0
+        if job.stage == 2:  # (4)
+            job.stage = 3
             try:
                 self.ik.update(job.targets)
             except SolverError as exc:
@@ -668,15 +676,39 @@ class Walker:
             else:
                 job.updates += 1
             return 1
-        ok, worst = self._check(job.targets)  # (4)
+        ok, worst = self._check(job.targets)  # (5)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             self._knots.append((job.t, self.ik.q.copy()))
             self._next_knot += 1
             self._job = None
         else:
-            job.stage = 1
+            job.stage = 2
         return 0
+
+    def _segment_for(self, j: int) -> tuple:
+        """The quintic of the interval between knots j and j + 1 (see :meth:`_interpolate`),
+        computed once; kept for the interval before, the one and the one after."""
+        seg = self._segments.get(j)
+        if seg is not None:
+            return seg
+        ks = self._knots
+        base = j - int(round(ks[0][0] / self._h))
+        Q = [ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)]
+        q0, q1 = Q[2], Q[3]
+        # velocity × h and acceleration × h² at knots j (Q[0..4]) and j + 1 (Q[1..5])
+        v0 = (Q[0] - Q[4]) / 12.0 + (Q[3] - Q[1]) * (2.0 / 3.0)
+        v1 = (Q[1] - Q[5]) / 12.0 + (Q[4] - Q[2]) * (2.0 / 3.0)
+        a0 = (16.0 * (Q[1] + Q[3]) - (Q[0] + Q[4]) - 30.0 * Q[2]) / 12.0
+        a1 = (16.0 * (Q[2] + Q[4]) - (Q[1] + Q[5]) - 30.0 * Q[3]) / 12.0
+        d = q1 - q0
+        c3 = 10.0 * d - 6.0 * v0 - 4.0 * v1 - 1.5 * a0 + 0.5 * a1
+        c4 = -15.0 * d + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1
+        c5 = 6.0 * d - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1
+        seg = (q0, v0, 0.5 * a0, c3, c4, c5)
+        self._segments = {k: v for k, v in self._segments.items() if k >= j - 1}
+        self._segments[j] = seg
+        return seg
 
     def _interpolate(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
         """Quintic Hermite between knots j and j + 1 (t in between): (q, qd).
@@ -685,23 +717,7 @@ class Walker:
         the knots around it (two on each side), so position, velocity and acceleration are
         continuous from one interval to the next (C², the physics' feedforward sees no
         acceleration steps) and the interpolation error is O(h⁴)."""
-        seg = self._segment
-        if seg is None or seg[0] != j:
-            ks = self._knots
-            base = j - int(round(ks[0][0] / self._h))
-            Q = [ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)]
-            q0, q1 = Q[2], Q[3]
-            # velocity × h and acceleration × h² at knots j (Q[0..4]) and j + 1 (Q[1..5])
-            v0 = (Q[0] - Q[4]) / 12.0 + (Q[3] - Q[1]) * (2.0 / 3.0)
-            v1 = (Q[1] - Q[5]) / 12.0 + (Q[4] - Q[2]) * (2.0 / 3.0)
-            a0 = (16.0 * (Q[1] + Q[3]) - (Q[0] + Q[4]) - 30.0 * Q[2]) / 12.0
-            a1 = (16.0 * (Q[2] + Q[4]) - (Q[1] + Q[5]) - 30.0 * Q[3]) / 12.0
-            d = q1 - q0
-            c3 = 10.0 * d - 6.0 * v0 - 4.0 * v1 - 1.5 * a0 + 0.5 * a1
-            c4 = -15.0 * d + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1
-            c5 = 6.0 * d - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1
-            seg = self._segment = (j, q0, v0, 0.5 * a0, c3, c4, c5)
-        _, q0, v0, c2, c3, c4, c5 = seg
+        q0, v0, c2, c3, c4, c5 = self._segment_for(j)
         s = t / self._h - j
         q = q0 + s * (v0 + s * (c2 + s * (c3 + s * (c4 + s * c5))))
         qd = (v0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5))))) / self._h

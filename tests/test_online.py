@@ -20,10 +20,11 @@ SCENARIO = "scenarios/paper24.yaml"
 @pytest.fixture(scope="module", params=["tick", "knots"])
 def offline_walk(request):
     """A 3-step constant-command walk (each mode) and the scenario's offline plan of the same 3
-    steps."""
+    steps (its first preview stage: the walker's ZMP learning is off)."""
     from qpgait.scenario import load_scenario, prepare_run
 
-    walker, setup = Walker.from_scenario(SCENARIO, settings=WalkerSettings(mode=request.param))
+    settings = WalkerSettings(mode=request.param, zmp_learning=False)
+    walker, setup = Walker.from_scenario(SCENARIO, settings=settings)
     p = setup.plan.footsteps.params
     walker.command(p.step_length / p.step_period)
     walker.start()

@@ -140,6 +140,36 @@ def test_talos_walks_and_stops_upright():
     assert m["torque_limit_ratio_max"] < 0.9
 
 
+def test_g1_walks_upright_with_the_online_second_stage():
+    """The G1's 60 mm-wide soles leave no room for the cart-table model's multibody ZMP error
+    (about 15 mm rms): the walker learns it from its own knots (ZmpLearner) and the walk stands;
+    the error it measures falls from the first steps to the last."""
+    from qpgait.online import WalkerSettings
+
+    script = parse_commands({"events": [{"t": 0.0, "start": True, "vx": 0.118}, {"t": 6.9, "stop": True}]})
+    r = simulate_online(SCENARIOS / "g1_walk.yaml", script, OnlineSimSettings(settle=0.3, hold=0.5))
+    m = r.metrics
+    assert m["upright"], m["fall_reason"]
+    assert m["distance_ratio"] > 0.95 and m["foot_slip_max_m"] < 0.005
+    # the learner's measured error (walker alone, same commands): late steps well under the first
+    walker, _ = Walker.from_scenario(SCENARIOS / "g1_walk.yaml", settings=WalkerSettings())
+    learner, errors = walker.zmp_learner, []
+    learn = learner.learn
+
+    def record(p_mb, r, side, tau, yaw):
+        errors.append((walker.t, float(np.linalg.norm(np.asarray(p_mb) - r))))
+        learn(p_mb, r, side, tau, yaw)
+
+    learner.learn = record
+    from qpgait.online.commands import play
+
+    play(walker, script, settle=0.3)
+    e = np.array(errors)
+    early = np.sqrt(np.mean(e[(e[:, 0] > 1.0) & (e[:, 0] < 3.0), 1] ** 2))
+    late = np.sqrt(np.mean(e[(e[:, 0] > 5.0) & (e[:, 0] < 7.0), 1] ** 2))
+    assert late < 0.5 * early, (early, late)
+
+
 def test_cli(tmp_path, capsys):
     cmd = tmp_path / "cmd.yaml"
     cmd.write_text("events:\n  - {t: 0.0, start: true, vx: 0.09}\n  - {t: 1.2, stop: true}\n")

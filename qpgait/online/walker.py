@@ -47,6 +47,7 @@ from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
+from qpgait.online.zmp_learning import ZmpLearner
 from qpgait.robot import Robot
 from qpgait.walk import HomeReference, initial_footholds, knot_targets
 
@@ -80,6 +81,10 @@ class WalkerSettings:
         max_updates: IK updates at most per tick (``tick``) or per knot (``knots``), >= 1.
         velocity_limits: per-joint speed bounds [rad/s] (shape (nq,)), or None.
         limits: per-step clamps of the command.
+        zmp_learning: ``knots`` mode with qpgait's solvers: the online second preview stage —
+            the multibody ZMP error of the solved knots, learned per swing side over the step's
+            phase, corrects the ZMP reference of the steps to come
+            (:class:`~qpgait.online.zmp_learning.ZmpLearner`).
     """
 
     #: default control periods per knot of ``knots`` mode: a knot's work takes four periods, so
@@ -93,6 +98,7 @@ class WalkerSettings:
     max_updates: int = 4
     velocity_limits: np.ndarray | None = field(default=None, compare=False)
     limits: CommandLimits | None = None
+    zmp_learning: bool = True
 
     def __post_init__(self) -> None:
         if not (isinstance(self.dt, (int, float)) and math.isfinite(self.dt) and 1e-4 <= self.dt <= 0.1):
@@ -267,6 +273,9 @@ class Walker:
         self._job: _KnotJob | None = None
         self._warm = getattr(self.ik, "warm_start", None)
         self._segments: dict[int, tuple] = {}
+        self.zmp_learner: ZmpLearner | None = None
+        if settings.mode == "knots" and settings.zmp_learning and hasattr(self.ik, "kin"):
+            self.zmp_learner = ZmpLearner(robot, self._h)
         if settings.mode == "knots":
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
@@ -366,6 +375,8 @@ class Walker:
         rest_err = np.abs(self.pv.state() - np.vstack([self.plan.standing_point(), np.zeros((2, 2))]))
         at_rest = rest_err[0].max() < 5e-4 and rest_err[1].max() < 1e-3 and rest_err[2].max() < 1e-2
         self.plan.start(t0)
+        if self.zmp_learner is not None:
+            self.zmp_learner.reset_window()
         c0 = _clock()
         self.plan.replan(t0, self._command, self._horizon)
         if at_rest:
@@ -395,7 +406,12 @@ class Walker:
     def _refresh_reference(self, k0: int, n: int = 1) -> None:
         M = self._N + 2 + max(int(math.ceil(self.params.step_period / self.dt_p)), n) + 4
         self._ref_k0 = k0
-        self._ref = self.plan.zmp((k0 + np.arange(M)) * self.dt_p)
+        times = (k0 + np.arange(M)) * self.dt_p
+        self._ref = self._ref_raw = self.plan.zmp(times)
+        learner = getattr(self, "zmp_learner", None)
+        if learner is not None and self.plan.walking and learner.observations:
+            regular = [p.step for p in self.plan.planned if not p.closing]  # (a closing step is not)
+            self._ref = self._ref_raw - learner.correction(times, regular)
 
     def _replan(self, t_plan: float) -> None:
         c0 = _clock()
@@ -679,12 +695,31 @@ class Walker:
         ok, worst = self._check(job.targets)  # (5)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
-            self._knots.append((job.t, self.ik.q.copy()))
+            q = self.ik.q.copy()
+            self._knots.append((job.t, q))
             self._next_knot += 1
             self._job = None
+            if self.zmp_learner is not None:
+                self._learn(job.t, q)
         else:
             job.stage = 2
         return 0
+
+    def _learn(self, t: float, q: np.ndarray) -> None:
+        """Feed the knot just solved (its kinematics are fresh from the check) to the ZMP
+        learner; learn from the knot before it once its multibody ZMP is known."""
+        learner, kin = self.zmp_learner, self.ik.kin
+        if not learner.observe(t, kin.R_world_base, kin.p_world_base, q):
+            return
+        t1, p_mb = learner.pending
+        a = int(round(t1 / self.dt_p)) - self._ref_k0
+        step, phase = self.plan.current(t1)
+        if phase != "step" or not 0 <= a < len(self._ref_raw):
+            return
+        if any(p.closing and p.step is step for p in self.plan.planned):
+            return  # the closing step (feet alongside) is a step of its own kind
+        tau = (t1 - step.t_start) / max(step.t_end - step.t_start, 1e-9)
+        learner.learn(p_mb, self._ref_raw[a], step.swing, tau, step.stance_foot.yaw)
 
     def _segment_for(self, j: int) -> tuple:
         """The quintic of the interval between knots j and j + 1 (see :meth:`_interpolate`),

@@ -4,9 +4,11 @@ Both walkers get the same robot, the same command script and the same control pe
 process, rounds interleaved (the order alternates from round to round, so drift of a shared
 machine hits both alike):
 
-* **qpgait** — :class:`~qpgait.online.Walker` (``tick`` mode: one stance-rooted QP update per
-  tick, more if a checked error is over the tolerance; footsteps and the ZMP reference replanned
-  at every step start and after a command, Kajita's preview servo stepped online).
+* **qpgait** — :class:`~qpgait.online.Walker` (by default ``knots`` mode: stance-rooted IK
+  knots 45 ms apart, each solved to the tolerance in four slices on four control periods, the
+  output their quintic interpolation; ``mode="tick"``: one QP update per tick, more while a
+  checked error is over the tolerance; footsteps and the ZMP reference replanned at every step
+  start and after a command, Kajita's preview servo stepped online).
 * **placo** — :class:`PlacoWalker`: placo's ``HumanoidRobot`` (the robot's URDF with massless
   ``left_foot``/``right_foot``/``trunk`` links added on qpgait's soles and base), a
   ``FootstepsPlannerRepetitive`` configured from the command, ``WalkPatternGenerator.plan`` at
@@ -486,6 +488,7 @@ def bench_online(
     warmup: bool = True,
     settle: float = 0.5,
     placo_steps_ahead: int | None = None,
+    mode: str | None = None,
     progress: Callable[[str], None] | None = None,
 ) -> dict[str, Any]:
     """Per-tick and per-replan wall times of qpgait's online walker and of placo's walk pattern
@@ -501,6 +504,7 @@ def bench_online(
         warmup: walk the script once per method, untimed, before the rounds.
         settle: time kept after coming to rest [s].
         placo_steps_ahead: placo's footsteps per (re)plan; default: cover qpgait's look-ahead.
+        mode: qpgait walker's mode (``knots``, ``tick``); default :class:`~qpgait.online.WalkerSettings`'.
         progress: called with one-line progress messages.
 
     Returns:
@@ -526,7 +530,8 @@ def bench_online(
         raise InputError(f"got {settle!r}; must be >= 0 [s]", field="settle")
     script = _load_script(commands)
     sc = scenario if hasattr(scenario, "gait") else load_scenario(scenario)
-    walker0, setup = Walker.from_scenario(sc, settings=WalkerSettings(dt=1.0 / float(rate_hz)))
+    base = WalkerSettings(dt=1.0 / float(rate_hz))
+    walker0, setup = Walker.from_scenario(sc, settings=base if mode is None else replace(base, mode=mode))
     settings = walker0.settings
     horizon = walker0._horizon  # preview horizon + one step + 2 samples [s]
     say = progress or (lambda msg: None)

@@ -34,6 +34,13 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
         help="command file of qpgait stream (YAML or CSV; default: walk off, speed up, turn, reverse, stop)",
     )
     g.add_argument("--rate", type=float, default=200.0, metavar="HZ", help="control rate [Hz] (default 200)")
+    g.add_argument(
+        "--walker-mode",
+        choices=("knots", "tick"),
+        default=None,
+        help="qpgait walker's mode (default knots: time-sliced IK knots, interpolated; tick: an IK "
+        "update every control period)",
+    )
 
 
 def _check(args: argparse.Namespace) -> str:
@@ -84,7 +91,9 @@ def cmd_bench_online(args: argparse.Namespace) -> int:
     say = None if args.quiet else (lambda msg: print(f"  {msg}", file=sys.stderr, flush=True))
     out = OutputDir(args.out).open()
     try:
-        data = bench_online(scenario, commands, rounds=args.repeat, rate_hz=args.rate, progress=say)
+        data = bench_online(
+            scenario, commands, rounds=args.repeat, rate_hz=args.rate, mode=args.walker_mode, progress=say
+        )
         out.clear(ONLINE_FILES)
         write_json(out.path / "online_bench.json", data)
         out.write_text("online_bench.md", online_markdown(data))

@@ -126,7 +126,7 @@ class _KnotJob:
     targets: Targets | None = None
     updates: int = 0
     moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
-    stage: int = 0  # next slice: 0 the targets, 1 the initial guess, 2 an update, 3 the check
+    stage: int = 0  # next slice: 0 the initial guess, 1 an update, 2 the check
 
 
 class TickOutput(NamedTuple):
@@ -227,6 +227,7 @@ class Walker:
         self._v_max = (
             None if settings.velocity_limits is None else np.asarray(settings.velocity_limits, float)
         )
+        self._v_min = None if self._v_max is None else -self._v_max
         self._ang_tol = settings.tolerance_m / robot.leg_length
         self._converge = {n for n, s in stack.tasks.items() if s.converge}
         self._thr: tuple | None = None
@@ -274,6 +275,7 @@ class Walker:
         self._warm = getattr(self.ik, "warm_start", None)
         self._segments: dict[int, tuple] = {}
         self.zmp_learner: ZmpLearner | None = None
+        self._to_learn: tuple | None = None
         if settings.mode == "knots" and settings.zmp_learning and hasattr(self.ik, "kin"):
             self.zmp_learner = ZmpLearner(robot, self._h)
         if settings.mode == "knots":
@@ -429,7 +431,14 @@ class Walker:
         (:meth:`~qpgait.online.preview.OnlinePreview.step_many`, the same law)."""
         plan = self.plan
         k, pending = self._k, 0
-        while k * self.dt_p <= t_plan + 1e-9:
+        k_end = int(math.floor((t_plan + 1e-9) / self.dt_p))
+        while k <= k_end:
+            if not self._dirty:  # no event before the next sample that can have one: one batch
+                skip = min(self._next_event_sample(), k_end + 1) - k
+                if skip > 0:
+                    pending += skip
+                    k += skip
+                    continue
             t_k = k * self.dt_p
             if plan.walking:
                 n = plan.n_committed
@@ -450,6 +459,20 @@ class Walker:
             pending += 1
             k += 1
         self._flush(pending)
+
+    def _next_event_sample(self) -> int | float:
+        """The first preview sample at which a step can start (be committed) or the walk end
+        (inf: none); the tests of :meth:`RollingPlan.commit` and :meth:`RollingPlan.finished`."""
+        plan = self.plan
+        if not plan.walking or not plan.planned:
+            return math.inf
+        if plan.n_committed < len(plan.planned):
+            t = plan.planned[plan.n_committed].step.t_start - 1e-9
+        elif plan.planned[-1].closing:
+            t = plan.planned[-1].step.t_end + self.params.end_standing - 1e-9
+        else:
+            return math.inf
+        return max(int(math.ceil(t / self.dt_p - 1e-9)), self._k)
 
     def _flush(self, n: int) -> None:
         """Step the preview ``n`` samples from sample ``self._k``."""
@@ -630,11 +653,7 @@ class Walker:
         else:
             j = int(math.floor(t / self._h + 1e-9))
             need = j + 3  # the newest knot the interpolation at t uses
-            updates = self._knot_work(need + 1)  # one slice of work on the knot after it
-            if updates < 0:  # nothing to do: the next interval's quintic, ahead of time
-                updates = 0
-                if self._next_knot > need + 1:
-                    self._segment_for(j + 1)
+            updates = max(self._knot_work(need + 1), 0)  # one slice of work on the knot after it
             while self._next_knot <= need:  # (late: finish the needed knot now)
                 updates += max(self._knot_work(need), 0)
             step, phase = self.plan.current(t)
@@ -651,25 +670,25 @@ class Walker:
         """One slice of ``knots`` mode's work on knot ``self._next_knot`` if it is <= ``upto``;
         returns the IK updates taken (or -1 if there was nothing to do).
 
-        A knot takes five slices, on five control periods (time slicing: no period carries a
-        whole solve): (1) the plan (footsteps, preview) to the knot's time; (2) its targets; (3)
-        the initial guess, extrapolated from the last two knots, and the error there; (4) one IK
-        update; (5) the tolerance check — while a checked error is over the tolerance, (4) and
-        (5) again, up to ``max_updates``."""
+        A knot takes four slices, on four control periods (time slicing: no period carries a
+        whole solve): (1) the plan (footsteps, preview) to the knot's time and its targets; (2)
+        the ZMP learner's look at the last knot, then the initial guess (extrapolated from the
+        last two knots) and the error there; (3) one IK update; (4) the tolerance check — while
+        a checked error is over the tolerance, (3) and (4) again, up to ``max_updates`` — and the
+        interpolating quintic that the knot completes."""
         if self._next_knot > upto:
             return -1
         job = self._job
         if job is None:  # (1)
             tk = self._next_knot * self._h
             self._advance_plan(tk)
-            self._job = _KnotJob(tk)
+            targets, _stance, phase, _index = self.targets_at(tk)
+            self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
             return 0
         if job.stage == 0:  # (2)
-            job.targets, _stance, phase, _index = self.targets_at(job.t)
-            job.moving = phase in ("start", "step")
-            job.stage = 1
-            return 0
-        if job.stage == 1:  # (3)
+            if self._to_learn is not None:
+                self._learn(*self._to_learn)
+                self._to_learn = None
             (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
@@ -680,10 +699,10 @@ class Walker:
             if self._warm is not None and job.moving:
                 self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
             self._check(job.targets)  # the kinematics and errors at the guess, for the update
-            job.stage = 2
+            job.stage = 1
             return 0
-        if job.stage == 2:  # (4)
-            job.stage = 3
+        if job.stage == 1:  # (3)
+            job.stage = 2
             try:
                 self.ik.update(job.targets)
             except SolverError as exc:
@@ -692,24 +711,26 @@ class Walker:
             else:
                 job.updates += 1
             return 1
-        ok, worst = self._check(job.targets)  # (5)
+        ok, worst = self._check(job.targets)  # (4)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             q = self.ik.q.copy()
             self._knots.append((job.t, q))
+            if self.zmp_learner is not None:  # (its base pose: the check's fresh kinematics)
+                kin = self.ik.kin
+                self._to_learn = (job.t, kin.R_world_base.copy(), kin.p_world_base.copy(), q)
+            self._segment_for(self._next_knot - 3)  # the quintic whose last knot this is
             self._next_knot += 1
             self._job = None
-            if self.zmp_learner is not None:
-                self._learn(job.t, q)
         else:
-            job.stage = 2
+            job.stage = 1
         return 0
 
-    def _learn(self, t: float, q: np.ndarray) -> None:
-        """Feed the knot just solved (its kinematics are fresh from the check) to the ZMP
-        learner; learn from the knot before it once its multibody ZMP is known."""
-        learner, kin = self.zmp_learner, self.ik.kin
-        if not learner.observe(t, kin.R_world_base, kin.p_world_base, q):
+    def _learn(self, t: float, R_world_base: np.ndarray, p_world_base: np.ndarray, q: np.ndarray) -> None:
+        """Feed a solved knot (time [s], base pose, joints [rad]) to the ZMP learner; learn from
+        the knot before it once its multibody ZMP is known."""
+        learner = self.zmp_learner
+        if not learner.observe(t, R_world_base, p_world_base, q):
             return
         t1, p_mb = learner.pending
         a = int(round(t1 / self.dt_p)) - self._ref_k0
@@ -758,9 +779,9 @@ class Walker:
         qd = (v0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5))))) / self._h
         # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and hold
         # the velocity inside the speed bounds the knots were solved with
-        np.clip(q, self.robot.q_min, self.robot.q_max, out=q)
+        np.minimum(np.maximum(q, self.robot.q_min, out=q), self.robot.q_max, out=q)
         if self._v_max is not None:
-            np.clip(qd, -self._v_max, self._v_max, out=qd)
+            np.minimum(np.maximum(qd, self._v_min, out=qd), self._v_max, out=qd)
         return q, qd
 
     # ------------------------------------------------------------------ reports

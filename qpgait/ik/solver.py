@@ -21,6 +21,13 @@ from qpgait.robot import Robot
 _clock = time.perf_counter
 
 
+def _inside(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, all_true: bytes) -> bool:
+    """Whether ``lo <= q <= hi`` everywhere (False where q is NaN); ``all_true`` is
+    ``np.ones(q.size, bool).tobytes()``. Comparing the boolean arrays' bytes with it is a few
+    times cheaper than two ``.all()`` reductions (a per-update cost on the fast path)."""
+    return (q >= lo).tobytes() == all_true and (q <= hi).tobytes() == all_true
+
+
 class StanceIK(WalkingIK):
     """IK rooted at the stance foot: one QP (or pseudo-inverse step) per update.
 
@@ -94,6 +101,10 @@ class StanceIK(WalkingIK):
 
             w = self.builder._w_full[:, None]
             self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
+            m, nv = w.shape[0], robot.nv
+            # the fused step's arrays, rewritten by every full step: W S, Jᵀ W J + μ I, Jᵀ W e
+            self._Sw, self._H, self._g = np.zeros((m, nv)), np.zeros((nv, nv)), np.zeros(nv)
+            self._all_true = np.ones(nv, dtype=bool).tobytes()
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
         # (targets, (WJ)ᵀ, Cholesky factor, g, block norms before) of the last full step
         self._reuse: tuple | None = None
@@ -391,7 +402,7 @@ class StanceIK(WalkingIK):
                     t1 = _clock()
                     dq, info = _potrs(factor, g)
                     q_new = self._q + dq
-                    if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
+                    if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                         self.reused_updates += 1
                         self._q = q_new
                         self._fresh = False
@@ -399,10 +410,12 @@ class StanceIK(WalkingIK):
                         return UpdateInfo(t1 - t0, _clock() - t1, "reused")
         S = kin.stacked(self.jacobian)
         w, mu_diag, posv, backend = self._fast
-        Jw_t = (S * w).T
-        H = Jw_t @ S
-        H += mu_diag
-        g = Jw_t @ builder._E  # = −(gradient): H Δq = Jᵀ W e
+        Sw, H, g = self._Sw, self._H, self._g
+        np.multiply(S, w, out=Sw)
+        Jw_t = Sw.T
+        np.dot(Jw_t, S, out=H)
+        np.add(H, mu_diag, out=H)
+        np.dot(builder._E, Sw, out=g)  # Jᵀ W e = −(gradient): H Δq = Jᵀ W e
         pull = self._pull
         if pull is not None:  # w ‖q + Δq − q_ref‖²: w I in H, w (q_ref − q) in g
             H.ravel()[:: H.shape[0] + 1] += pull[0]
@@ -412,7 +425,7 @@ class StanceIK(WalkingIK):
         if not backend._bound_active:
             factor, dq, info = posv(H, g)
             q_new = q + dq
-            if info == 0 and (q_new >= self._q_min).all() and (q_new <= self._q_max).all():
+            if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
                     self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))

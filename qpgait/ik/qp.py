@@ -215,8 +215,13 @@ class BoxFirstBackend(QPBackend):
 
     For a convex QP whose only inequalities are the bounds, the unconstrained minimiser
     ``−H⁻¹g`` (one Cholesky solve) *is* the QP's solution whenever it lies inside ``[lb, ub]`` — the
-    common case while walking, where no joint limit is active. Otherwise (or with hard tasks) the
-    wrapped backend solves the full QP. This is the solver behind the plain ``qp`` name.
+    common case while walking, where no joint limit is active. While bounds are active (a joint
+    held on its limit for many updates), the bounds active at the last QP solution are tried
+    first: with those variables fixed on them, the rest is one Cholesky solve, and the result *is*
+    the QP's solution if it satisfies the KKT conditions (the free variables inside their bounds,
+    the fixed ones' multipliers of the right sign; :meth:`_solve_on_active_set`). Otherwise (or
+    with hard tasks) the wrapped backend solves the full QP. This is the solver behind the plain
+    ``qp`` name.
     """
 
     def __init__(self, fallback: QPBackend):
@@ -227,7 +232,9 @@ class BoxFirstBackend(QPBackend):
         self._posv = dposv  # Cholesky factor + solve in one LAPACK call
         self.fast_solves = 0
         self.fallback_solves = 0
+        self.active_set_solves = 0
         self._bound_active = False
+        self._active: tuple | None = None  # the last QP solution's active bounds (see _remember_active)
 
     def version(self) -> str:
         return self.fallback.version()
@@ -242,8 +249,16 @@ class BoxFirstBackend(QPBackend):
             H, g = problem.hessian()
         return self.solve_from(problem, H, g)
 
-    def solve_from(self, problem: IKProblem, H: np.ndarray, g: np.ndarray) -> np.ndarray:
-        """The wrapped backend's solution from a precomputed ``(H, g)``; tracks active bounds."""
+    def solve_from(
+        self, problem: IKProblem, H: np.ndarray, g: np.ndarray, *, try_active: bool = True
+    ) -> np.ndarray:
+        """The QP's solution from a precomputed ``(H, g)`` (``½ xᵀHx + gᵀx``): on the last active
+        bounds if that solution satisfies the KKT conditions (unless ``try_active`` is False: the
+        caller just tried), else the wrapped backend's; tracks the active bounds."""
+        if try_active and self._active is not None and problem.J_eq.shape[0] == 0:
+            x = self.solve_on_active_set(H, -g, problem.lb, problem.ub)
+            if x is not None:
+                return x
         self.fallback_solves += 1
         try:
             x = self.fallback.solve(problem, H, g)
@@ -252,7 +267,78 @@ class BoxFirstBackend(QPBackend):
         # while the QP's solution sits on a bound, the next update likely does too: skip the
         # unconstrained attempt until the solution leaves the bounds again
         margin = 1e-9
-        self._bound_active = bool(((x - problem.lb) < margin).any() or ((problem.ub - x) < margin).any())
+        lo, hi = (x - problem.lb) < margin, (problem.ub - x) < margin
+        self._bound_active = bool(lo.any() or hi.any())
+        self._remember_active(lo, hi, problem)
+        return x
+
+    def _remember_active(self, lo: np.ndarray, hi: np.ndarray, problem: IKProblem) -> None:
+        """Keep the bounds that the solution sits on (``lo``, ``hi``: masks), with the constant
+        arrays of :meth:`solve_on_active_set`. They are only its guess of the next active set:
+        what it returns satisfies the KKT conditions, whichever bounds it fixed."""
+        fixed = lo | hi
+        if problem.J_eq.shape[0] or not fixed.any():
+            self._active = None
+            return
+        n = fixed.size
+        fix = np.flatnonzero(fixed)
+        k = fix.size
+        rhs = np.zeros((n, 1 + k), order="F")  # [h | e_A]: column 0 is written by every solve
+        rhs[fix, 1 + np.arange(k)] = 1.0
+        # multiplier sign per fixed variable: ≥ 0 on a lower bound, ≤ 0 on an upper one, either
+        # when both coincide (lb = ub)
+        sign = lo[fix].astype(float) - hi[fix].astype(float)
+        all_true = np.ones(n, dtype=bool).tobytes()
+        self._active = (lo, fix, rhs, sign, all_true, np.ones(k, dtype=bool).tobytes())
+
+    def solve_on_active_set(
+        self, H: np.ndarray, h: np.ndarray, lb: np.ndarray, ub: np.ndarray
+    ) -> np.ndarray | None:
+        """The QP's solution ``x`` if its active bounds are the last solution's, else None.
+
+        The QP is ``min ½ xᵀHx − hᵀx, lb ≤ x ≤ ub`` (``h = −g``). With the variables ``A`` fixed on
+        their bounds ``b_A``, its minimiser is ``x = x_u + W λ``: ``x_u = H⁻¹ h`` the unconstrained
+        one, ``W = H⁻¹ E_A`` (``E_A`` the unit columns of ``A``), ``λ = (W_A)⁻¹ (b_A − x_u,A)`` —
+        one Cholesky solve with ``1 + |A|`` right-hand sides. ``H x − h = E_A λ``: ``λ`` are the
+        bounds' multipliers. That ``x`` is the (unique: H is positive definite) minimiser of the
+        box-constrained QP iff ``lb ≤ x ≤ ub`` and ``λ`` is ≥ 0 on lower bounds, ≤ 0 on upper
+        ones (KKT). The checks are exact (no tolerance): a borderline case returns None, for the
+        wrapped backend. Counts the solves it returns in ``active_set_solves``.
+        """
+        active = self._active
+        if active is None:
+            return None
+        lo, fix, rhs, sign, all_true, fix_true = active
+        np.copyto(rhs[:, 0], h)
+        _c, Z, info = self._posv(H, rhs)
+        if info != 0:
+            return None
+        x_u = Z[:, 0]
+        if fix.size == 1:  # one bound (the common case): scalars
+            i = fix.item()
+            b = lb.item(i) if lo.item(i) else ub.item(i)
+            w = Z[:, 1]
+            w_i = w.item(i)  # (H⁻¹)_ii > 0
+            if not w_i > 0.0:
+                return None
+            lam = (b - x_u.item(i)) / w_i
+            x = w * lam
+            x += x_u
+            x[i] = b  # exactly on the bound (x_i = b up to round-off above)
+            ok = lam * sign.item(0) >= 0.0
+        else:
+            b = np.where(lo, lb, ub).take(fix)  # the fixed variables' bounds
+            W = Z[:, 1:]
+            _c, lam, info = self._posv(W.take(fix, axis=0), b - x_u.take(fix))  # W_A: a block of H⁻¹
+            if info != 0:
+                return None
+            x = np.dot(W, lam)
+            x += x_u
+            x.put(fix, b)  # exactly on the bounds (x_A = b_A up to round-off above)
+            ok = (lam * sign >= 0.0).tobytes() == fix_true
+        if not ok or (x >= lb).tobytes() != all_true or (x <= ub).tobytes() != all_true:
+            return None
+        self.active_set_solves += 1
         return x
 
 

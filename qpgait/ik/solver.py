@@ -368,8 +368,10 @@ class StanceIK(WalkingIK):
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
         Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
-        QP's solution when ``q + Δq`` stays inside the limits); otherwise, and while a bound stays
-        active, the wrapped backend solves the full QP from the same Hessian.
+        QP's solution when ``q + Δq`` stays inside the limits); while a bound stays active, the
+        step with the last QP solution's active bounds fixed, if it satisfies the KKT conditions
+        (:meth:`~qpgait.ik.qp.BoxFirstBackend.solve_on_active_set`); otherwise the wrapped backend
+        solves the full QP from the same Hessian.
 
         With ``reuse_jacobian``, the update right after a full one, towards the *same* targets
         object, first tries the simplified-Newton step ``Δq = H₀⁻¹ J₀ᵀW e``: the weighted
@@ -433,9 +435,18 @@ class StanceIK(WalkingIK):
                 self._fresh = False
                 self.last_problem = None
                 return UpdateInfo(t1 - t0, _clock() - t1)
+        else:  # a bound active at the last QP solution: first try the same active bounds
+            dq = backend.solve_on_active_set(H, g, self._q_min - q, self._q_max - q)
+            if dq is not None:
+                q_new = q + dq
+                np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
+                self._q = q_new
+                self._fresh = False
+                self.last_problem = None
+                return UpdateInfo(t1 - t0, _clock() - t1)
         problem = builder.dense_problem(S)
         problem.pull = None if pull is None else (pull[0], pull[1] - q)
-        dq = backend.solve_from(problem, H, -g)
+        dq = backend.solve_from(problem, H, -g, try_active=False)
         q_new = q + dq
         np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
         check_step(q_new)  # (the fast paths above never accept NaN: it fails their bound tests)

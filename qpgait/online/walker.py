@@ -672,9 +672,9 @@ class Walker:
 
         A knot takes four slices, on four control periods (time slicing: no period carries a
         whole solve): (1) the plan (footsteps, preview) to the knot's time and its targets; (2)
-        the ZMP learner's look at the last knot, then the initial guess (extrapolated from the
-        last two knots) and the error there; (3) one IK update; (4) the tolerance check — while
-        a checked error is over the tolerance, (3) and (4) again, up to ``max_updates`` — and the
+        the initial guess (extrapolated from the last two knots) and the error there; (3) one IK
+        update, and the ZMP learner's look at the last knot; (4) the tolerance check — while a
+        checked error is over the tolerance, (3) and (4) again, up to ``max_updates`` — and the
         interpolating quintic that the knot completes."""
         if self._next_knot > upto:
             return -1
@@ -686,9 +686,6 @@ class Walker:
             self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
             return 0
         if job.stage == 0:  # (2)
-            if self._to_learn is not None:
-                self._learn(*self._to_learn)
-                self._to_learn = None
             (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
@@ -710,6 +707,9 @@ class Walker:
                 job.updates = self.settings.max_updates
             else:
                 job.updates += 1
+            if self._to_learn is not None:
+                self._learn(*self._to_learn)
+                self._to_learn = None
             return 1
         ok, worst = self._check(job.targets)  # (4)
         if ok or job.updates >= self.settings.max_updates:

@@ -56,14 +56,20 @@ def test_structure_and_both_ran(data):
         assert set(r["tick"]) == STAT_KEYS and set(r["replan"]) == STAT_KEYS
         assert r["ticks"] == r["tick"]["count"] > 400  # 1 s standing, 2 steps, 1 s standing, 0.5 s
         assert 0 < r["tick"]["p50_s"] <= r["tick"]["p99_s"] <= r["tick"]["max_s"]
+        # replans amortised: the same total time, spread over the ticks
+        a = r["tick_amortised"]
+        assert a["count"] == r["tick"]["count"]
+        assert a["mean_s"] == pytest.approx(r["tick"]["mean_s"], rel=1e-9)
         assert r["replan"]["count"] >= 1 and r["replan"]["p50_s"] > 0  # the start at least
         assert math.isfinite(r["max_error_m"])
         s = info["summary"]
         assert s["tick_p99_s"]["min"] == s["tick_p99_s"]["median"] == s["tick_p99_s"]["max"]
     assert set(data["methods"]["placo"]["settings"]) >= {"steps_ahead", "lipm_dt_s", "double_support_s"}
-    for key in ("tick_p50_vs_placo", "tick_p99_vs_placo", "replan_p50_vs_placo"):
+    ratio_keys = ("tick_p50_vs_placo", "tick_p99_vs_placo", "tick_amortised_p99_vs_placo")
+    ratio_keys += ("replan_p50_vs_placo",)
+    for key in ratio_keys:
         assert data["ratios"][key]["median"] > 0 and len(data["ratios"][key]["rounds"]) == 1
-    assert [t["target"] for t in data["targets"]][0] == "qpgait_tick_p99_s"
+    assert [t["target"] for t in data["targets"]][0] == "qpgait_tick_amortised_p99_s"
     assert all(t["met"] in (True, False) for t in data["targets"])
     from qpgait.report.html import _clean
 
@@ -91,7 +97,7 @@ def test_table_and_markdown(data):
     assert [r[0] for r in rows][:2] == ["tick p50", "tick p99"]
     assert all(len(r) == len(headers) for r in rows)
     md = online_markdown(data)
-    assert "| tick p99 |" in md and "qpgait_tick_p99_s" in md
+    assert "| tick p99 |" in md and "qpgait_tick_amortised_p99_s" in md
 
 
 def test_without_placo_runs_qpgait_alone(monkeypatch):

@@ -95,6 +95,7 @@ class IKProblem:
 
 
 _log3 = pin.log3
+_dot = np.dot  # cheaper than the @ operator (np.matmul) for these small 2-D products
 
 
 
@@ -328,11 +329,11 @@ class ProblemBuilder:
         if not self._all_targets:
             self._E[: self._n_pos] *= self._pos_mask
         if self._has_base:
-            self._E_base[:] = _log3(self._R_base @ kin.R_world_base.T)
+            self._E_base[:] = _log3(_dot(self._R_base, kin.R_world_base.T))
         else:
             self._E_base[:] = 0.0
         if self._has_swing:
-            self._E_swing_rot[:] = _log3(self._R_swing @ kin.R_world_swing.T)
+            self._E_swing_rot[:] = _log3(_dot(self._R_swing, kin.R_world_swing.T))
         else:
             self._E_swing_rot[:] = 0.0
         return self._E
@@ -345,7 +346,8 @@ class ProblemBuilder:
     def block_norms(self) -> np.ndarray:
         """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""
         Em = self._E if self._keep_all else self._E * self._row_keep
-        return np.sqrt((Em * Em) @ self._block_sum)  # sums each block's 3 squared rows
+        norms = _dot(np.square(Em), self._block_sum)  # sums each block's 3 squared rows
+        return np.sqrt(norms, out=norms)
 
     def errors(self, targets: Targets) -> dict[str, np.ndarray]:
         """Errors (target − current, world frame) of the stack's tasks that have a target.

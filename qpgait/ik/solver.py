@@ -264,9 +264,14 @@ class StanceIK(WalkingIK):
         builder = self.builder
         if builder.frame_tasks or self.extra_tasks:
             return None  # frame and user tasks are checked through measure()'s dictionary
-        if not self._fresh:
-            self._refresh()
-        if self._filled_for is not targets:
+        if not self._fresh:  # self._refresh(), inlined (once per update)
+            self.kin.update(self._q, self.stance, self.T_world_stance)
+            self._fresh = True
+            self._errors = None
+            self._seen = None
+            builder.fill_errors(targets)
+            self._filled_for = targets
+        elif self._filled_for is not targets:
             builder.fill_errors(targets)
             self._filled_for = targets
         norms = builder.block_norms()

@@ -1,8 +1,9 @@
 # Unitree G1 (1 s steps): stand 1 s, walk forward 2 s (0.118 m/s), turn 90 degrees to the left
 # while walking on (6 steps of 0.262 rad), stop.
 #   qpgait simulate --online scenarios/g1_walk.yaml --commands examples/online/g1_walk_turn_stop.yaml
-# A command acts on the next step that starts: issued just before t = 3.0 s, the step of 3.0 s turns.
+# A command acts on the next step that starts once the walker's plan (180 ms ahead of its output in
+# knots mode) reaches it: issued at 2.7 s, the step of 3.0 s turns.
 events:
   - {t: 0.0, start: true, vx: 0.118}
-  - {t: 2.9, vx: 0.08, yaw_rate: 0.2618}
-  - {t: 8.9, stop: true}
+  - {t: 2.7, vx: 0.08, yaw_rate: 0.2618}
+  - {t: 8.7, stop: true}

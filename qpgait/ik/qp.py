@@ -219,7 +219,7 @@ class BoxFirstBackend(QPBackend):
     held on its limit for many updates), the bounds active at the last QP solution are tried
     first: with those variables fixed on them, the rest is one Cholesky solve, and the result *is*
     the QP's solution if it satisfies the KKT conditions (the free variables inside their bounds,
-    the fixed ones' multipliers of the right sign; :meth:`_solve_on_active_set`). Otherwise (or
+    the fixed ones' multipliers of the right sign; :meth:`solve_on_active_set`). Otherwise (or
     with hard tasks) the wrapped backend solves the full QP. This is the solver behind the plain
     ``qp`` name.
     """

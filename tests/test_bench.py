@@ -88,12 +88,13 @@ def test_timed_ik_records_one_full_update_per_update(setup):
 
 
 def test_targets_are_checked_on_talos_rows():
-    rows = [{"solver": "qp", "time_per_update_s": 6e-5, "time_per_update_vs_placo": 1.2,
-             "compute_time_vs_placo": 0.9, "speedup_vs_pink_daqp": 4.0},
+    rows = [{"solver": "qp", "time_per_update_s": 4e-5, "time_per_update_vs_placo": 0.7,
+             "compute_time_vs_placo": 0.65, "speedup_vs_pink_daqp": 4.0},
             {"solver": "placo", "time_per_update_s": 5e-5}]
     targets = check_targets([{"robot": "talos", "scenario": "talos_walk", "rows": rows}])
     met = {t["target"]: t["met"] for t in targets}
-    assert met == {"time_per_update_vs_placo": True, "compute_time_vs_placo": True,
+    # the goals: update <= 0.8x placo, total <= 0.6x placo, >= 5x faster than pink + daqp
+    assert met == {"time_per_update_vs_placo": True, "compute_time_vs_placo": False,
                    "speedup_vs_pink_daqp": False}
 
 
@@ -105,6 +106,21 @@ def test_cli_bench(tmp_path, capsys):
     assert [r["solver"] for r in data["robots"][0]["rows"]] == ["qp", "placo"]
     assert (tmp_path / "bench.md").read_text().startswith("# qpgait bench")
     assert "update vs placo" in capsys.readouterr().out
+
+
+def test_cli_bench_with_online(tmp_path, capsys):
+    """--with-online: the online walker's per-tick bench in the same run, report and table."""
+    pytest.importorskip("placo")
+    status = main(["bench", str(PAPER24), "--solvers", "qp", "--repeat", "1", "--max-steps", "1",
+                   "--warmup-knots", "0", "--quiet", "--with-online", "--out", str(tmp_path)])
+    assert status == 0
+    data = json.loads((tmp_path / "bench.json").read_text())
+    online = data["online"]
+    assert online["scenario"] == "paper24" and set(online["methods"]) == {"qpgait", "placo"}
+    assert online["methods"]["qpgait"]["summary"]["tick_p50_s"]["median"] > 0
+    assert "## Online" in (tmp_path / "bench.md").read_text()
+    assert "online targets:" in capsys.readouterr().out
+    assert main(["bench", "--scaling", "--with-online"]) == 2
 
 
 def test_cli_bench_bad_input(capsys):

@@ -38,11 +38,11 @@ FLOATING = "floating"
 PEERS = ("placo", "pink")
 OK, FAILED, ERROR, NOT_INSTALLED, STOPPED = "ok", "failed knots", "error", "not installed", "stopped"
 DEFAULT_BENCH_SCENARIOS = ("scenarios/paper24.yaml", "scenarios/talos_walk.yaml", "scenarios/g1_walk.yaml")
-#: Speed targets on Talos (key, limit, le|ge): full update ≤ 1.5× placo (goal 1.0×), total IK
-#: time to tolerance ≤ placo's, full update ≥ 5× faster than pink + daqp.
+#: Speed targets on Talos (key, limit, le|ge): full update ≤ 0.8× placo, total IK time to
+#: tolerance ≤ 0.6× placo's, full update ≥ 5× faster than pink + daqp.
 TARGETS = (
-    ("time_per_update_vs_placo", 1.5, "le"),
-    ("compute_time_vs_placo", 1.0, "le"),
+    ("time_per_update_vs_placo", 0.8, "le"),
+    ("compute_time_vs_placo", 0.6, "le"),
     ("speedup_vs_pink_daqp", 5.0, "ge"),
 )
 

@@ -90,6 +90,10 @@ def add_commands(sub) -> None:
     b.add_argument("--predict", action="store_true", help=_PREDICT_HELP)
     b.add_argument("--out", metavar="DIR", default="runs/bench", help="output directory (default runs/bench)")
     b.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    b.add_argument("--with-online", action="store_true",
+                   help="also run the online bench (the walker against placo's walk pattern generator, "
+                   "per tick and per replan, on scenarios/talos_walk.yaml or the first scenario given, "
+                   "--repeat rounds) and put it in bench.json, bench.md and the table")
     b.add_argument("--second-stage", action="store_true",
                    help="also time the second preview stage of each scenario in its own plan (the default "
                    "mode of qpgait run): time per pass (walk + whole-body analysis + correction) and the "
@@ -237,6 +241,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     scaling, second = getattr(args, "scaling", False), getattr(args, "second_stage", False)
     if getattr(args, "robots", None) is not None and not scaling:
         raise InputError("--robots: only an option of --scaling")
+    if getattr(args, "with_online", False) and (scaling or getattr(args, "online", False)):
+        raise InputError("--with-online: not with --scaling or --online (it adds the online bench to "
+                         "the IK bench)")
     if scaling or (second and getattr(args, "online", False)):
         clash = [f for f, on in (("--online", getattr(args, "online", False)), ("--second-stage", second),
                                  ("scenario files", bool(args.scenarios))) if on]
@@ -279,9 +286,17 @@ def cmd_bench(args: argparse.Namespace) -> int:
                      warmup_knots=args.warmup_knots, progress=say)
         if second:
             _add_second_stage(data, paths, args, say)
+        online_md = ""
+        if getattr(args, "with_online", False):
+            from qpgait.online.bench import DEFAULT_SCENARIO, bench_online, online_markdown
+
+            scenario = next((p for p in paths if Path(p).name == Path(DEFAULT_SCENARIO).name), paths[0])
+            data["online"] = bench_online(scenario, None, rounds=args.repeat, progress=say)
+            online_md = "\n" + online_markdown(data["online"]).replace("# qpgait bench --online", "## Online")
         with _deferred():
             html.write_json(out.path / "bench.json", data)
-            out.write_text("bench.md", html.bench_document(data).to_markdown() + _second_stage_markdown(data))
+            out.write_text("bench.md", html.bench_document(data).to_markdown() + _second_stage_markdown(data)
+                           + online_md)
     finally:
         out.close(keep=out.has_files())
     out = out.path
@@ -306,6 +321,19 @@ def cmd_bench(args: argparse.Namespace) -> int:
             f"{names[t['target']].format(v=value)} ({sense} {t['limit']:g}: {met})")
     for solver, items in by_solver.items():
         print(f"targets on Talos, {solver}: " + "; ".join(items))
+    if data.get("online") is not None:
+        from qpgait.online.bench import online_table
+
+        headers, rows = online_table(data["online"])
+        print(f"online: {data['online']['robot']} ({data['online']['scenario']}) at "
+              f"{data['online']['rate_hz']:g} Hz, median (min–max) over rounds")
+        widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(headers)]
+        for r in [headers, *rows]:
+            print("  " + "  ".join(c.rjust(w) for c, w in zip(r, widths)))
+        verdict = {True: "met", False: "MISSED", None: "not measured"}
+        items = [f"{t['target']} {'–' if t['value'] is None else format(t['value'], '.3g')} "
+                 f"(≤ {t['limit']:g}: {verdict[t['met']]})" for t in data["online"]["targets"]]
+        print("online targets: " + "; ".join(items))
     print(f"wrote {out / 'bench.json'} and {out / 'bench.md'}")
     return 0
 

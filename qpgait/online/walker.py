@@ -248,7 +248,7 @@ class Walker:
         self._fade: tuple | None = None  # the start's CoM fade-in (see _fade_in)
         self._idle_stance = "left" if params.first_swing == "right" else "right"
         self._swing_plans: dict[tuple, SwingPlan] = {}
-        self._rel_cache: tuple | None = None
+        self._rel_cache: dict[int, tuple] = {}
         # IK state
         self.i = 0
         self.t = 0.0
@@ -420,6 +420,11 @@ class Walker:
         self.plan.consume_queue()
         self.plan.replan(t_plan, self._command, self._horizon)
         self._refresh_reference(self._k)
+        # the swing trajectory of the next step to start, and its samples, are part of the plan
+        plan = self.plan
+        if plan.walking and plan.n_committed < len(plan.planned):
+            step = plan.planned[plan.n_committed].step
+            self._swing_samples(step, self._swing_plan(step))
         self.replan_times_s.append(_clock() - c0)
         self._replanned = True
 
@@ -496,16 +501,25 @@ class Walker:
             sp = self._swing_plans[key] = SwingPlan(step, self.params.lift, self.tension, self.swing_timing)
         return sp
 
+    def _swing_samples(self, step, sp: SwingPlan) -> tuple:
+        """``(sp, i0, offsets)``: the swing offsets of ``sp`` on the grid of the solves from grid
+        index ``i0`` (cached for the last few swing plans)."""
+        cache = self._rel_cache.get(id(sp))
+        if cache is None or cache[0] is not sp:
+            h = self._h if self.settings.mode == "knots" else self.dt
+            i0 = int(math.floor(step.t_start / h)) - 1
+            i1 = int(math.ceil(step.t_end / h)) + 2
+            if len(self._rel_cache) > 4:
+                self._rel_cache.clear()
+            cache = self._rel_cache[id(sp)] = (sp, i0, sp.relative(np.arange(i0, i1) * h))
+        return cache
+
     def _relative(self, step, sp: SwingPlan, t: float) -> np.ndarray:
         """Swing offset in the stance frame at t, sampled once per step on the grid of the
         solves (ticks, or knots in ``knots`` mode): one vectorised spline evaluation instead of
         one per solve."""
         h = self._h if self.settings.mode == "knots" else self.dt
-        cache = self._rel_cache
-        if cache is None or cache[0] is not sp:
-            i0 = int(math.floor(step.t_start / h)) - 1
-            i1 = int(math.ceil(step.t_end / h)) + 2
-            cache = self._rel_cache = (sp, i0, sp.relative(np.arange(i0, i1) * h))
+        cache = self._swing_samples(step, sp)
         j = int(round(t / h)) - cache[1]
         if abs(t - (j + cache[1]) * h) > 1e-9 or not 0 <= j < len(cache[2]):
             return sp.relative(t)

@@ -58,6 +58,7 @@ class ZmpLearner:
         self.data = self.model.createData()
         self.mass = float(sum(I.mass for I in self.model.inertias))
         self.g = -np.asarray(self.model.gravity.linear)
+        self.mg = self.mass * self.g
         self.h = float(spacing)
         self.gain, self.limit = float(gain), float(limit)
         self.bins = int(bins)
@@ -91,25 +92,25 @@ class ZmpLearner:
         (_, x0), (t1, x1), (_, x2) = w
         d0 = pin.difference(self.model, x0, x1)
         d1 = pin.difference(self.model, x1, x2)
-        v = (d0 + d1) / (2.0 * self.h)
-        a = (d1 - d0) / (self.h * self.h)
+        v = (d0 + d1) * (0.5 / self.h)
+        a = (d1 - d0) * (1.0 / (self.h * self.h))
         pin.computeCentroidalMomentumTimeVariation(self.model, self.data, x1, v, a)
-        c = self.data.com[0]
+        cx, cy, cz = self.data.com[0].tolist()
         dh = self.data.dhg
-        f = dh.linear + self.mass * self.g
-        dk = dh.angular
-        fz = f[2] if abs(f[2]) > 1e-9 else 1e-9
-        self.pending = (t1, np.array([c[0] - (c[2] * f[0] + dk[1]) / fz, c[1] - (c[2] * f[1] - dk[0]) / fz]))
+        fx, fy, fz = (dh.linear + self.mg).tolist()
+        kx, ky, _ = dh.angular.tolist()
+        fz = fz if abs(fz) > 1e-9 else 1e-9
+        self.pending = (t1, (cx - (cz * fx + ky) / fz, cy - (cz * fy - kx) / fz))
         return True
 
     def learn(self, p_mb: np.ndarray, r: np.ndarray, side: str, tau: float, yaw: float) -> None:
         """``c ← c + γ e`` at phase ``tau`` of a step swinging ``side`` (stance yaw [rad]), with
         ``e = p_mb − r`` [m] (world)."""
-        e = np.asarray(p_mb, dtype=float) - np.asarray(r, dtype=float)
-        self.last_error_m = e
+        ex, ey = float(p_mb[0]) - float(r[0]), float(p_mb[1]) - float(r[1])
+        self.last_error_m = np.array([ex, ey])
         self.observations += 1
         cth, sth = math.cos(yaw), math.sin(yaw)
-        e_local = np.array([cth * e[0] + sth * e[1], -sth * e[0] + cth * e[1]])
+        lx, ly = cth * ex + sth * ey, -sth * ex + cth * ey  # in the stance foot's frame
         # spread over the two bins around tau (linear interpolation's weights)
         x = min(max(tau, 0.0), 1.0) * (self.bins - 1)
         i = min(int(x), self.bins - 2)
@@ -118,15 +119,13 @@ class ZmpLearner:
         self.seen[side] += 1
         # the other side learns the mirror image only until it has walked a step of its own
         mirror = self.mirror if self.seen[other] < self.bins else 0.0
-        for name, gain, err in (
-            (side, self.gain, e_local),
-            (other, self.gain * mirror, e_local * (1.0, -1.0)),  # the mirror image (y flipped)
-        ):
+        lim = self.limit
+        for name, gain, my in ((side, self.gain, 1.0), (other, self.gain * mirror, -1.0)):  # (y flipped)
             if gain:
-                prof = self.profiles[name]
-                prof[i] += gain * (1.0 - f) * err
-                prof[i + 1] += gain * f * err
-                np.clip(prof, -self.limit, self.limit, out=prof)
+                row = self.profiles[name]
+                for k, wk in ((i, gain * (1.0 - f)), (i + 1, gain * f)):
+                    row[k, 0] = min(max(row[k, 0] + wk * lx, -lim), lim)
+                    row[k, 1] = min(max(row[k, 1] + wk * my * ly, -lim), lim)
 
     def correction(self, t: np.ndarray, steps) -> np.ndarray:
         """The learned correction ``c`` at times ``t`` [s] (world, (len(t), 2) [m]); 0 outside

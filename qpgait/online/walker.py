@@ -12,14 +12,17 @@ Per :meth:`Walker.tick` (control period ``dt``, 5 ms by default):
    :class:`~qpgait.walk.HomeReference`, re-expressed from the actual stance foot by
    :func:`~qpgait.walk.knot_targets`);
 4. ``mode="knots"`` (the default): IK knots on a grid of spacing ``h`` (9 control periods),
-   each solved in four time slices on four periods — its targets; the initial guess (linear
-   extrapolation of the last two knots) and the error there; one update of the IK (any
+   four knots ahead of the output (:attr:`Walker.lead_s`), each solved in four time slices on
+   four periods — the plan to its time and its targets; the initial guess (the last knot plus
+   0.9 of the last change) and the error there; one update of the IK (any
    :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint limits and
-   ``q_prev ± v_max h``; the tolerance check (more updates while over it) — three knots ahead of
-   the output, which is the knots' cubic Hermite interpolation (Catmull–Rom tangents). No period
-   carries a whole solve, so the cost per period stays small and even.
-   ``mode="tick"``: one update every period (more while a checked error is over the tolerance),
-   inside ``q_prev ± v_max dt``: every period's targets met, at several times the cost.
+   ``q_prev ± v_max h``, and the ZMP learner's look at the last knot
+   (:class:`~qpgait.online.zmp_learning.ZmpLearner`: the online second preview stage); the
+   tolerance check (more updates while over it) and the quintic the knot completes. The output
+   is the knots' quintic Hermite interpolation (C²). No period carries a whole solve, so the cost
+   per period stays small and even. ``mode="tick"``: one update every period (more while a
+   checked error is over the tolerance), inside ``q_prev ± v_max dt``: every period's targets
+   met, at several times the cost.
 
 The step being walked is never changed by a replan, so the swing foot, the stance foot and the CoM
 (whose state is continuous) never jump: joint velocity and acceleration stay continuous across

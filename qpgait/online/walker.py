@@ -48,6 +48,8 @@ from qpgait.gait.plan import SwingPlan
 from qpgait.ik import make_solver
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
+from qpgait.online.interpolation import evaluate as evaluate_quintic
+from qpgait.online.interpolation import quintic_segment
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
@@ -767,33 +769,15 @@ class Walker:
             return seg
         ks = self._knots
         base = j - int(round(ks[0][0] / self._h))
-        Q = [ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)]
-        q0, q1 = Q[2], Q[3]
-        # velocity × h and acceleration × h² at knots j (Q[0..4]) and j + 1 (Q[1..5])
-        v0 = (Q[0] - Q[4]) / 12.0 + (Q[3] - Q[1]) * (2.0 / 3.0)
-        v1 = (Q[1] - Q[5]) / 12.0 + (Q[4] - Q[2]) * (2.0 / 3.0)
-        a0 = (16.0 * (Q[1] + Q[3]) - (Q[0] + Q[4]) - 30.0 * Q[2]) / 12.0
-        a1 = (16.0 * (Q[2] + Q[4]) - (Q[1] + Q[5]) - 30.0 * Q[3]) / 12.0
-        d = q1 - q0
-        c3 = 10.0 * d - 6.0 * v0 - 4.0 * v1 - 1.5 * a0 + 0.5 * a1
-        c4 = -15.0 * d + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1
-        c5 = 6.0 * d - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1
-        seg = (q0, v0, 0.5 * a0, c3, c4, c5)
+        seg = quintic_segment([ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)])
         self._segments = {k: v for k, v in self._segments.items() if k >= j - 1}
         self._segments[j] = seg
         return seg
 
     def _interpolate(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
-        """Quintic Hermite between knots j and j + 1 (t in between): (q, qd).
-
-        At each knot the velocity and acceleration are the fourth-order central differences of
-        the knots around it (two on each side), so position, velocity and acceleration are
-        continuous from one interval to the next (C², the physics' feedforward sees no
-        acceleration steps) and the interpolation error is O(h⁴)."""
-        q0, v0, c2, c3, c4, c5 = self._segment_for(j)
-        s = t / self._h - j
-        q = q0 + s * (v0 + s * (c2 + s * (c3 + s * (c4 + s * c5))))
-        qd = (v0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5))))) / self._h
+        """The C² quintic Hermite between knots j and j + 1 (t in between): (q, qd)
+        (:mod:`qpgait.online.interpolation`: no acceleration steps for a torque feedforward)."""
+        q, qd = evaluate_quintic(self._segment_for(j), t / self._h - j, self._h)
         # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and hold
         # the velocity inside the speed bounds the knots were solved with
         np.minimum(np.maximum(q, self.robot.q_min, out=q), self.robot.q_max, out=q)

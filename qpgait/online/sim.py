@@ -358,7 +358,7 @@ class _Physics:
 
 
 def _centre_of_pressure(mujoco, model, data, feet, sole_bits, floor_z):
-    from qpgait.sim.replay import _centre_of_pressure as cop
+    from qpgait.sim.replay import centre_of_pressure as cop
 
     return cop(mujoco, model, data, feet, sole_bits, floor_z)
 
@@ -456,7 +456,7 @@ def simulate_online(
 def _result(sim, settings, walker, setup, script, phys: _Physics, refs, outputs, ff, wall, fallen):
     """The :class:`~qpgait.sim.SimResult` and its metrics (the offline replay's, plus ``online``)."""
     from qpgait.gait.footsteps import mean_heading
-    from qpgait.sim.replay import SimResult, _metrics, _tilt, _z_axis
+    from qpgait.sim.replay import SimResult, replay_metrics, tilt_from_vertical, z_axis
     from qpgait.walk import initial_footholds
 
     rec, a, robot = phys.rec, phys.a, sim.robot
@@ -484,8 +484,8 @@ def _result(sim, settings, walker, setup, script, phys: _Physics, refs, outputs,
         tau=np.asarray(rec["tau"]),
         p_world_sole={s: sites[:, i].copy() for i, s in enumerate(SIDES)},
         p_world_foot={s: sites[:, 2 + i].copy() for i, s in enumerate(SIDES)},
-        tilt=_tilt(quat),
-        tilt_error=np.arccos(np.clip(np.einsum("ij,ij->i", _z_axis(quat), z_plan), -1.0, 1.0)),
+        tilt=tilt_from_vertical(quat),
+        tilt_error=np.arccos(np.clip(np.einsum("ij,ij->i", z_axis(quat), z_plan), -1.0, 1.0)),
         height=p_base[:, 2] - phys.floor_z,
         height_planned=p_plan[:, 2] - phys.floor_z,
         p_world_base_planned=p_plan,
@@ -517,7 +517,7 @@ def _result(sim, settings, walker, setup, script, phys: _Physics, refs, outputs,
     )
     foot_x = np.asarray(rec["foot_x"])
     end = phys.fall_index + 1 if phys.fall_index is not None else len(t)
-    m = _metrics(
+    m = replay_metrics(
         sim,
         run,
         motion,

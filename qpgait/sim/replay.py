@@ -178,7 +178,7 @@ def joint_targets(
     return q_ref, dq_ref
 
 
-def _centre_of_pressure(mujoco, model, data, feet: np.ndarray, sole_bits: dict[int, int], floor_z: float):
+def centre_of_pressure(mujoco, model, data, feet: np.ndarray, sole_bits: dict[int, int], floor_z: float):
     """(x, y, Fz, soles bitmask) of the floor's push on the feet after a step; x, y NaN when Fz ~ 0.
 
     From the feet bodies' external wrenches (``cfrc_ext``, about the tree's centre of mass ``c``):
@@ -202,15 +202,15 @@ def _centre_of_pressure(mujoco, model, data, feet: np.ndarray, sole_bits: dict[i
     )
 
 
-def _z_axis(quat: np.ndarray) -> np.ndarray:
+def z_axis(quat: np.ndarray) -> np.ndarray:
     """World z axis of bodies with orientations ``quat`` (n, 4) (w, x, y, z), shape (n, 3)."""
     w, x, y, z = quat.T
     return np.column_stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
 
 
-def _tilt(quat: np.ndarray) -> np.ndarray:
+def tilt_from_vertical(quat: np.ndarray) -> np.ndarray:
     """Angle between the body's z axis and the world's vertical [rad], quaternions (n, 4) wxyz."""
-    return np.arccos(np.clip(_z_axis(quat)[:, 2], -1.0, 1.0))
+    return np.arccos(np.clip(z_axis(quat)[:, 2], -1.0, 1.0))
 
 
 def _wrap(a: float) -> float:
@@ -316,7 +316,7 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
         rec_foot_x[k] = data.site_xmat[foot_ids][:, [0, 3]]
         rec_tau[k] = data.qfrc_actuator[dofs]  # applied: also clipped by the joints' actfrcrange
         if k % cop_every == 0:
-            rec_cop[k // cop_every] = _centre_of_pressure(mujoco, model, data, feet, sole_bits, floor_z)
+            rec_cop[k // cop_every] = centre_of_pressure(mujoco, model, data, feet, sole_bits, floor_z)
         if fall_index is None:
             qw, qx, qy, qz = rec_qpos[k, a + 3 : a + 7]
             z_axis = (2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy))
@@ -354,8 +354,8 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
     q = qpos[:, sim.qpos_adr].copy()
     p_sole = {s: sites[:, i].copy() for i, s in enumerate(SIDES)}
     p_foot = {s: sites[:, 2 + i].copy() for i, s in enumerate(SIDES)}
-    tilt = _tilt(quat)
-    tilt_error = np.arccos(np.clip(np.einsum("ij,ij->i", _z_axis(quat), z_base_plan), -1.0, 1.0))
+    tilt = tilt_from_vertical(quat)
+    tilt_error = np.arccos(np.clip(np.einsum("ij,ij->i", z_axis(quat), z_base_plan), -1.0, 1.0))
     height = p_base[:, 2] - floor_z
 
     footholds = [(f.side, f.x, f.y) for f in run.footholds]
@@ -385,7 +385,7 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
         metrics={},
     )
     end = fall_index + 1 if fall_index is not None else stop
-    result.metrics = _metrics(
+    result.metrics = replay_metrics(
         sim,
         run,
         motion,
@@ -476,7 +476,7 @@ def _planned_feet(run: Any, motion: Any, robot: Any) -> tuple[np.ndarray, np.nda
     return mids[0], mids[1], "solved knots"
 
 
-def _metrics(
+def replay_metrics(
     sim: SimModel,
     run: Any,
     motion: Any,
@@ -491,6 +491,9 @@ def _metrics(
     sole_tilt: np.ndarray,
     wall_time: float,
 ) -> dict[str, Any]:
+    """The measured summary of a replay (the body of ``sim.json``): the verdict, distances,
+    drift, heading, slip, centre-of-pressure margins, tracking errors and torque ratios, from the
+    recorded series of ``r`` (the offline replay's; the online loop passes its own)."""
     import mujoco
 
     from qpgait import __version__

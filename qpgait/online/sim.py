@@ -332,8 +332,8 @@ class _Physics:
                 )
             if self.fall_index is None:
                 qw, qx, qy, qz = qpos[a + 3 : a + 7]
-                z_axis = (2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy))
-                tilt = float(np.arccos(np.clip(np.dot(z_axis, z_plan), -1.0, 1.0)))
+                z_now = (2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy))
+                tilt = float(np.arccos(np.clip(np.dot(z_now, z_plan), -1.0, 1.0)))
                 height, height_plan = qpos[a + 2] - self.floor_z, p_plan[2] - self.floor_z
                 if tilt > s.tilt_limit:
                     self.fall_reason = f"trunk tilt {tilt:.2f} rad off the walker's > {s.tilt_limit:g} rad"

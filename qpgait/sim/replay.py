@@ -319,8 +319,8 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
             rec_cop[k // cop_every] = centre_of_pressure(mujoco, model, data, feet, sole_bits, floor_z)
         if fall_index is None:
             qw, qx, qy, qz = rec_qpos[k, a + 3 : a + 7]
-            z_axis = (2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy))
-            tilt = float(np.arccos(np.clip(np.dot(z_axis, z_base_plan[k]), -1.0, 1.0)))
+            z_now = (2 * (qx * qz + qw * qy), 2 * (qy * qz - qw * qx), 1 - 2 * (qx * qx + qy * qy))
+            tilt = float(np.arccos(np.clip(np.dot(z_now, z_base_plan[k]), -1.0, 1.0)))
             h = rec_qpos[k, a + 2] - floor_z
             if tilt > settings.tilt_limit:
                 fall_index = k

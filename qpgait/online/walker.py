@@ -36,7 +36,6 @@ import math
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from types import SimpleNamespace
 from typing import NamedTuple
 
 import numpy as np
@@ -54,7 +53,7 @@ from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
 from qpgait.robot import Robot
-from qpgait.walk import HomeReference, initial_footholds, knot_targets
+from qpgait.walk import HomeReference, initial_footholds
 
 __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings"]
 
@@ -222,6 +221,11 @@ class Walker:
         offset = np.asarray(com_offset, dtype=float).reshape(2)
         self.plan = RollingPlan(params, left0, right0, offset, settings.limits)
         self.home = HomeReference(robot, self.q0)
+        self._home_keys = tuple(self.home.offsets)
+        self._home_offsets = (
+            np.array([self.home.offsets[k] for k in self._home_keys]) if self._home_keys else np.zeros((0, 3))
+        )
+        self._frame_cache: tuple | None = None
         self.ik = (
             make_solver(solver, robot, stack, solver_options or {}) if isinstance(solver, str) else solver
         )
@@ -578,23 +582,39 @@ class Walker:
             stance, foot, index = step.stance, step.stance_foot, step.index
             sp = self._swing_plan(step)
             rel = self._relative(step, sp, t) if phase == "step" else sp.hold_state(phase == "end")
-        T_ss = np.eye(4)
-        T_ss[:3, :3] = yaw_matrix(float(rel[3]))
-        T_ss[:3, 3] = rel[:3]
-        T_ws = foot.T
-        heading = foot.yaw + 0.5 * math.atan2(math.sin(rel[3]), math.cos(rel[3]))
-        p_com = np.empty(3)
-        p_com[:2] = self.com_xy(t)
-        p_com[2] = self.z_c
         if stance != self._stance:
             self.ik.set_stance(stance)
             self._stance = stance
             T_root = getattr(self.ik, "T_world_stance", None)
             if T_root is None:
                 T_root = self.ik.pose().T_world_stance
-            self._T_corr = T_root @ np.linalg.inv(T_ws)
-        knot = SimpleNamespace(T_world_swing=T_ws @ T_ss, p_world_com=p_com, R_world_base=yaw_matrix(heading))
-        return knot_targets(knot, self._T_corr, self.home, None), stance, phase, index
+            self._T_corr = T_root @ np.linalg.inv(foot.T)
+        # as knot_targets (walk.loop) on the knot (T_ws T_ss, CoM, heading): the products that
+        # stay the same for a stance foot computed once for it
+        cache = self._frame_cache
+        if cache is None or cache[0] is not foot or cache[1] is not self._T_corr:
+            T_c = self._T_corr
+            cache = self._frame_cache = (
+                foot,
+                T_c,
+                T_c @ foot.T,  # actual world ← planned stance sole
+                T_c[:3, :3] @ yaw_matrix(foot.yaw),  # … and the feet's heading from it
+                T_c[:3, :3].copy(),
+                T_c[:3, 3].copy(),
+            )
+        _, _, A, B, R_c, p_c = cache
+        c, s = math.cos(rel[3]), math.sin(rel[3])
+        T_ss = np.array(
+            [[c, -s, 0.0, rel[0]], [s, c, 0.0, rel[1]], [0.0, 0.0, 1.0, rel[2]], [0.0, 0.0, 0.0, 1.0]]
+        )
+        half = 0.5 * math.atan2(s, c)  # the base heads along the feet's mean yaw
+        ch, sh = math.cos(half), math.sin(half)
+        R_base = B @ np.array([[ch, -sh, 0.0], [sh, ch, 0.0], [0.0, 0.0, 1.0]]) @ self.home.R_heading_base
+        xy = self.com_xy(t)
+        p_com = R_c @ np.array([xy[0], xy[1], self.z_c]) + p_c
+        P = self._home_offsets @ R_base.T + p_com  # hands and head: home offsets from the CoM
+        points = {k: P[i] for i, k in enumerate(self._home_keys)}
+        return Targets._owned(R_base, A @ T_ss, p_com, points), stance, phase, index
 
     def _check(self, targets: Targets) -> tuple[bool, float]:
         res = self.ik.error_norms(targets) if hasattr(self.ik, "error_norms") else None

@@ -125,7 +125,9 @@ class OnlinePreview:
         Returns ``(P, M)`` with ``[z(k+1); ...; z(k+n)] = P z(k) + M [r(k); ...; r(k+n−1+N)]``,
         shapes (4n, 4) and (4n, n + N).
         """
-        cache = self.__dict__.setdefault("_batches", {})
+        # kept on the controller: every walker of one controller shares them (they depend on
+        # its gains only), so a new walker's first batches cost nothing
+        cache = self.pc.__dict__.setdefault("_online_batches", {})
         mats = cache.get(n)
         if mats is None:
             N = self.N

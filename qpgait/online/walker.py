@@ -13,12 +13,12 @@ Per :meth:`Walker.tick` (control period ``dt``, 5 ms by default):
    :func:`~qpgait.walk.knot_targets`);
 4. ``mode="knots"`` (the default): IK knots on a grid of spacing ``h`` (9 control periods),
    four knots ahead of the output (:attr:`Walker.lead_s`), each solved in four time slices on
-   four periods — the plan to its time and its targets; the initial guess (the last knot plus
-   0.9 of the last change) and the error there; one update of the IK (any
-   :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint limits and
-   ``q_prev ± v_max h``, and the ZMP learner's look at the last knot
-   (:class:`~qpgait.online.zmp_learning.ZmpLearner`: the online second preview stage); the
-   tolerance check (more updates while over it) and the quintic the knot completes. The output
+   four periods — the plan to its time and its targets; the ZMP learner's look at the last
+   knot (:class:`~qpgait.online.zmp_learning.ZmpLearner`: the online second preview stage), the
+   initial guess (the last knot plus 0.9 of the last change) and the error there; one update of
+   the IK (any :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint
+   limits and ``q_prev ± v_max h``; the tolerance check (more updates while over it) and the
+   quintic the knot completes. The output
    is the knots' quintic Hermite interpolation (C²). No period carries a whole solve, so the cost
    per period stays small and even. ``mode="tick"``: one update every period (more while a
    checked error is over the tolerance), inside ``q_prev ± v_max dt``: every period's targets
@@ -711,8 +711,8 @@ class Walker:
 
         A knot takes four slices, on four control periods (time slicing: no period carries a
         whole solve): (1) the plan (footsteps, preview) to the knot's time and its targets; (2)
-        the initial guess (extrapolated from the last two knots) and the error there; (3) one IK
-        update, and the ZMP learner's look at the last knot; (4) the tolerance check — while a
+        the ZMP learner's look at the last knot, the initial guess (extrapolated from the last
+        two knots) and the error there; (3) one IK update; (4) the tolerance check — while a
         checked error is over the tolerance, (3) and (4) again, up to ``max_updates`` — and the
         interpolating quintic that the knot completes."""
         if self._next_knot > upto:
@@ -725,6 +725,9 @@ class Walker:
             self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
             return 0
         if job.stage == 0:  # (2)
+            if self._to_learn is not None:
+                self._learn(*self._to_learn)
+                self._to_learn = None
             (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
@@ -746,9 +749,6 @@ class Walker:
                 job.updates = self.settings.max_updates
             else:
                 job.updates += 1
-            if self._to_learn is not None:
-                self._learn(*self._to_learn)
-                self._to_learn = None
             return 1
         ok, worst = self._check(job.targets)  # (4)
         if ok or job.updates >= self.settings.max_updates:

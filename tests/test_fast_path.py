@@ -1,6 +1,8 @@
 """The plain `qp` solver's shortcuts give the QP's own solution: the box-first backend's step on the
 last active bounds (a KKT-checked Cholesky solve instead of daqp) and the fused update."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -120,6 +122,32 @@ def test_plain_qp_with_bounds_active_for_many_updates_equals_daqp(name):
     for _ in range(12):
         fast.update(tg)
         ref.update(tg)
-        np.testing.assert_allclose(fast.q, ref.q, atol=1e-8)
+        np.testing.assert_allclose(fast.q, ref.q, atol=1e-9)
         assert np.all(fast.q >= robot.q_min) and np.all(fast.q <= robot.q_max)
-    assert fast.step.fallback_solves > 0
+        fast.warm_start(ref.q)  # the next update from the same posture (see test_ik's twin)
+    step = fast.step
+    # (with equality rows, as Talos's stack has here, the QP goes to daqp; else the active-set step)
+    assert step.active_set_solves + step.fallback_solves > 0
+    if name == "paper24":
+        assert step.active_set_solves > 0
+
+
+def test_a_bound_that_becomes_active_is_solved_without_daqp():
+    """Talos's head pitch meets its limit in the chapter's walk: where the free step crosses a
+    bound, plain `qp` fixes the bounds it crosses and corrects the active set (each candidate
+    checked against the KKT conditions) instead of calling daqp — same walk as daqp's."""
+    from qpgait.report.cli import load_setup
+    from qpgait.walk import walk
+
+    scenario = Path(__file__).resolve().parents[1] / "scenarios" / "talos_walk.yaml"
+    setup = load_setup(scenario, max_steps=3, chapter=True)
+    results = {}
+    for name in ("qp", "qp:daqp"):
+        ik = make_solver(name, setup.robot, setup.stack, {})
+        results[name] = (walk(setup.plan, ik, setup.robot, stack=setup.stack, settings=setup.settings), ik)
+    (res, ik), (ref, _) = results["qp"], results["qp:daqp"]
+    assert res.summary()["iterations_total"] == ref.summary()["iterations_total"]
+    step = ik.step
+    assert step.active_set_solves > 0 and step.fallback_solves == 0
+    worst = max(float(np.abs(a.q - b.q).max()) for a, b in zip(res.knots, ref.knots))
+    assert worst < 1e-6

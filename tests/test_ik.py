@@ -387,7 +387,10 @@ def test_frame_task_validation():
 
 @pytest.mark.parametrize("name", ["paper24", "talos"])
 def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
-    """`qp` (fused unconstrained step, daqp when a bound is hit) gives daqp's solution exactly."""
+    """`qp` (fused unconstrained step; with a bound hit, the active-set step checked against the
+    KKT conditions, else daqp) gives daqp's solution, update after update (both start each
+    update from the same posture: a far target's problem is ill-conditioned, and chained
+    updates would amplify the two solvers' round-off)."""
     robot = robot_by_name(name)
     stack = load_task_stack("fjacobian")
     s = robot.leg_length / 0.281
@@ -401,10 +404,12 @@ def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
         for _ in range(6):
             fast.update(tg)
             ref.update(tg)
-            np.testing.assert_allclose(fast.q, ref.q, atol=1e-8)
-        counts.append((fast.step.fast_solves, fast.step.fallback_solves))
+            np.testing.assert_allclose(fast.q, ref.q, atol=1e-9)
+            fast.warm_start(ref.q)
+        step = fast.step
+        counts.append((step.fast_solves, step.fallback_solves + step.active_set_solves))
     assert counts[0] == (6, 0)  # nothing active: the unconstrained step every time
-    assert counts[1][1] > 0  # a bound active: daqp solved the QP
+    assert counts[1][1] > 0  # a bound active: the QP with its active bounds solved
 
 
 def test_targets_are_immutable_copies():

@@ -255,10 +255,16 @@ class BoxFirstBackend(QPBackend):
         """The QP's solution from a precomputed ``(H, g)`` (``½ xᵀHx + gᵀx``): on the last active
         bounds if that solution satisfies the KKT conditions (unless ``try_active`` is False: the
         caller just tried), else the wrapped backend's; tracks the active bounds."""
-        if try_active and self._active is not None and problem.J_eq.shape[0] == 0:
-            x = self.solve_on_active_set(H, -g, problem.lb, problem.ub)
-            if x is not None:
-                return x
+        if try_active and problem.J_eq.shape[0] == 0:
+            if self._active is None:  # a bound just became active: start from the violated ones
+                _c, x_u, info = self._posv(H, -g)
+                if info == 0:
+                    self._active = self._active_set(x_u < problem.lb, x_u > problem.ub)
+            if self._active is not None:
+                x = self.solve_on_active_set(H, -g, problem.lb, problem.ub)
+                if x is not None:
+                    self._bound_active = self._active is not None
+                    return x
         self.fallback_solves += 1
         try:
             x = self.fallback.solve(problem, H, g)
@@ -276,10 +282,15 @@ class BoxFirstBackend(QPBackend):
         """Keep the bounds that the solution sits on (``lo``, ``hi``: masks), with the constant
         arrays of :meth:`solve_on_active_set`. They are only its guess of the next active set:
         what it returns satisfies the KKT conditions, whichever bounds it fixed."""
+        self._active = None if problem.J_eq.shape[0] else self._active_set(lo, hi)
+
+    @staticmethod
+    def _active_set(lo: np.ndarray, hi: np.ndarray) -> tuple | None:
+        """The constant arrays of a set of variables fixed on their lower (``lo``) or upper
+        (``hi``) bounds (masks), or None when none is."""
         fixed = lo | hi
-        if problem.J_eq.shape[0] or not fixed.any():
-            self._active = None
-            return
+        if not fixed.any():
+            return None
         n = fixed.size
         fix = np.flatnonzero(fixed)
         k = fix.size
@@ -289,12 +300,15 @@ class BoxFirstBackend(QPBackend):
         # when both coincide (lb = ub)
         sign = lo[fix].astype(float) - hi[fix].astype(float)
         all_true = np.ones(n, dtype=bool).tobytes()
-        self._active = (lo, fix, rhs, sign, all_true, np.ones(k, dtype=bool).tobytes())
+        return (lo, fix, rhs, sign, all_true, np.ones(k, dtype=bool).tobytes())
+
+    #: active-set corrections tried after the last solution's active set fails the KKT check
+    ACTIVE_SET_ITERATIONS = 3
 
     def solve_on_active_set(
         self, H: np.ndarray, h: np.ndarray, lb: np.ndarray, ub: np.ndarray
     ) -> np.ndarray | None:
-        """The QP's solution ``x`` if its active bounds are the last solution's, else None.
+        """The QP's solution ``x`` found from the last solution's active bounds, else None.
 
         The QP is ``min ½ xᵀHx − hᵀx, lb ≤ x ≤ ub`` (``h = −g``). With the variables ``A`` fixed on
         their bounds ``b_A``, its minimiser is ``x = x_u + W λ``: ``x_u = H⁻¹ h`` the unconstrained
@@ -303,43 +317,70 @@ class BoxFirstBackend(QPBackend):
         bounds' multipliers. That ``x`` is the (unique: H is positive definite) minimiser of the
         box-constrained QP iff ``lb ≤ x ≤ ub`` and ``λ`` is ≥ 0 on lower bounds, ≤ 0 on upper
         ones (KKT). The checks are exact (no tolerance): a borderline case returns None, for the
-        wrapped backend. Counts the solves it returns in ``active_set_solves``.
+        wrapped backend. When the last active set fails them, up to
+        :attr:`ACTIVE_SET_ITERATIONS` primal-dual active-set corrections follow (keep the fixed
+        variables whose multiplier has its sign, fix the free ones outside their bounds on the
+        bound they cross), each checked the same way. Counts the solves it returns in
+        ``active_set_solves``.
         """
         active = self._active
-        if active is None:
-            return None
-        lo, fix, rhs, sign, all_true, fix_true = active
-        np.copyto(rhs[:, 0], h)
-        _c, Z, info = self._posv(H, rhs)
-        if info != 0:
-            return None
-        x_u = Z[:, 0]
-        if fix.size == 1:  # one bound (the common case): scalars
-            i = fix.item()
-            b = lb.item(i) if lo.item(i) else ub.item(i)
-            w = Z[:, 1]
-            w_i = w.item(i)  # (H⁻¹)_ii > 0
-            if not w_i > 0.0:
-                return None
-            lam = (b - x_u.item(i)) / w_i
-            x = w * lam
-            x += x_u
-            x[i] = b  # exactly on the bound (x_i = b up to round-off above)
-            ok = lam * sign.item(0) >= 0.0
-        else:
-            b = np.where(lo, lb, ub).take(fix)  # the fixed variables' bounds
-            W = Z[:, 1:]
-            _c, lam, info = self._posv(W.take(fix, axis=0), b - x_u.take(fix))  # W_A: a block of H⁻¹
+        for iteration in range(1 + self.ACTIVE_SET_ITERATIONS):
+            if active is None:
+                if not iteration:
+                    return None
+                # no bound left: the unconstrained minimiser, if it is inside the box
+                _c, x, info = self._posv(H, h)
+                every = np.ones(x.size, dtype=bool).tobytes()
+                if info != 0 or (x >= lb).tobytes() != every or (x <= ub).tobytes() != every:
+                    return None
+                self.active_set_solves += 1
+                self._active, self._bound_active = None, False
+                return x
+            lo, fix, rhs, sign, all_true, fix_true = active
+            np.copyto(rhs[:, 0], h)
+            _c, Z, info = self._posv(H, rhs)
             if info != 0:
                 return None
-            x = np.dot(W, lam)
-            x += x_u
-            x.put(fix, b)  # exactly on the bounds (x_A = b_A up to round-off above)
-            ok = (lam * sign >= 0.0).tobytes() == fix_true
-        if not ok or (x >= lb).tobytes() != all_true or (x <= ub).tobytes() != all_true:
-            return None
-        self.active_set_solves += 1
-        return x
+            x_u = Z[:, 0]
+            if fix.size == 1:  # one bound (the common case): scalars
+                i = fix.item()
+                b = lb.item(i) if lo.item(i) else ub.item(i)
+                w = Z[:, 1]
+                w_i = w.item(i)  # (H⁻¹)_ii > 0
+                if not w_i > 0.0:
+                    return None
+                lam = np.array([(b - x_u.item(i)) / w_i])
+                x = w * lam.item(0)
+                x += x_u
+                x[i] = b  # exactly on the bound (x_i = b up to round-off above)
+                sign_ok = lam * sign >= 0.0
+            else:
+                b = np.where(lo, lb, ub).take(fix)  # the fixed variables' bounds
+                W = Z[:, 1:]
+                _c, lam, info = self._posv(W.take(fix, axis=0), b - x_u.take(fix))  # W_A: a block of H⁻¹
+                if info != 0:
+                    return None
+                x = np.dot(W, lam)
+                x += x_u
+                x.put(fix, b)  # exactly on the bounds (x_A = b_A up to round-off above)
+                sign_ok = lam * sign >= 0.0
+            below, above = x < lb, x > ub
+            if sign_ok.tobytes() == fix_true and not below.any() and not above.any():
+                if (x >= lb).tobytes() == all_true and (x <= ub).tobytes() == all_true:  # (NaN fails)
+                    self.active_set_solves += 1
+                    if iteration:
+                        self._active, self._bound_active = active, True
+                    return x
+                return None
+            if iteration == self.ACTIVE_SET_ITERATIONS:
+                return None
+            # the next guess: drop the fixed variables pulling off their bound, fix the violators
+            keep = np.zeros(x.size, dtype=bool)
+            keep[fix[sign_ok]] = True
+            new_lo = (lo & keep) | below
+            new_hi = (~lo & keep) | above
+            active = self._active_set(new_lo, new_hi)
+        return None
 
 
 def qp_backend_names() -> list[str]:

@@ -373,8 +373,10 @@ class StanceIK(WalkingIK):
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
         Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
-        QP's solution when ``q + Δq`` stays inside the limits); while a bound stays active, the
-        step with the last QP solution's active bounds fixed, if it satisfies the KKT conditions
+        QP's solution when ``q + Δq`` stays inside the limits); when that step crosses bounds,
+        the step with those bounds fixed, and while a bound stays active the step with the last
+        QP solution's active bounds fixed — each with up to three active-set corrections, and
+        taken only if it satisfies the KKT conditions
         (:meth:`~qpgait.ik.qp.BoxFirstBackend.solve_on_active_set`); otherwise the wrapped backend
         solves the full QP from the same Hessian.
 
@@ -440,6 +442,17 @@ class StanceIK(WalkingIK):
                 self._fresh = False
                 self.last_problem = None
                 return UpdateInfo(t1 - t0, _clock() - t1)
+            if info == 0:  # a bound becomes active: first the bounds the free step crosses
+                backend._active = backend._active_set(q_new < self._q_min, q_new > self._q_max)
+                dq = backend.solve_on_active_set(H, g, self._q_min - q, self._q_max - q)
+                if dq is not None:
+                    backend._bound_active = backend._active is not None
+                    q_new = q + dq
+                    np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
+                    self._q = q_new
+                    self._fresh = False
+                    self.last_problem = None
+                    return UpdateInfo(t1 - t0, _clock() - t1)
         else:  # a bound active at the last QP solution: first try the same active bounds
             dq = backend.solve_on_active_set(H, g, self._q_min - q, self._q_max - q)
             if dq is not None:

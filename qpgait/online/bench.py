@@ -566,6 +566,7 @@ def bench_online(
             solver=setup.solver_name,
             solver_options=setup.solver_options,
             settings=replace(settings),
+            posture_weight=setup.settings.posture_weight,
         )
 
     def make_placo() -> Any:

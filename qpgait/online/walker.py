@@ -180,6 +180,8 @@ class Walker:
         solver_options: its options.
         settings: :class:`WalkerSettings`.
         q0: standing posture [rad]; default home. The feet stand as they are in it.
+        posture_weight: a light pull of every joint towards ``q0`` in every QP update (as the
+            knot loop's ``posture_weight``: redundant joints keep to home); 0 = none.
 
     Raises:
         ParameterError: bad settings, a control period that does not divide the preview's.
@@ -199,6 +201,7 @@ class Walker:
         solver_options: dict | None = None,
         settings: WalkerSettings | None = None,
         q0: np.ndarray | None = None,
+        posture_weight: float = 0.0,
     ) -> None:
         self.settings = settings = settings or WalkerSettings()
         if not isinstance(params, GaitParameters):
@@ -263,6 +266,9 @@ class Walker:
         self.t = 0.0
         self._stance = self._idle_stance
         self.ik.start(self.q0, self._stance, self.plan.feet[self._stance].T)
+        pull = getattr(self.ik, "set_posture_pull", None)
+        if pull is not None and posture_weight > 0:
+            pull(float(posture_weight), self.q0)
         self._T_corr = np.eye(4)
         self._settle()
         self._q = self.q0.copy()
@@ -351,6 +357,7 @@ class Walker:
             solver=setup.solver_name,
             solver_options=setup.solver_options,
             settings=s,
+            posture_weight=setup.settings.posture_weight,
         )
         return walker, setup
 

@@ -170,6 +170,21 @@ def test_g1_walks_upright_with_the_online_second_stage():
     assert late < 0.5 * early, (early, late)
 
 
+def test_an_example_robot_walks_turns_and_stops_online():
+    """iCub (drafted from its URDF by qpgait robot init, its root facing backwards): the default
+    walker walks, turns and stops upright in MuJoCo."""
+    events = [{"t": 0.0, "start": True, "vx": 0.08}, {"t": 2.7, "vx": 0.06, "yaw_rate": 0.15},
+              {"t": 5.7, "stop": True}]  # fmt: skip
+    script = parse_commands({"events": events})
+    r = simulate_online(ROOT / "examples" / "scenarios" / "icub_walk.yaml", script,
+                        OnlineSimSettings(settle=0.3, hold=0.3))  # fmt: skip
+    m = r.metrics
+    assert m["upright"], m["fall_reason"]
+    assert m["online"]["at_rest_at_end"] and m["online"]["reference_jumps"] == 0
+    assert m["distance_ratio"] > 0.95 and m["foot_slip_max_m"] < 0.005
+    assert m["online"]["heading_walked_rad"] > 0.3
+
+
 def test_cli(tmp_path, capsys):
     cmd = tmp_path / "cmd.yaml"
     cmd.write_text("events:\n  - {t: 0.0, start: true, vx: 0.09}\n  - {t: 1.2, stop: true}\n")

@@ -77,7 +77,7 @@ class WalkerSettings:
     Attributes:
         dt: control period [s]; must divide the preview controller's ``dt`` (5 ms by default).
         mode: ``knots`` (IK knots ``knot_spacing`` apart, each solved in four slices on four
-            control periods, three knots ahead of the output; cubic Hermite in between) or
+            control periods, four knots ahead of the output; a C² quintic Hermite in between) or
             ``tick`` (IK updates every control period until under the tolerance).
         knot_spacing: knot spacing of ``knots`` mode [s], a multiple of ``dt``; default
             :attr:`KNOT_TICKS` control periods (45 ms at 200 Hz).

@@ -256,15 +256,9 @@ class BoxFirstBackend(QPBackend):
         bounds if that solution satisfies the KKT conditions (unless ``try_active`` is False: the
         caller just tried), else the wrapped backend's; tracks the active bounds."""
         if try_active and problem.J_eq.shape[0] == 0:
-            if self._active is None:  # a bound just became active: start from the violated ones
-                _c, x_u, info = self._posv(H, -g)
-                if info == 0:
-                    self._active = self._active_set(x_u < problem.lb, x_u > problem.ub)
-            if self._active is not None:
-                x = self.solve_on_active_set(H, -g, problem.lb, problem.ub)
-                if x is not None:
-                    self._bound_active = self._active is not None
-                    return x
+            x = self.solve_active(H, -g, problem.lb, problem.ub)
+            if x is not None:
+                return x
         self.fallback_solves += 1
         try:
             x = self.fallback.solve(problem, H, g)
@@ -276,6 +270,25 @@ class BoxFirstBackend(QPBackend):
         lo, hi = (x - problem.lb) < margin, (problem.ub - x) < margin
         self._bound_active = bool(lo.any() or hi.any())
         self._remember_active(lo, hi, problem)
+        return x
+
+    def solve_active(
+        self, H: np.ndarray, h: np.ndarray, lb: np.ndarray, ub: np.ndarray, x_free: np.ndarray | None = None
+    ) -> np.ndarray | None:
+        """The box QP's solution by :meth:`solve_on_active_set`, or None (then the wrapped
+        backend's turn). Its first guess: the bounds that the free minimiser ``x_free`` (``H⁻¹ h``)
+        crosses when the caller gives it (it just left the box), else the last solution's active
+        bounds, else those the free minimiser (solved here) crosses. Keeps ``_bound_active`` up to
+        date."""
+        if x_free is not None or self._active is None:
+            if x_free is None:
+                _c, x_free, info = self._posv(H, h)
+                if info != 0:
+                    return None
+            self._active = self._active_set(x_free < lb, x_free > ub)
+        x = self.solve_on_active_set(H, h, lb, ub)
+        if x is not None:
+            self._bound_active = self._active is not None
         return x
 
     def _remember_active(self, lo: np.ndarray, hi: np.ndarray, problem: IKProblem) -> None:

@@ -369,6 +369,13 @@ class StanceIK(WalkingIK):
         e_now = self._checked_error(self._seen_norms(targets))
         return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
 
+    def _accept(self, q_new: np.ndarray, t0: float, t1: float, status: str = "ok") -> UpdateInfo:
+        """Take a fast path's posture (no problem object left behind) and time the update."""
+        self._q = q_new
+        self._fresh = False
+        self.last_problem = None
+        return UpdateInfo(t1 - t0, _clock() - t1, status)
+
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
@@ -413,10 +420,7 @@ class StanceIK(WalkingIK):
                     q_new = self._q + dq
                     if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                         self.reused_updates += 1
-                        self._q = q_new
-                        self._fresh = False
-                        self.last_problem = None
-                        return UpdateInfo(t1 - t0, _clock() - t1, "reused")
+                        return self._accept(q_new, t0, t1, "reused")
         S = kin.stacked(self.jacobian)
         w, mu_diag, posv, backend = self._fast
         Sw, H, g = self._Sw, self._H, self._g
@@ -431,6 +435,7 @@ class StanceIK(WalkingIK):
             g += pull[0] * (pull[1] - self._q)
         t1 = _clock()
         q = self._q
+        dq_free = None
         if not backend._bound_active:
             factor, dq, info = posv(H, g)
             q_new = q + dq
@@ -438,30 +443,14 @@ class StanceIK(WalkingIK):
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
                     self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))
-                self._q = q_new
-                self._fresh = False
-                self.last_problem = None
-                return UpdateInfo(t1 - t0, _clock() - t1)
-            if info == 0:  # a bound becomes active: first the bounds the free step crosses
-                backend._active = backend._active_set(q_new < self._q_min, q_new > self._q_max)
-                dq = backend.solve_on_active_set(H, g, self._q_min - q, self._q_max - q)
-                if dq is not None:
-                    backend._bound_active = backend._active is not None
-                    q_new = q + dq
-                    np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-                    self._q = q_new
-                    self._fresh = False
-                    self.last_problem = None
-                    return UpdateInfo(t1 - t0, _clock() - t1)
-        else:  # a bound active at the last QP solution: first try the same active bounds
-            dq = backend.solve_on_active_set(H, g, self._q_min - q, self._q_max - q)
-            if dq is not None:
-                q_new = q + dq
-                np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-                self._q = q_new
-                self._fresh = False
-                self.last_problem = None
-                return UpdateInfo(t1 - t0, _clock() - t1)
+                return self._accept(q_new, t0, t1)
+            dq_free = dq if info == 0 else None  # a bound becomes active: those it crosses first
+        # with a bound active: the step on the active bounds (KKT-checked), else daqp below
+        dq = backend.solve_active(H, g, self._q_min - q, self._q_max - q, dq_free)
+        if dq is not None:
+            q_new = q + dq
+            np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
+            return self._accept(q_new, t0, t1)
         problem = builder.dense_problem(S)
         problem.pull = None if pull is None else (pull[0], pull[1] - q)
         dq = backend.solve_from(problem, H, -g, try_active=False)

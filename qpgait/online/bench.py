@@ -44,6 +44,7 @@ import numpy as np
 
 from qpgait.errors import InputError
 from qpgait.gait.footsteps import mean_heading, wrap_angle
+from qpgait.online.walker import latency_stats
 
 __all__ = [
     "DEFAULT_COMMANDS",
@@ -379,19 +380,6 @@ class PlacoWalker:
 
 
 # ---------------------------------------------------------------------- driving and statistics
-def _stats(values: Sequence[float]) -> dict[str, Any]:
-    if not len(values):
-        return {"count": 0, "p50_s": None, "p99_s": None, "max_s": None, "mean_s": None}
-    a = np.asarray(values, dtype=float)
-    return {
-        "count": int(a.size),
-        "p50_s": float(np.percentile(a, 50)),
-        "p99_s": float(np.percentile(a, 99)),
-        "max_s": float(a.max()),
-        "mean_s": float(a.mean()),
-    }
-
-
 def _spread(values: Sequence[float | None]) -> dict[str, float | None]:
     v = [x for x in values if x is not None and math.isfinite(x)]
     if not v:
@@ -597,9 +585,9 @@ def bench_online(
             replans, steps, end = w.replan_times_s, w.steps, w.feet()
         return {
             "ticks": len(raw["ticks"]),
-            "tick": _stats(raw["ticks"]),
-            "tick_amortised": _stats(raw["ticks_amortised"]),
-            "replan": _stats(replans),
+            "tick": latency_stats(raw["ticks"]),
+            "tick_amortised": latency_stats(raw["ticks_amortised"]),
+            "replan": latency_stats(replans),
             "steps": steps,
             "displacement": _displacement(start, end),
             "max_error_m": raw["max_error_m"],

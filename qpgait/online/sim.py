@@ -46,6 +46,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import InputError
+from qpgait.online.walker import latency_stats
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, require_mujoco
 
 __all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
@@ -574,19 +575,6 @@ def _command_displacement(script, walker, t_from: float, t_to: float) -> tuple[n
     return p, theta
 
 
-def _stats(v) -> dict[str, Any]:
-    a = np.asarray(v, dtype=float)
-    if a.size == 0:
-        return {"count": 0}
-    return {
-        "count": int(a.size),
-        "p50_s": float(np.percentile(a, 50)),
-        "p99_s": float(np.percentile(a, 99)),
-        "max_s": float(a.max()),
-        "mean_s": float(a.mean()),
-    }
-
-
 def _online_metrics(
     walker, script, outputs, ff, phys, result, m, end, fallen, heading0: float
 ) -> dict[str, Any]:
@@ -629,11 +617,11 @@ def _online_metrics(
         )
     both = [o.elapsed_s + f for o, f in zip(outputs, ff.times_s[-len(outputs) :])] if outputs else []
     out["timing"] = {
-        "walker_tick": _stats([o.elapsed_s for o in outputs]),
-        "feedforward_tick": _stats(ff.times_s),
-        "walker_plus_feedforward_tick": _stats(both),
-        "physics_tick": _stats(phys.times_s[1:]),
-        "replan": _stats(walker.replan_times_s),
+        "walker_tick": latency_stats([o.elapsed_s for o in outputs]),
+        "feedforward_tick": latency_stats(ff.times_s),
+        "walker_plus_feedforward_tick": latency_stats(both),
+        "physics_tick": latency_stats(phys.times_s[1:]),
+        "replan": latency_stats(walker.replan_times_s),
     }
     return out
 

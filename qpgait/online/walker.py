@@ -55,7 +55,7 @@ from qpgait.online.zmp_learning import ZmpLearner
 from qpgait.robot import Robot
 from qpgait.walk import HomeReference, initial_footholds
 
-__all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings"]
+__all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings", "latency_stats"]
 
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
@@ -814,18 +814,19 @@ class Walker:
 
     # ------------------------------------------------------------------ reports
     def latency(self) -> dict:
-        """Per-tick and per-replan wall times [s]: p50, p99, max, mean, counts."""
+        """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each."""
+        return {"tick": latency_stats(self.tick_times_s), "replan": latency_stats(self.replan_times_s)}
 
-        def stats(v: list[float]) -> dict:
-            if not v:
-                return {"count": 0}
-            a = np.asarray(v)
-            return {
-                "count": int(a.size),
-                "p50_s": float(np.percentile(a, 50)),
-                "p99_s": float(np.percentile(a, 99)),
-                "max_s": float(a.max()),
-                "mean_s": float(a.mean()),
-            }
 
-        return {"tick": stats(self.tick_times_s), "replan": stats(self.replan_times_s)}
+def latency_stats(values) -> dict:
+    """``count``, ``p50_s``, ``p99_s``, ``max_s``, ``mean_s`` of wall times [s] (None when empty)."""
+    a = np.asarray(values, dtype=float)
+    if a.size == 0:
+        return {"count": 0, "p50_s": None, "p99_s": None, "max_s": None, "mean_s": None}
+    return {
+        "count": int(a.size),
+        "p50_s": float(np.percentile(a, 50)),
+        "p99_s": float(np.percentile(a, 99)),
+        "max_s": float(a.max()),
+        "mean_s": float(a.mean()),
+    }

@@ -47,7 +47,7 @@ import pinocchio as pin
 
 from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
-from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, require_mujoco
+from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
 
 __all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
 
@@ -95,14 +95,9 @@ class OnlineSimSettings:
     walker: Any = None
 
     def __post_init__(self) -> None:
-        for name in ("settle", "hold", "after_fall"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0):
-                raise InputError(f"got {value!r}; must be a finite number >= 0 [s]", field=name)
-        for name in ("tilt_limit", "height_ratio_limit", "record_period", "cop_period", "jump_acceleration"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise InputError(f"got {value!r}; must be a finite number > 0", field=name)
+        check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=(
+            "tilt_limit", "height_ratio_limit", "record_period", "cop_period", "jump_acceleration",
+        ))  # fmt: skip
 
 
 # ----------------------------------------------------------------------------------- feedforward

@@ -18,6 +18,8 @@ The robot's URDF goes through MuJoCo's own URDF importer (``mujoco.MjSpec.from_s
 from __future__ import annotations
 
 import logging
+import math
+import numbers
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field
 from typing import Any
@@ -91,18 +93,28 @@ class ModelSettings:
     gravity: float = 9.81
 
     def __post_init__(self) -> None:
-        for name in (
-            "timestep",
-            "bandwidth_ratio",
-            "damping_ratio",
-            "gravity_deflection",
-            "stability",
-            "friction",
+        check_numbers(self, positive=(
+            "timestep", "bandwidth_ratio", "damping_ratio", "gravity_deflection", "stability", "friction",
             "gravity",
-        ):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise InputError(f"got {value!r}; must be a finite number > 0", field=name)
+        ))  # fmt: skip
+
+
+def check_numbers(
+    settings: Any, *, non_negative: tuple[str, ...] = (), positive: tuple[str, ...] = ()
+) -> None:
+    """Check settings fields: each ``non_negative`` one a finite number >= 0 (a duration [s]),
+    each ``positive`` one a finite number > 0.
+
+    Raises:
+        InputError: the first that is not, named, with its value.
+    """
+    for names, strict in ((non_negative, False), (positive, True)):
+        for name in names:
+            value = getattr(settings, name)
+            ok = isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
+            if not (ok and (value > 0 if strict else value >= 0)):
+                bound = "> 0" if strict else ">= 0 [s]"
+                raise InputError(f"got {value!r}; must be a finite number {bound}", field=name)
 
 
 @dataclass(frozen=True)

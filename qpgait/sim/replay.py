@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from qpgait.errors import InputError
-from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, require_mujoco
+from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
 
 log = logging.getLogger(__name__)
 
@@ -70,14 +70,8 @@ class SimSettings:
     feedforward: bool = True
 
     def __post_init__(self) -> None:
-        for name in ("settle", "hold", "after_fall"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value >= 0):
-                raise InputError(f"got {value!r}; must be a finite number >= 0 [s]", field=name)
-        for name in ("tilt_limit", "height_ratio_limit", "record_period", "cop_period"):
-            value = getattr(self, name)
-            if not (np.isfinite(value) and value > 0):
-                raise InputError(f"got {value!r}; must be a finite number > 0", field=name)
+        positive = ("tilt_limit", "height_ratio_limit", "record_period", "cop_period")
+        check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=positive)
         if self.interpolation not in INTERPOLATIONS:
             raise InputError(
                 f"got {self.interpolation!r}; allowed: {', '.join(INTERPOLATIONS)}", field="interpolation"

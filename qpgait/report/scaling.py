@@ -130,6 +130,11 @@ SCALING_ROBOTS: tuple[ScalingRobot, ...] = (
     ),
 )
 
+#: Romeo's hand joints (each side's, prefixed L/R): at home 0.05 rad (the thumb's first, −0.05)
+_ROMEO_HAND = (
+    "Finger21", "Finger22", "Finger23", "Finger31", "Finger32", "Finger33", "Hand", "Finger12",
+    "Finger13", "Thumb1", "Thumb2", "Thumb3",
+)  # fmt: skip
 #: Romeo (example-robot-data romeo.urdf), drafted by ``qpgait robot init`` (unedited but for the
 #: URDF reference): 31 DOF with its 24 finger joints locked.
 _ROMEO_SPEC: dict[str, Any] = {
@@ -176,44 +181,11 @@ _ROMEO_SPEC: dict[str, Any] = {
         "RAnklePitch": -0.3452,
         "LElbowYaw": -0.35,
         "RElbowYaw": 0.35,
-        **{
-            f"{s}{j}": 0.05
-            for s in "LR"
-            for j in (
-                "Finger21",
-                "Finger22",
-                "Finger23",
-                "Finger31",
-                "Finger32",
-                "Finger33",
-                "Hand",
-                "Finger12",
-                "Finger13",
-                "Thumb2",
-                "Thumb3",
-            )
-        },
+        **{f"{s}{j}": 0.05 for s in "LR" for j in _ROMEO_HAND if j != "Thumb1"},
         "LThumb1": -0.05,
         "RThumb1": -0.05,
     },
-    "locked": [
-        f"{s}{j}"
-        for s in "LR"
-        for j in (
-            "Finger21",
-            "Finger22",
-            "Finger23",
-            "Finger31",
-            "Finger32",
-            "Finger33",
-            "Hand",
-            "Finger12",
-            "Finger13",
-            "Thumb1",
-            "Thumb2",
-            "Thumb3",
-        )
-    ],
+    "locked": [f"{s}{j}" for s in "LR" for j in _ROMEO_HAND],
     "extra_frames": {
         "head_point": {"parent": "HeadRollLink", "xyz": [0.1342, 0.0, 0.0273], "rpy": [0.0, 0.0, 0.0]}
     },

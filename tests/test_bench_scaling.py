@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 from qpgait.cli import main
-from qpgait.report.bench import OK, second_stage_bench
+from qpgait.report.bench import OK
 from qpgait.report.cli import load_setup
 from qpgait.report.scaling import (
     SCALING_ROBOTS,
@@ -22,6 +22,7 @@ from qpgait.report.scaling import (
     scaling_table,
     write_scaling_figure,
 )
+from qpgait.report.second_stage_bench import second_stage_bench
 from qpgait.scenario import prepare_run
 from qpgait.scenario.schema import load_scenario
 

@@ -341,7 +341,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 # ------------------------------------------------------------------ --second-stage
 def _add_second_stage(data: dict[str, Any], paths: list[str], args: argparse.Namespace, say) -> None:
     """Time the second preview stage of each benched scenario (its own plan) into ``data``."""
-    from qpgait.report.bench import second_stage_bench
+    from qpgait.report.second_stage_bench import second_stage_bench
 
     setups = [load_setup(p, max_steps=args.max_steps, chapter=False) for p in paths]
     entries = second_stage_bench(setups, repeat=args.repeat, progress=say)

@@ -215,7 +215,6 @@ class Walker:
             )
         self.robot, self.stack, self.params, self.preview_controller = robot, stack, params, preview
         self.tension, self.swing_timing = float(tension), swing_timing
-        self._sub = int(round(ratio))  # ticks per preview sample
         self.dt = settings.dt
         self.dt_p = float(preview.dt)
         self.z_c = float(preview.z_c)
@@ -272,18 +271,16 @@ class Walker:
         self._T_corr = np.eye(4)
         self._settle()
         self._q = self.q0.copy()
-        self._q_prev = self.q0.copy()
-        self._qd = np.zeros_like(self.q0)
         self.last_targets: Targets | None = None
         self.last_error_m = 0.0
         # knots mode
-        self._m = int(round((settings.knot_spacing or settings.KNOT_TICKS * settings.dt) / settings.dt))
-        self._h = self._m * settings.dt
+        ticks = int(round((settings.knot_spacing or settings.KNOT_TICKS * settings.dt) / settings.dt))
+        self._h = ticks * settings.dt
         #: spacing of the IK knots [s] (``knots`` mode; ``tick`` mode solves every period)
         self.knot_spacing = self._h if settings.mode == "knots" else settings.dt
         #: how far the plan runs ahead of the output [s]: a command reaches the footsteps not yet
         #: started this much later (``knots`` mode: four knots; ``tick`` mode: 0)
-        self.lead_s = self._lead = 4 * self._h if settings.mode == "knots" else 0.0
+        self.lead_s = 4 * self._h if settings.mode == "knots" else 0.0
         self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=8)
         self._next_knot = 1
         self._job: _KnotJob | None = None
@@ -419,7 +416,7 @@ class Walker:
     # ------------------------------------------------------------------ internals
     @property
     def _plan_time(self) -> float:
-        return self.t + self._lead
+        return self.t + self.lead_s
 
     def _refresh_reference(self, k0: int, n: int = 1) -> None:
         M = self._N + 2 + max(int(math.ceil(self.params.step_period / self.dt_p)), n) + 4
@@ -705,7 +702,7 @@ class Walker:
             step, phase = self.plan.current(t)
             stance, index = (self._stance, -1) if step is None else (step.stance, step.index)
             q, qd = self._interpolate(t, j)
-        self._q_prev, self._q, self._qd = self._q, q, qd
+        self._q = q
         elapsed = _clock() - c0
         self.tick_times_s.append(elapsed)
         return TickOutput(

@@ -67,6 +67,7 @@ class ZmpLearner:
         self.seen = {"left": 0, "right": 0}  # observations of each side's own steps
         self.observations = 0
         self.last_error_m = np.zeros(2)
+        self.pending: tuple[float, tuple[float, float]] | None = None  # (t, p_mb) of observe()
         self._window: list[tuple[float, np.ndarray]] = []  # (t, free-flyer q) of the last 3 knots
         self._phase = np.linspace(0.0, 1.0, self.bins)
 

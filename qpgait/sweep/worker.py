@@ -114,25 +114,11 @@ class WorkerCache(RunCache):
             "robot", self.robots, key, lambda: load_robot(ref, limits=limits, limits_source=limits_source)
         )
 
-    def preview(
-        self,
-        dt: float,
-        z_c: float,
-        g: float = 9.81,
-        preview_time: float = 1.6,
-        Qe: float = 1.0,
-        R: float = 1e-6,
-    ) -> Any:
-        """The preview controller of these parameters, built once."""
-        from qpgait.gait import PreviewController
-
-        key = tuple(float(v) for v in (dt, z_c, g, preview_time, Qe, R))
-        return self._get(
-            "preview",
-            self.previews,
-            key,
-            lambda: PreviewController(dt, z_c, g=g, preview_time=preview_time, Qe=Qe, R=R),
-        )
+    def preview(self, dt: float, z_c: float, g: float, preview_time: float, Qe: float, R: float) -> Any:
+        """The preview controller of these parameters (:meth:`RunCache.preview`), built once."""
+        params = (dt, z_c, g, preview_time, Qe, R)
+        key = tuple(float(v) for v in params)
+        return self._get("preview", self.previews, key, lambda: super(WorkerCache, self).preview(*params))
 
     def sim_model(self, robot: Any, ref: str, limits: Any = None) -> Any:
         """The MuJoCo model of ``robot``, built once per (robot, limits)."""

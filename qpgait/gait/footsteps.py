@@ -345,9 +345,9 @@ def plan_footsteps(
             target = params.footholds[k]
         elif k < n - 1:
             mid, theta = _midline(mid0, theta0, L, psi, k + 1)
-            target = _offset_foothold(swing, mid, theta, w)
+            target = offset_foothold(swing, mid, theta, w)
         else:  # closing half step: alongside the last foothold
-            target = _offset_foothold(swing, mid, theta, w)
+            target = offset_foothold(swing, mid, theta, w)
         _check_lateral(feet[stance], target, f"footholds[{k}]" if params.footholds else "steps")
         t0 = params.start_standing + k * period
         steps.append(
@@ -393,7 +393,9 @@ def _midline(mid0: np.ndarray, theta0: float, L: float, psi: float, k: int) -> t
     return mid, theta0 + k * psi
 
 
-def _offset_foothold(side: str, mid: np.ndarray, theta: float, width: float) -> Foothold:
+def offset_foothold(side: str, mid: np.ndarray, theta: float, width: float) -> Foothold:
+    """The ``side`` foot's foothold beside a midline point ``mid`` [m] heading ``theta`` [rad],
+    half the step ``width`` [m] to its side."""
     sign = 1.0 if side == "left" else -1.0
     lateral = np.array([-math.sin(theta), math.cos(theta)]) * (sign * width / 2)
     p = mid + lateral

@@ -25,7 +25,7 @@ import numpy as np
 
 from qpgait.errors import InputError, ParameterError, check_finite
 from qpgait.gait import Foothold, FootstepPlan, GaitParameters, Step
-from qpgait.gait.footsteps import mean_heading, wrap_angle, zmp_at
+from qpgait.gait.footsteps import mean_heading, offset_foothold, zmp_at
 
 __all__ = ["Command", "CommandLimits", "RollingPlan"]
 
@@ -222,7 +222,7 @@ class RollingPlan:
             stance = _other(swing)
             closing = self.stop_at is not None and k >= self.stop_at
             if closing:
-                target = _offset_foothold(swing, mid, theta, w)
+                target = offset_foothold(swing, mid, theta, w)
                 mid_next, theta_next = mid, theta
             elif queue and queue[0].side == swing and _lateral_ok(feet[stance], queue[0]):
                 target = queue.pop(0)
@@ -235,7 +235,7 @@ class RollingPlan:
                     [math.cos(a) * lx - math.sin(a) * ly, math.sin(a) * lx + math.cos(a) * ly]
                 )
                 theta_next = theta + psi
-                target = _offset_foothold(swing, mid_next, theta_next, w)
+                target = offset_foothold(swing, mid_next, theta_next, w)
             step = Step(
                 index=k,
                 swing=swing,
@@ -323,12 +323,6 @@ class RollingPlan:
         # (before the window's first step the breakpoints hold its feet_before's standing point:
         # only the past, since the window starts one step before the current one)
         return zmp_at(plan, t, self.zmp_offset)
-
-
-def _offset_foothold(side: str, mid: np.ndarray, theta: float, width: float) -> Foothold:
-    sign = 1.0 if side == "left" else -1.0
-    p = mid + np.array([-math.sin(theta), math.cos(theta)]) * (sign * width / 2)
-    return Foothold(side, float(p[0]), float(p[1]), wrap_angle(theta))
 
 
 def _lateral_ok(stance: Foothold, swing: Foothold) -> bool:

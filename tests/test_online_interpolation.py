@@ -54,3 +54,12 @@ def test_error_shrinks_as_h_to_the_fifth():
         err = max(abs(evaluate(seg, x, h)[0][0] - f(x * h)) for x in s)
         errs.append(err)
     assert errs[1] < errs[0] / 20  # 2⁵ = 32 in theory
+
+
+def test_matrix_form_matches_the_formulas():
+    """The one-product form of the coefficients equals the term-by-term formulas."""
+    from qpgait.online.interpolation import _coefficients
+
+    rng = np.random.default_rng(3)
+    Q = list(rng.normal(size=(6, 7)))
+    assert np.allclose(quintic_segment(Q), _coefficients(Q), rtol=0, atol=1e-12)

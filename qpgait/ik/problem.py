@@ -267,34 +267,31 @@ class ProblemBuilder:
         """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
         T_sw, p_com, R_base = targets.T_world_swing, targets.p_world_com, targets.R_world_base
         points = targets.points
-        given = [points.get(key) for key, _ in self._point_rows]
-        signature = (
-            T_sw is not None,
-            p_com is not None,
-            R_base is not None,
-            targets.q_posture is not None,
-            *(t is not None for t in given),
-        )
+        # which targets are given: the None pattern of the fields and the point keys (cheap to hash)
+        signature = (T_sw is None, p_com is None, R_base is None, targets.q_posture is None, *points)
         layout = self._target_layouts.get(signature)
         if layout is None:
-            layout = self._target_layouts[signature] = self._layout_for(signature)
-        self._has, self._all_targets, self._pos_mask, self._points = layout
+            given = tuple(key in points for key, _ in self._point_rows)
+            full = (T_sw is not None, p_com is not None, R_base is not None, targets.q_posture is not None)
+            layout = self._target_layouts[signature] = self._layout_for((*full, *given))
+        has, self._all_targets, self._pos_mask, self._points, given_rows = layout
+        self._has = has
         P = self._P  # rows without a target are unused (masked)
         if T_sw is not None:
             P[0] = T_sw[:3, 3]
             self._R_swing = T_sw[:3, :3]
-        for (_key, row), t in zip(self._point_rows, given):
-            if t is not None:
-                P[row] = t
+        for key, row in given_rows:
+            P[row] = points[key]
         if p_com is not None:
             P[-1] = p_com
         self._R_base = R_base
-        self._has_base = self._has["base_orientation"]
-        self._has_swing = self._has["swing_foot"]
+        self._has_base = has["base_orientation"]
+        self._has_swing = has["swing_foot"]
         self._targets = targets
 
-    def _layout_for(self, signature: tuple[bool, ...]) -> tuple[dict, bool, np.ndarray | None, list]:
-        """Which tasks have a target, for one pattern of given targets (see :meth:`_cache_targets`)."""
+    def _layout_for(self, signature: tuple[bool, ...]) -> tuple[dict, bool, np.ndarray | None, list, tuple]:
+        """Which tasks have a target, for one pattern of given targets (see :meth:`_cache_targets`),
+        and the rows of ``_P`` the given points fill."""
         names = self._names
         has_sw, has_com, has_base, has_posture, *has_points = signature
         has = {
@@ -313,7 +310,8 @@ class ProblemBuilder:
                 points.append((key, row))
         # a task without a target asks to keep its quantity still: its error rows stay 0
         all_targets = all(has[n] for n in self._task_names)
-        return has, all_targets, (None if all_targets else np.repeat(mask, 3)), points
+        given_rows = tuple((key, row) for (key, row), given in zip(self._point_rows, has_points) if given)
+        return has, all_targets, (None if all_targets else np.repeat(mask, 3)), points, given_rows
 
     def fill_errors(self, targets: Targets) -> np.ndarray:
         """Write the errors (target − current, world frame) into the stacked layout; returns it.

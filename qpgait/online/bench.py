@@ -5,7 +5,7 @@ process, rounds interleaved (the order alternates from round to round, so drift 
 machine hits both alike):
 
 * **qpgait** — :class:`~qpgait.online.Walker` (by default ``knots`` mode: stance-rooted IK
-  knots 45 ms apart, each solved to the tolerance in four slices on four control periods, the
+  knots 45 ms apart, each solved to the tolerance in eight slices on eight control periods, the
   output their quintic interpolation; ``mode="tick"``: one QP update per tick, more while a
   checked error is over the tolerance; footsteps and the ZMP reference replanned at every step
   start and after a command, Kajita's preview servo stepped online).
@@ -73,11 +73,12 @@ DEFAULT_COMMANDS: dict[str, Any] = {
     ]
 }
 #: Targets (key, limit, le): qpgait's tick p99 with replans amortised ≤ 1 ms; qpgait/placo
-#: ratios ≤ 1 (the p99 with replans amortised: each tick without its replans, plus the walk's
-#: replan time over its ticks — for both walkers alike).
+#: ratios ≤ 1. A tick's time is the issue's "everything the walker does in a tick, replans
+#: amortised": each tick without its replans, plus the walk's replan time over its ticks — for
+#: both walkers alike (the mean is the same either way). The raw tick figures are reported too.
 TARGETS = (
     ("qpgait_tick_amortised_p99_s", 1e-3),
-    ("tick_p50_vs_placo", 1.0),
+    ("tick_amortised_p50_vs_placo", 1.0),
     ("tick_amortised_p99_vs_placo", 1.0),
     ("tick_mean_vs_placo", 1.0),
     ("replan_p50_vs_placo", 1.0),

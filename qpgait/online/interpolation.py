@@ -18,13 +18,13 @@ import numpy as np
 
 __all__ = ["Quintic", "evaluate", "quintic_segment"]
 
-#: the segment's coefficients: q(s) = q0 + s (v0 + s (c2 + s (c3 + s (c4 + s c5)))) [rad]
-Quintic = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+#: the segment's coefficients, one row per power of ``s``:
+#: q(s) = C[0] + s (C[1] + s (C[2] + s (C[3] + s (C[4] + s C[5])))) [rad], shape (6, n)
+Quintic = np.ndarray
 
 
-def quintic_segment(Q: list[np.ndarray]) -> Quintic:
-    """The interval's quintic from the six knots ``Q = [q(j−2), ..., q(j+3)]`` (arrays of one
-    shape); coefficients in the interval's normalised time ``s``."""
+def _coefficients(Q: list[np.ndarray]) -> Quintic:
+    """The quintic's coefficients from the six knots, term by term (see the module's formulas)."""
     q0, q1 = Q[2], Q[3]
     v0 = (Q[0] - Q[4]) / 12.0 + (Q[3] - Q[1]) * (2.0 / 3.0)  # h q̇ at knot j
     v1 = (Q[1] - Q[5]) / 12.0 + (Q[4] - Q[2]) * (2.0 / 3.0)  # ... at j + 1
@@ -34,12 +34,30 @@ def quintic_segment(Q: list[np.ndarray]) -> Quintic:
     c3 = 10.0 * d - 6.0 * v0 - 4.0 * v1 - 1.5 * a0 + 0.5 * a1
     c4 = -15.0 * d + 8.0 * v0 + 7.0 * v1 + 1.5 * a0 - a1
     c5 = 6.0 * d - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1
-    return q0, v0, 0.5 * a0, c3, c4, c5
+    return np.array([q0, v0, 0.5 * a0, c3, c4, c5], dtype=float)
+
+
+#: the coefficients are linear in the knots: C = _KNOTS_TO_COEFFICIENTS @ [q(j−2); ...; q(j+3)]
+_KNOTS_TO_COEFFICIENTS = _coefficients(list(np.eye(6)))
+
+
+def quintic_segment(Q: list[np.ndarray]) -> Quintic:
+    """The interval's quintic from the six knots ``Q = [q(j−2), ..., q(j+3)]`` (arrays of one
+    shape); coefficients in the interval's normalised time ``s``, as a (6, n) array (one
+    product of a constant 6 × 6 matrix with the knots)."""
+    return np.dot(_KNOTS_TO_COEFFICIENTS, np.array(Q, dtype=float))
 
 
 def evaluate(seg: Quintic, s: float, h: float) -> tuple[np.ndarray, np.ndarray]:
-    """``(q, q̇)`` of a segment at normalised time ``s`` (knot spacing ``h`` [s]); fresh arrays."""
-    q0, v0, c2, c3, c4, c5 = seg
-    q = q0 + s * (v0 + s * (c2 + s * (c3 + s * (c4 + s * c5))))
-    qd = (v0 + s * (2.0 * c2 + s * (3.0 * c3 + s * (4.0 * c4 + s * (5.0 * c5))))) / h
-    return q, qd
+    """``(q, q̇)`` of a segment at normalised time ``s`` (knot spacing ``h`` [s]); fresh arrays.
+
+    One (2 × 6) · (6 × n) product (the online walker evaluates a segment every control period)."""
+    s2 = s * s
+    s3 = s2 * s
+    s4 = s3 * s
+    r = 1.0 / h
+    P = np.array(
+        [[1.0, s, s2, s3, s4, s4 * s], [0.0, r, 2.0 * s * r, 3.0 * s2 * r, 4.0 * s3 * r, 5.0 * s4 * r]]
+    )
+    out = np.dot(P, seg)
+    return out[0], out[1]

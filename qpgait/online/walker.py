@@ -12,17 +12,17 @@ Per :meth:`Walker.tick` (control period ``dt``, 5 ms by default):
    :class:`~qpgait.walk.HomeReference`, re-expressed from the actual stance foot by
    :func:`~qpgait.walk.knot_targets`);
 4. ``mode="knots"`` (the default): IK knots on a grid of spacing ``h`` (9 control periods),
-   four knots ahead of the output (:attr:`Walker.lead_s`), each solved in four time slices on
-   four periods — the plan to its time and its targets; the ZMP learner's look at the last
-   knot (:class:`~qpgait.online.zmp_learning.ZmpLearner`: the online second preview stage), the
-   initial guess (the last knot plus 0.9 of the last change) and the error there; one update of
-   the IK (any :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint
-   limits and ``q_prev ± v_max h``; the tolerance check (more updates while over it) and the
-   quintic the knot completes. The output
-   is the knots' quintic Hermite interpolation (C²). No period carries a whole solve, so the cost
-   per period stays small and even. ``mode="tick"``: one update every period (more while a
-   checked error is over the tolerance), inside ``q_prev ± v_max dt``: every period's targets
-   met, at several times the cost.
+   four knots ahead of the output (:attr:`Walker.lead_s`), each solved in eight time slices on
+   eight periods (:meth:`Walker._knot_work`) — the plan to its time; its targets; the ZMP
+   learner's look at the last knots (:class:`~qpgait.online.zmp_learning.ZmpLearner`: the
+   online second preview stage) and what it learns; the motion bounds and the initial guess
+   (the last knot plus 0.9 of the last change); the errors there; one update of the IK (any
+   :class:`~qpgait.ik.WalkingIK`, qpgait's ``qp`` by default) inside the joint limits and
+   ``q_prev ± v_max h``; the tolerance check (more updates while over it) and the quintic the
+   knot completes. The output is the knots' quintic Hermite interpolation (C²). No period
+   carries more than one slice, so the cost per period stays small and even. ``mode="tick"``:
+   one update every period (more while a checked error is over the tolerance), inside
+   ``q_prev ± v_max dt``: every period's targets met, at several times the cost.
 
 The step being walked is never changed by a replan, so the swing foot, the stance foot and the CoM
 (whose state is continuous) never jump: joint velocity and acceleration stay continuous across
@@ -76,7 +76,7 @@ class WalkerSettings:
 
     Attributes:
         dt: control period [s]; must divide the preview controller's ``dt`` (5 ms by default).
-        mode: ``knots`` (IK knots ``knot_spacing`` apart, each solved in four slices on four
+        mode: ``knots`` (IK knots ``knot_spacing`` apart, each solved in eight slices on eight
             control periods, four knots ahead of the output; a C² quintic Hermite in between) or
             ``tick`` (IK updates every control period until under the tolerance).
         knot_spacing: knot spacing of ``knots`` mode [s], a multiple of ``dt``; default
@@ -91,8 +91,8 @@ class WalkerSettings:
             (:class:`~qpgait.online.zmp_learning.ZmpLearner`).
     """
 
-    #: default control periods per knot of ``knots`` mode: a knot's work takes four periods, so
-    #: five of nine periods do nothing but interpolate
+    #: default control periods per knot of ``knots`` mode: a knot's work takes eight periods
+    #: (one spare for a knot that takes a second update)
     KNOT_TICKS = 9
 
     dt: float = 0.005
@@ -122,6 +122,10 @@ class WalkerSettings:
             raise ParameterError(f"got {self.max_updates!r}; must be an integer >= 1", field="max_updates")
 
 
+#: the slices of a knot's work in ``knots`` mode, in order (see :meth:`Walker._knot_work`)
+_PLAN, _TARGETS, _OBSERVE, _LEARN, _GUESS, _MEASURE, _UPDATE, _CHECK = range(8)
+
+
 @dataclass
 class _KnotJob:
     """A knot of ``knots`` mode under way: its time [s], targets and updates so far."""
@@ -130,7 +134,8 @@ class _KnotJob:
     targets: Targets | None = None
     updates: int = 0
     moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
-    stage: int = 0  # next slice: 0 the initial guess, 1 an update, 2 the check
+    stage: int = _TARGETS  # the next stage of its work
+    learn: bool = False  # the ZMP learner observed a knot: learn from it in the next slice
 
 
 class TickOutput(NamedTuple):
@@ -291,6 +296,10 @@ class Walker:
         if settings.mode == "knots" and settings.zmp_learning and hasattr(self.ik, "kin"):
             self.zmp_learner = ZmpLearner(robot, self._h)
         if settings.mode == "knots":
+            # the preview's batch matrices for every batch a knot's plan can step (up to a knot
+            # spacing of samples): built now, not in the first ticks that need them
+            for n in range(2, int(math.ceil(self._h / self.dt_p)) + 2):
+                self.pv._batch(n)
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
         # timing records
@@ -403,6 +412,7 @@ class Walker:
             self.pv.rebase(self.plan.standing_point())
             log.info("start while the CoM still moves: no pre-roll")
         self._refresh_reference(self._k)
+        self._plan_next_swing()
         self.replan_times_s.append(_clock() - c0)
         self._replanned = True
         self._dirty = False
@@ -433,13 +443,17 @@ class Walker:
         self.plan.consume_queue()
         self.plan.replan(t_plan, self._command, self._horizon)
         self._refresh_reference(self._k)
-        # the swing trajectory of the next step to start, and its samples, are part of the plan
+        self._plan_next_swing()
+        self.replan_times_s.append(_clock() - c0)
+        self._replanned = True
+
+    def _plan_next_swing(self) -> None:
+        """The swing trajectory of the next step to start, and its samples: part of the plan
+        (a replan's cost), not of the targets of the knot that first needs them."""
         plan = self.plan
         if plan.walking and plan.n_committed < len(plan.planned):
             step = plan.planned[plan.n_committed].step
             self._swing_samples(step, self._swing_plan(step))
-        self.replan_times_s.append(_clock() - c0)
-        self._replanned = True
 
     def _advance_plan(self, t_plan: float) -> None:
         """Commit/replan the footsteps and step the preview up to plan time ``t_plan`` [s].
@@ -509,8 +523,8 @@ class Walker:
         key = (step.index, step.t_start, step.swing_to)
         sp = self._swing_plans.get(key)
         if sp is None:
-            if len(self._swing_plans) > 8:
-                self._swing_plans.clear()
+            if len(self._swing_plans) >= 8:  # the oldest goes (never the steps under way)
+                del self._swing_plans[next(iter(self._swing_plans))]
             sp = self._swing_plans[key] = SwingPlan(step, self.params.lift, self.tension, self.swing_timing)
         return sp
 
@@ -522,8 +536,8 @@ class Walker:
             h = self._h if self.settings.mode == "knots" else self.dt
             i0 = int(math.floor(step.t_start / h)) - 1
             i1 = int(math.ceil(step.t_end / h)) + 2
-            if len(self._rel_cache) > 4:
-                self._rel_cache.clear()
+            if len(self._rel_cache) >= 8:
+                del self._rel_cache[next(iter(self._rel_cache))]
             cache = self._rel_cache[id(sp)] = (sp, i0, sp.relative(np.arange(i0, i1) * h))
         return cache
 
@@ -571,28 +585,39 @@ class Walker:
                 p = p + (1.0 - s) ** 3 * (A + s * (B + s * C))
         return p
 
-    def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
-        """Targets at plan time t [s] (after :meth:`_advance_plan` to t): (targets, stance, phase,
-        step index)."""
+    def _stance_at(self, t: float) -> tuple:
+        """(step, phase, stance side, stance foothold) at plan time t [s]."""
         step, phase = self.plan.current(t)
         if phase == "stand":
             stance = self._idle_stance
-            foot = self.plan.feet[stance]
+            return step, phase, stance, self.plan.feet[stance]
+        return step, phase, step.stance, step.stance_foot
+
+    def _switch_stance(self, stance: str, foot: Foothold) -> None:
+        """Re-root the IK at ``stance`` (planned sole ``foot``), keeping the actual foot pose."""
+        self.ik.set_stance(stance)
+        self._stance = stance
+        T_root = getattr(self.ik, "T_world_stance", None)
+        if T_root is None:
+            T_root = self.ik.pose().T_world_stance
+        self._T_corr = T_root @ np.linalg.inv(foot.T)
+        self._frame_cache = None
+
+    def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
+        """Targets at plan time t [s] (after :meth:`_advance_plan` to t): (targets, stance, phase,
+        step index)."""
+        step, phase, stance, foot = self._stance_at(t)
+        if phase == "stand":
             other = self.plan.feet["right" if stance == "left" else "left"]
             x, y, yaw = other.in_frame_of(foot)
             rel = (x, y, 0.0, yaw)
             index = -1
         else:
-            stance, foot, index = step.stance, step.stance_foot, step.index
+            index = step.index
             sp = self._swing_plan(step)
             rel = self._relative(step, sp, t) if phase == "step" else sp.hold_state(phase == "end")
         if stance != self._stance:
-            self.ik.set_stance(stance)
-            self._stance = stance
-            T_root = getattr(self.ik, "T_world_stance", None)
-            if T_root is None:
-                T_root = self.ik.pose().T_world_stance
-            self._T_corr = T_root @ np.linalg.inv(foot.T)
+            self._switch_stance(stance, foot)
         # as knot_targets (walk.loop) on the knot (T_ws T_ss, CoM, heading): the products that
         # stay the same for a stance foot computed once for it
         cache = self._frame_cache
@@ -713,25 +738,61 @@ class Walker:
         """One slice of ``knots`` mode's work on knot ``self._next_knot`` if it is <= ``upto``;
         returns the IK updates taken (or -1 if there was nothing to do).
 
-        A knot takes four slices, on four control periods (time slicing: no period carries a
-        whole solve): (1) the plan (footsteps, preview) to the knot's time and its targets; (2)
-        the ZMP learner's look at the last knot, the initial guess (extrapolated from the last
-        two knots) and the error there; (3) one IK update; (4) the tolerance check — while a
-        checked error is over the tolerance, (3) and (4) again, up to ``max_updates`` — and the
-        interpolating quintic that the knot completes."""
+        A knot's work is cut into slices, one per control period (time slicing: no period
+        carries a whole solve): (1) the plan (footsteps, preview) to the knot's time; (2) its
+        targets (a change of stance foot, re-rooting the IK, takes a slice of its own first);
+        (3) the ZMP learner's multibody ZMP of the last knots; (4) what it learns from them; (5)
+        the motion bounds and the initial guess (extrapolated from the last two knots); (6) the
+        kinematics and errors there; (7) one IK update; (8) the tolerance check — while a
+        checked error is over the tolerance, (7) and (8) again, up to ``max_updates`` — and the
+        interpolating quintic that the knot completes. A slice with nothing to do (no learner,
+        nothing observed) passes its period to the next one. Eight slices for a knot of one
+        update, on nine periods by default; a knot that is late (more updates) finishes in the
+        period that needs it."""
         if self._next_knot > upto:
             return -1
-        job = self._job
+        updates = 0
+        while True:
+            job = self._job
+            stage = _PLAN if job is None else job.stage
+            code = self._stage(job, stage)
+            if stage == _UPDATE:
+                updates += 1
+            if self._job is None or code == 2 or (code == 1 and stage in self.SLICE_ENDS):
+                return updates
+
+    #: the stages after which a period's slice of knot work ends (a stage with nothing to do
+    #: passes on to the next at once): every stage — eight slices on the nine periods of a knot
+    #: of one update. Measured on Talos (docs/online.md): the longest slice sets the tick's p99.
+    SLICE_ENDS = frozenset({_PLAN, _TARGETS, _OBSERVE, _LEARN, _GUESS, _MEASURE, _UPDATE, _CHECK})
+
+    def _stage(self, job: _KnotJob | None, stage: int) -> int:
+        """One stage of a knot's work (see :meth:`_knot_work`): 0 if it had nothing to do, 1 if it
+        worked, 2 if it worked and the period's slice must end (a change of stance foot)."""
         if job is None:  # (1)
             tk = self._next_knot * self._h
             self._advance_plan(tk)
-            targets, _stance, phase, _index = self.targets_at(tk)
-            self._job = _KnotJob(tk, targets, moving=phase in ("start", "step"))
-            return 0
-        if job.stage == 0:  # (2)
-            if self._to_learn is not None:
-                self._learn(*self._to_learn)
-                self._to_learn = None
+            self._job = _KnotJob(tk)
+            return 1
+        if stage == _TARGETS:  # (2)
+            _step, _phase, stance, foot = self._stance_at(job.t)
+            if stance != self._stance:  # a new stance foot: re-rooting the IK takes a slice
+                self._switch_stance(stance, foot)
+                return 2
+            targets, _stance, phase, _index = self.targets_at(job.t)
+            job.targets, job.moving, job.stage = targets, phase in ("start", "step"), _OBSERVE
+            return 1
+        if stage == _OBSERVE:  # (3)
+            job.stage = _LEARN
+            seen, self._to_learn = self._to_learn, None
+            if seen is None:
+                return 0
+            job.learn = self.zmp_learner.observe(*seen)
+            return 1
+        if stage == _LEARN:  # (4)
+            job.stage = _GUESS
+            return 1 if job.learn and self._learn() else 0
+        if stage == _GUESS:  # (5)
             (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
@@ -741,11 +802,14 @@ class Walker:
                     self._bounds(lo, hi)
             if self._warm is not None and job.moving:
                 self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
+            job.stage = _MEASURE
+            return 1
+        if stage == _MEASURE:  # (6)
             self._check(job.targets)  # the kinematics and errors at the guess, for the update
-            job.stage = 1
-            return 0
-        if job.stage == 1:  # (3)
-            job.stage = 2
+            job.stage = _UPDATE
+            return 1
+        if stage == _UPDATE:  # (7)
+            job.stage = _CHECK
             try:
                 self.ik.update(job.targets)
             except SolverError as exc:
@@ -754,7 +818,7 @@ class Walker:
             else:
                 job.updates += 1
             return 1
-        ok, worst = self._check(job.targets)  # (4)
+        ok, worst = self._check(job.targets)  # (8)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             q = self.ik.q.copy()
@@ -766,24 +830,23 @@ class Walker:
             self._next_knot += 1
             self._job = None
         else:
-            job.stage = 1
-        return 0
+            job.stage = _UPDATE
+        return 1
 
-    def _learn(self, t: float, R_world_base: np.ndarray, p_world_base: np.ndarray, q: np.ndarray) -> None:
-        """Feed a solved knot (time [s], base pose, joints [rad]) to the ZMP learner; learn from
-        the knot before it once its multibody ZMP is known."""
+    def _learn(self) -> bool:
+        """Learn from the knot whose multibody ZMP the ZMP learner has just measured
+        (``learner.pending``), if it lies in a regular step; whether it did."""
         learner = self.zmp_learner
-        if not learner.observe(t, R_world_base, p_world_base, q):
-            return
         t1, p_mb = learner.pending
         a = int(round(t1 / self.dt_p)) - self._ref_k0
         step, phase = self.plan.current(t1)
         if phase != "step" or not 0 <= a < len(self._ref_raw):
-            return
+            return False
         if any(p.closing and p.step is step for p in self.plan.planned):
-            return  # the closing step (feet alongside) is a step of its own kind
+            return False  # the closing step (feet alongside) is a step of its own kind
         tau = (t1 - step.t_start) / max(step.t_end - step.t_start, 1e-9)
         learner.learn(p_mb, self._ref_raw[a], step.swing, tau, step.stance_foot.yaw)
+        return True
 
     def _segment_for(self, j: int) -> tuple:
         """The quintic of the interval between knots j and j + 1 (see :meth:`_interpolate`),

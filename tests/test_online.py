@@ -263,3 +263,47 @@ def test_smooth_start_from_rest(mode):
     acc = np.abs(np.diff(q, n=2, axis=0)).max(axis=1) / walker.dt**2  # [rad/s²]
     start, walk = acc[: int(0.5 / walker.dt)].max(), acc[int(1.5 / walker.dt) :].max()
     assert start <= walk
+
+
+def test_knots_mode_spreads_each_knot_over_its_periods():
+    """Time slicing: after the start, a tick carries at most one slice of knot work, except the
+    rare tick that finishes a late knot (one that took a second update); and the work that comes
+    once per step (the next swing spline, its samples) is built with the replan, not in a slice."""
+    walker, _setup = Walker.from_scenario("scenarios/talos_walk.yaml")
+    worked: list[int] = []
+    stage, replan, swing_plan = walker._stage, walker._replan, walker._swing_plan
+    in_replan = [False]
+    outside = []
+
+    def counting_stage(job, s):
+        code = stage(job, s)
+        if code:
+            worked[-1] += 1
+        return code
+
+    def flagged_replan(t):
+        in_replan[0] = True
+        try:
+            replan(t)
+        finally:
+            in_replan[0] = False
+
+    def watched_swing_plan(step):
+        key = (step.index, step.t_start, step.swing_to)
+        if key not in walker._swing_plans and not in_replan[0]:
+            outside.append(key)
+        return swing_plan(step)
+
+    walker.command(0.1)
+    walker.start()  # (builds the first step's swing: part of the start's replan)
+    walker._stage, walker._replan, walker._swing_plan = counting_stage, flagged_replan, watched_swing_plan
+    walker.stop(after_steps=4)
+    while walker.walking or walker.t < 1.0:
+        worked.append(0)
+        walker.tick()
+    after_start = worked[1:]  # the first tick solves the first knots at once
+    busy = sum(1 for n in after_start if n > 1)
+    assert max(after_start) <= 3
+    assert busy <= 0.01 * len(after_start), busy
+    assert sum(1 for n in after_start if n == 1) >= 0.8 * len(after_start)  # eight of nine periods
+    assert outside == []

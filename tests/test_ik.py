@@ -473,3 +473,38 @@ def test_posture_pull_is_the_same_on_the_fused_and_the_generic_path():
     d_pull = np.linalg.norm(robot.q_home + steps["qp"] - q_ref)
     d_plain = np.linalg.norm(plain.q - q_ref)
     assert d_pull < d_plain  # pulled towards q_ref
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_error_record_and_pose_agree_with_measuring_again(name):
+    """The knot loop's record of the last check (``error_record``) equals the per-task norms of a
+    fresh ``measure``, masked rows and missing targets included, and is None once the posture
+    moved; ``pose()`` equals the kinematics' world state."""
+    from qpgait.walk.loop import _Checker
+
+    robot = robot_by_name(name)
+    base = load_task_stack("fjacobian")
+    masked = parse_task_stack(
+        {"tasks": {"swing_foot": {"weight": 1000, "mask": [0, 1, 2, 5]}, "com": {"weight": 100},
+                   "base_orientation": {"weight": 10}, "left_hand": {"weight": 1}}},
+        "<test>",
+    )  # fmt: skip
+    for stack in (base, masked):
+        ik = make_solver("qp", robot, stack)
+        T = np.eye(4)
+        T[:3, 3] = [0.05, -0.02, 0.0]
+        ik.start(robot.q_home, "right", T)
+        targets = shifted_targets(robot, stance="right").replace(points={})  # no hand/head targets
+        checker = _Checker(stack, 2e-4, 1e-3)
+        ik.update(targets)
+        assert ik.error_record(targets) is None  # not checked at this posture yet
+        checker.evaluate(ik, targets)
+        record = ik.error_record(targets)
+        fresh = checker.norms(ik.measure(targets))
+        assert record.keys() == fresh.keys()
+        assert all(abs(record[k] - fresh[k]) <= 1e-15 for k in fresh)
+        assert ik.error_record(targets.replace(p_world_com=targets.p_world_com)) is None  # other targets
+        pose, ws = ik.pose(), ik.kin.world_state()
+        for a, b in ((pose.T_world_base, ws.T_world_base), (pose.T_world_stance, ws.T_world_stance),
+                     (pose.T_world_swing, ws.T_world_swing), (pose.p_world_com, ws.p_world_com)):  # fmt: skip
+            assert np.allclose(a, b, atol=1e-14)

@@ -221,13 +221,18 @@ class StanceIK(WalkingIK):
 
     def pose(self) -> Pose:
         self._refresh()
-        ws = self.kin.world_state()
+        kin = self.kin  # (the world task points and swing rotation are kin's, computed already)
+        T_world_base = kin.T_world_base
+        T_world_stance = T_world_base @ kin.data.oMf[self.robot.frame_ids[f"{self.stance}_foot"]].homogeneous
+        T_world_swing = np.eye(4)
+        T_world_swing[:3, :3] = kin.R_world_swing
+        T_world_swing[:3, 3] = kin.W[0]
         return Pose(
             q=self._q.copy(),
-            T_world_base=ws.T_world_base,
-            T_world_stance=ws.T_world_stance,
-            T_world_swing=ws.T_world_swing,
-            p_world_com=ws.p_world_com,
+            T_world_base=T_world_base,
+            T_world_stance=T_world_stance,
+            T_world_swing=T_world_swing,
+            p_world_com=kin.W[-1].copy(),
         )
 
     @property
@@ -277,6 +282,20 @@ class StanceIK(WalkingIK):
         norms = builder.block_norms()
         self._seen = (targets, norms)
         return builder._block_names, norms
+
+    def error_record(self, targets: Targets) -> dict[str, float] | None:
+        """The per-task error norms [m or rad] of the last :meth:`error_norms`, if it was for
+        ``targets`` at the current posture (else None): the tasks with a target, as the knot
+        loop's ``checker.norms(measure(targets))`` gives them, without measuring again."""
+        seen = self._seen
+        if seen is None or seen[0] is not targets or not self._fresh:
+            return None
+        has = self.builder._has
+        return {
+            name: value
+            for name, value in zip(self.builder._block_names, seen[1].tolist())
+            if has.get("swing_foot" if name == "swing_foot_rot" else name)
+        }
 
     def build(self, targets: Targets) -> IKProblem:
         """The problem of the next update (inspectable; arrays reused by the next build)."""

@@ -474,7 +474,11 @@ def _solve_knot(
             break
         rec.error_history.append(worst)
     rec.converged = ok
-    rec.errors = checker.norms(ik.measure(targets))  # per-task record, outside the timed path
+    # the per-task record, outside the timed path: the last check's norms when the solver keeps
+    # them (qpgait's own), else measured again
+    record = getattr(ik, "error_record", None)
+    errors = None if record is None else record(targets)
+    rec.errors = errors if errors is not None else checker.norms(ik.measure(targets))
 
 
 def initial_footholds(robot: Robot, q0: np.ndarray):

@@ -327,7 +327,7 @@ class ProblemBuilder:
         if not self._all_targets:
             self._E[: self._n_pos] *= self._pos_mask
         if self._has_base:
-            self._E_base[:] = _log3(_dot(self._R_base, kin.R_world_base.T))
+            self._E_base[:] = _log3(_dot(self._R_base, kin._Rt))  # (kin._Rt is R_WBᵀ)
         else:
             self._E_base[:] = 0.0
         if self._has_swing:

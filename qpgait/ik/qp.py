@@ -362,10 +362,21 @@ class BoxFirstBackend(QPBackend):
                 w_i = w.item(i)  # (H⁻¹)_ii > 0
                 if not w_i > 0.0:
                     return None
-                lam = np.array([(b - x_u.item(i)) / w_i])
-                x = w * lam.item(0)
+                lam_i = (b - x_u.item(i)) / w_i
+                x = w * lam_i
                 x += x_u
                 x[i] = b  # exactly on the bound (x_i = b up to round-off above)
+                # the KKT conditions hold (NaN fails them)
+                if (
+                    lam_i * sign.item(0) >= 0.0
+                    and (x >= lb).tobytes() == all_true
+                    and (x <= ub).tobytes() == all_true
+                ):
+                    self.active_set_solves += 1
+                    if iteration:
+                        self._active, self._bound_active = active, True
+                    return x
+                lam = np.array([lam_i])  # (not the solution: the general checks and corrections)
                 sign_ok = lam * sign >= 0.0
             else:
                 b = np.where(lo, lb, ub).take(fix)  # the fixed variables' bounds

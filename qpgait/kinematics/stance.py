@@ -203,7 +203,7 @@ class StanceKinematics:
         self._live = self._views_are_live(robot.q_home)
 
     _BOUND = ("_views", "X", "_Xh_read", "_Xh_pts", "_Xh_com", "R_world_base", "p_world_base",
-              "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com")  # fmt: skip
+              "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com", "_T_parts")  # fmt: skip
 
     def _bind_views(self) -> None:
         """Views into this object's own buffers (a copy must bind its own: see __setstate__)."""
@@ -220,6 +220,7 @@ class StanceKinematics:
         self._Op_rows = self._Op[: npos + 2].reshape(-1, 6)
         self._sR = self._Op[npos + 2, :, :3]
         self._S_com = self._S[3 * npos - 3 : 3 * npos]
+        self._T_parts = None  # (T_world_stance, its R_WSᵀ and p_WS views) of the last update
 
     def __getstate__(self) -> dict:
         # views into this object's buffers and pinocchio.Data are not copied: a copy binds its own
@@ -296,6 +297,9 @@ class StanceKinematics:
         self.stance = stance
         if T_world_stance is None:
             T_world_stance = _EYE4
+        parts = self._T_parts
+        if parts is None or parts[0] is not T_world_stance:  # (views: the same array, read anew)
+            parts = self._T_parts = (T_world_stance, T_world_stance[:3, :3].T, T_world_stance[:3, 3])
         self.T_world_stance = T_world_stance
         pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
         pin.updateFramePlacements(model, data)
@@ -304,9 +308,9 @@ class StanceKinematics:
         homogeneous, R_base_stance, p_base_stance, R_base_swing = views[stance]
         # base pose from the stance leg: T_WB = T_WS T_BS⁻¹, kept as _M = [R_WBᵀ; p_WB]
         Rt, p = self._Rt, self.p_world_base
-        np.dot(R_base_stance, T_world_stance[:3, :3].T, out=Rt)  # R_BS R_WSᵀ = R_WBᵀ
+        np.dot(R_base_stance, parts[1], out=Rt)  # R_BS R_WSᵀ = R_WBᵀ
         np.dot(p_base_stance, Rt, out=p)  # R_WB p_BS
-        np.subtract(T_world_stance[:3, 3], p, out=p)
+        np.subtract(parts[2], p, out=p)
         # task points (swing foot origin, hands/head) and CoM: base and world coordinates, once
         np.concatenate(homogeneous, out=self._Xh_read)
         np.dot(self._Xh[0], self._com_affine, out=self._Xh_com)  # whole-robot CoM, root link in

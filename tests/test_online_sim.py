@@ -101,8 +101,9 @@ def test_paper24_walks_turns_and_stops_upright(paper24_turn):
     assert 0.95 < m["distance_ratio"] < 1.05
     assert abs(m["lateral_drift_m"]) < 0.01
     assert m["foot_slip_max_m"] < 0.003
-    # and the commands: within about one step of turn
-    assert abs(o["heading_walked_rad"] - o["heading_commanded_rad"]) < 0.3 * 0.54 + 0.02
+    # and the commands: within about one step of turn and the plan's lead (a command reaches the
+    # footsteps 0.18 s later, and acts in whole steps of 0.54 s), at the 0.29 rad/s commanded
+    assert abs(o["heading_walked_rad"] - o["heading_commanded_rad"]) < 0.29 * (0.54 + 0.18) + 0.02
     # ends at rest: the last 0.3 s the base does not move
     t = paper24_turn.t
     tail = paper24_turn.p_world_base[t > t[-1] - 0.3]
@@ -170,6 +171,19 @@ def test_g1_walks_upright_with_the_online_second_stage():
     assert late < 0.5 * early, (early, late)
 
 
+def test_g1_turns_upright_with_the_stabilizer():
+    """The G1 turning 90° (the example command file, 0.26 rad per step) on its 60 mm soles: with
+    the stabilizer's DCM feedback it stays upright and its feet follow the walker's footholds
+    (open loop it tipped over its sole's edge in the seventh step; not asserted, a marginal case)."""
+    r = simulate_online(SCENARIOS / "g1_walk.yaml", EXAMPLES / "g1_walk_turn_stop.yaml", OnlineSimSettings())
+    m = r.metrics
+    assert m["upright"], m["fall_reason"]
+    assert m["distance_ratio"] > 0.95 and abs(m["heading_error_rad"]) < 0.05
+    assert m["heading_planned_rad"] > 1.2 and m["foot_slip_max_m"] < 0.005
+    stab = m["online"]["stabilizer"]
+    assert stab["enabled"] and 0 < stab["shift_max_m"] <= stab["max_shift_m"] + 1e-12
+
+
 def test_an_example_robot_walks_turns_and_stops_online():
     """iCub (drafted from its URDF by qpgait robot init, its root facing backwards): the default
     walker walks, turns and stops upright in MuJoCo."""
@@ -194,10 +208,18 @@ def test_cli(tmp_path, capsys):
     line = capsys.readouterr().out
     assert line.startswith("UPRIGHT: paper24 online in MuJoCo") and "per tick" in line
     assert (out / "sim.json").is_file() and (out / "sim.csv").is_file()
+    stab = json.loads((out / "sim.json").read_text())["online"]["stabilizer"]
+    assert stab["enabled"] and stab["shift_rms_m"] > 0
+    # open loop on request
+    assert main([*args, "--out", str(out), "--no-figures", "--settle", "0.2", "--hold", "0.3",
+                 "--no-stabilizer"]) == 0  # fmt: skip
+    capsys.readouterr()
+    assert json.loads((out / "sim.json").read_text())["online"]["stabilizer"]["enabled"] is False
     # bad input: one line, exit 2
     for bad in (
         ["simulate", "--online", str(SCENARIOS / "paper24.yaml")],  # no --commands
         ["simulate", str(tmp_path), "--commands", str(cmd)],  # --commands without --online
+        ["simulate", str(tmp_path), "--no-stabilizer"],  # (an --online option)
         ["simulate", "--online", str(tmp_path / "nope.yaml"), "--commands", str(cmd)],
         ["simulate", "--online", str(SCENARIOS / "paper24.yaml"), "--commands", str(tmp_path / "x.yaml")],
     ):

@@ -22,8 +22,11 @@ of :func:`qpgait.sim.build_sim_model` with the walker's joint targets:
   (within 1 mm of the floor and level, as :func:`qpgait.dynamics.analyse_balance`) balance the
   base's six equations — in double support loaded in proportion to the multibody ZMP's position
   between the soles. The joint torques that remain are the feedforward.
-* **No feedback** from the physics to the walker: like the offline replay this checks that the
-  walker's motion is dynamically sound open loop; the loop is where a stabiliser would go.
+* **Stabilizer** (:mod:`qpgait.sim.stabilizer`, on by default; ``--no-stabilizer`` for the
+  open loop): once per control period the measured divergent component of motion (CoM from the
+  physics), relative to the soles in contact, is compared with the reference's and the ZMP moved
+  by ``k`` times the error through the contact moments — joint torques ``−Jᵀ Δλ`` added to the
+  feedforward. Nothing goes back to the walker: its plan is the same with or without.
 
 The result is a :class:`qpgait.sim.SimResult` with the offline replay's measures (upright or
 fallen, distance and heading against the walker's footholds, drift, slip, centre of pressure,
@@ -48,6 +51,7 @@ import pinocchio as pin
 from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
+from qpgait.sim.stabilizer import BalanceReference, Contact, DcmStabilizer, StabilizerSettings
 
 __all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
 
@@ -93,6 +97,7 @@ class OnlineSimSettings:
     jump_acceleration: float = 9.81
     model: ModelSettings = field(default_factory=ModelSettings)
     walker: Any = None
+    stabilizer: StabilizerSettings = field(default_factory=StabilizerSettings)
 
     def __post_init__(self) -> None:
         check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=(
@@ -143,6 +148,7 @@ class TickFeedforward:
         self._q_ff = pin.neutral(self.model)
         self.times_s: list[float] = []
         self.contacts: list[int] = []
+        self.last_balance: BalanceReference | None = None  # of the tick push() last returned
 
     def _fk_foot(self, q_joints: np.ndarray, side: str) -> np.ndarray:
         """Pose of ``side``'s foot frame in the base frame at posture ``q_joints`` (4×4)."""
@@ -200,7 +206,8 @@ class TickFeedforward:
             v[:] = 0.0
             a[:] = 0.0
         tau = pin.rnea(model, data, q1, v, a)
-        pin.updateFramePlacements(model, data)
+        # (rnea works in local frames: data.oMi is not the placement at q1 until this)
+        pin.framesForwardKinematics(model, data, q1)
         in_contact = [
             s
             for s in SIDES
@@ -208,6 +215,8 @@ class TickFeedforward:
             and data.oMf[self.foot[s]].rotation[2, 2] > math.cos(0.05)
         ]
         self.contacts.append(len(in_contact))
+        feet = [data.oMf[self.foot[s]].translation.copy() for s in in_contact]
+        share = np.ones(len(in_contact))
         if in_contact:
             pin.computeJointJacobians(model, data, q1)
             Jc = np.vstack(
@@ -216,8 +225,7 @@ class TickFeedforward:
             A = Jc[:, :6].T
             if len(in_contact) == 2:
                 zmp = self._zmp(q1, v, a)
-                a_xy, b_xy = (data.oMf[self.foot[s]].translation[:2] for s in in_contact)
-                share = _load_shares(zmp, a_xy, b_xy)
+                share = _load_shares(zmp, feet[0][:2], feet[1][:2])
                 w = np.repeat(np.maximum(share, 1e-3), 6)
                 lam = w * (A.T @ np.linalg.lstsq((A * w) @ A.T, tau[:6], rcond=None)[0])
             else:
@@ -225,6 +233,16 @@ class TickFeedforward:
             tau_j = tau[6:] - Jc[:, 6:].T @ lam
         else:
             tau_j = tau[6:]
+        # what the stabilizer compares the physics with (qpgait.sim.stabilizer)
+        pin.centerOfMass(model, data, q1, v)
+        self.last_balance = BalanceReference(
+            data.com[0].copy(),
+            data.vcom[0].copy(),
+            tuple(
+                Contact(side, Jc[6 * i : 6 * i + 6, 6:].copy(), float(share[i]), feet[i])
+                for i, side in enumerate(in_contact)
+            ),
+        )
         return v[6:].copy(), tau_j
 
     def _zmp(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
@@ -262,6 +280,7 @@ class _Ref:
     tau: np.ndarray | None
     T_world_base: np.ndarray
     stance: str
+    balance: BalanceReference | None = None
 
 
 class _Physics:
@@ -287,6 +306,18 @@ class _Physics:
         self.fall_reason = ""
         self.times_s: list[float] = []
         self.kp, self.kd = sim.gains.kp, sim.gains.kd
+        self.stabilizer = DcmStabilizer(sim.robot.mass, 9.81, settings.stabilizer)
+
+    def balance_torques(self, r: _Ref) -> np.ndarray | None:
+        """The stabilizer's joint torques for the period starting now (None: nothing to add)."""
+        if r.balance is None or not self.stabilizer.settings.enabled:
+            return None
+        mujoco, model, data, sim = self.mujoco, self.model, self.data, self.sim
+        mujoco.mj_subtreeVel(model, data)
+        feet = {s: data.site_xpos[sim.foot_site[s]] for s in SIDES}
+        return self.stabilizer.torques(
+            r.balance, data.subtree_com[sim.base_body], data.subtree_linvel[sim.base_body], feet, self.floor_z
+        )
 
     def ctrl(self, r: _Ref, *, at_rest: bool = False) -> np.ndarray:
         """Position-actuator input of a reference: ``q + (kd/kp) q̇ + τ_ff / kp``."""
@@ -300,6 +331,8 @@ class _Physics:
         s = self.settings
         c0 = self.ctrl(r0, at_rest=hold)
         c1 = c0 if hold else self.ctrl(r1)
+        every = self.stabilizer.settings.every_step and not hold
+        extra = self.balance_torques(r0)
         p0, p1 = r0.T_world_base[:3, 3], r1.T_world_base[:3, 3]
         z0, z1 = r0.T_world_base[:3, 2], r1.T_world_base[:3, 2]
         w0 = _clock()
@@ -315,7 +348,10 @@ class _Physics:
             z_plan = z_plan / np.linalg.norm(z_plan)
             rec["base_plan"].append(p_plan)
             rec["z_plan"].append(z_plan)
-            data.ctrl[self.sim.actuator] = (1 - alpha) * c0 + alpha * c1
+            if every and i:
+                extra = self.balance_torques(r0)
+            ctrl = (1 - alpha) * c0 + alpha * c1
+            data.ctrl[self.sim.actuator] = ctrl if extra is None else ctrl + extra / self.kp
             mujoco.mj_step(model, data)
             rec["sites"].append(data.site_xpos[self.site_ids].copy())
             rec["sole_z"].append(data.site_xmat[self.sole_ids, 8].copy())
@@ -421,7 +457,7 @@ def simulate_online(
     outputs: list = []
     prev = [(0.0, q0, stance0)]  # the tick whose reference the next push completes
     T_b, qd, tau = ff.push(q0, stance0)
-    rest = _Ref(0.0, q0, qd, tau if settings.feedforward else None, T_b, stance0)
+    rest = _Ref(0.0, q0, qd, tau if settings.feedforward else None, T_b, stance0, ff.last_balance)
     n = int(round(settings.settle / h))
     if n:
         phys.period(rest, rest, -n * h, n, hold=True)
@@ -431,7 +467,7 @@ def simulate_online(
         outputs.append(o)
         T_b, qd, tau = ff.push(o.q, o.stance)
         t_p, q_p, s_p = prev[0]
-        refs.append(_Ref(t_p, q_p, qd, tau if settings.feedforward else None, T_b, s_p))
+        refs.append(_Ref(t_p, q_p, qd, tau if settings.feedforward else None, T_b, s_p, ff.last_balance))
         prev[0] = (o.t, o.q, o.stance)
         if len(refs) > 1:
             r0, r1 = refs[-2], refs[-1]
@@ -610,6 +646,19 @@ def _online_metrics(
                 "heading_error_vs_command_rad": float(yaw_sim - yaw_cmd),
             }
         )
+    stab = phys.stabilizer
+    shifts = np.asarray(stab.shifts, dtype=float).reshape(-1, 2)
+    norms = np.hypot(shifts[:, 0], shifts[:, 1])
+    out["stabilizer"] = {
+        "enabled": stab.settings.enabled,
+        "dcm_gain": stab.settings.dcm_gain,
+        "max_shift_m": stab.settings.max_shift,
+        "shift_rms_m": float(np.sqrt(np.mean(norms**2))) if norms.size else None,
+        "shift_max_m": float(norms.max()) if norms.size else None,
+        "at_max_shift_fraction": float(np.mean(norms >= stab.settings.max_shift * (1 - 1e-9)))
+        if norms.size
+        else None,
+    }
     both = [o.elapsed_s + f for o, f in zip(outputs, ff.times_s[-len(outputs) :])] if outputs else []
     out["timing"] = {
         "walker_tick": latency_stats([o.elapsed_s for o in outputs]),

@@ -42,6 +42,12 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
         help="with --online: the walker's mode (default knots: IK knots in time slices, "
         "interpolated; tick: an IK update every control period)",
     )
+    parser.add_argument(
+        "--no-stabilizer",
+        action="store_true",
+        help="with --online: no balance stabilizer (DCM feedback on the contact moments): the "
+        "walker's motion replayed open loop",
+    )
     offline = parser.get_default("func")
 
     def dispatch(args: argparse.Namespace) -> int:
@@ -50,6 +56,8 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
         for name in ("commands", "mode"):
             if getattr(args, name) is not None:
                 raise InputError(f"--{name} needs --online", field=f"--{name}")
+        if args.no_stabilizer:
+            raise InputError("--no-stabilizer needs --online", field="--no-stabilizer")
         return offline(args)
 
     parser.set_defaults(func=dispatch)
@@ -63,6 +71,10 @@ def _settings(args: argparse.Namespace):
 
     model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
     settings = OnlineSimSettings(model=model, feedforward=not args.no_feedforward)
+    if args.no_stabilizer:
+        from qpgait.sim.stabilizer import StabilizerSettings
+
+        settings = replace(settings, stabilizer=StabilizerSettings(enabled=False))
     if getattr(args, "mode", None) is not None:
         from qpgait.online import WalkerSettings
 

@@ -254,6 +254,16 @@ def test_short_walk_of_the_chapter_robot_stays_upright(tmp_path, models):
     assert abs(m["lateral_drift_m"]) < 0.01 and m["foot_slip_max_m"] < 0.005
     assert m["tilt_max_rad"] < 0.1
     assert m["single_contact_s"] > 0.5 and m["cop_on_edge_s"] < 0.1 * m["single_contact_s"]
+    assert m["stabilizer"]["enabled"] is False  # the replay checks the plan open loop
+    # closed loop (the stabilizer): the same walk, upright as well, with small ZMP shifts
+    from qpgait.sim.stabilizer import StabilizerSettings
+
+    closed = simulate_run(
+        run, SimSettings(settle=0.3, hold=0.5, stabilizer=StabilizerSettings()), sim_model=models["paper24"]
+    )
+    mc = closed.metrics
+    assert closed.upright and 0.9 <= mc["distance_ratio"] <= 1.1 and mc["foot_slip_max_m"] < 0.005
+    assert mc["stabilizer"]["enabled"] and 0 < mc["stabilizer"]["shift_rms_m"] < 0.02
 
 
 # ------------------------------------------------------------------------------ the CLI

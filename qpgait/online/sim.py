@@ -51,7 +51,7 @@ import pinocchio as pin
 from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
-from qpgait.sim.stabilizer import BalanceReference, Contact, DcmStabilizer, StabilizerSettings
+from qpgait.sim.stabilizer import BalanceReference, Contact, DcmStabilizer, StabilizerSettings, measured_feet
 
 __all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
 
@@ -216,6 +216,8 @@ class TickFeedforward:
         ]
         self.contacts.append(len(in_contact))
         feet = [data.oMf[self.foot[s]].translation.copy() for s in in_contact]
+        yaws = [math.atan2(data.oMf[self.foot[s]].rotation[1, 0], data.oMf[self.foot[s]].rotation[0, 0])
+                for s in in_contact]  # fmt: skip
         share = np.ones(len(in_contact))
         if in_contact:
             pin.computeJointJacobians(model, data, q1)
@@ -239,7 +241,7 @@ class TickFeedforward:
             data.com[0].copy(),
             data.vcom[0].copy(),
             tuple(
-                Contact(side, Jc[6 * i : 6 * i + 6, 6:].copy(), float(share[i]), feet[i])
+                Contact(side, Jc[6 * i : 6 * i + 6, 6:].copy(), float(share[i]), feet[i], yaws[i])
                 for i, side in enumerate(in_contact)
             ),
         )
@@ -314,9 +316,10 @@ class _Physics:
             return None
         mujoco, model, data, sim = self.mujoco, self.model, self.data, self.sim
         mujoco.mj_subtreeVel(model, data)
-        feet = {s: data.site_xpos[sim.foot_site[s]] for s in SIDES}
+        feet, yaws = measured_feet(data, sim)
+        body = sim.base_body
         return self.stabilizer.torques(
-            r.balance, data.subtree_com[sim.base_body], data.subtree_linvel[sim.base_body], feet, self.floor_z
+            r.balance, data.subtree_com[body], data.subtree_linvel[body], feet, self.floor_z, yaws
         )
 
     def ctrl(self, r: _Ref, *, at_rest: bool = False) -> np.ndarray:
@@ -646,19 +649,7 @@ def _online_metrics(
                 "heading_error_vs_command_rad": float(yaw_sim - yaw_cmd),
             }
         )
-    stab = phys.stabilizer
-    shifts = np.asarray(stab.shifts, dtype=float).reshape(-1, 2)
-    norms = np.hypot(shifts[:, 0], shifts[:, 1])
-    out["stabilizer"] = {
-        "enabled": stab.settings.enabled,
-        "dcm_gain": stab.settings.dcm_gain,
-        "max_shift_m": stab.settings.max_shift,
-        "shift_rms_m": float(np.sqrt(np.mean(norms**2))) if norms.size else None,
-        "shift_max_m": float(norms.max()) if norms.size else None,
-        "at_max_shift_fraction": float(np.mean(norms >= stab.settings.max_shift * (1 - 1e-9)))
-        if norms.size
-        else None,
-    }
+    out["stabilizer"] = phys.stabilizer.summary()
     both = [o.elapsed_s + f for o, f in zip(outputs, ff.times_s[-len(outputs) :])] if outputs else []
     out["timing"] = {
         "walker_tick": latency_stats([o.elapsed_s for o in outputs]),

@@ -71,6 +71,8 @@ def _settings(args: argparse.Namespace):
 
     model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
     settings = OnlineSimSettings(model=model, feedforward=not args.no_feedforward)
+    if args.no_stabilizer and args.stabilizer:
+        raise InputError("--stabilizer and --no-stabilizer: give one", field="--no-stabilizer")
     if args.no_stabilizer:
         from qpgait.sim.stabilizer import StabilizerSettings
 

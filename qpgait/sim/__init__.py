@@ -1,4 +1,5 @@
-"""Replay a solved run in MuJoCo, open loop, and check that the walk is dynamically sound.
+"""Replay a solved run in MuJoCo, open loop (or closed by the balance stabilizer of
+:mod:`qpgait.sim.stabilizer`), and check that the walk is dynamically sound.
 
 ``simulate_run(run_dir)`` reads a run directory written by ``qpgait run``, converts the run's
 robot into a MuJoCo model (:func:`build_sim_model`: MuJoCo's own URDF importer, a free-floating
@@ -34,12 +35,14 @@ from qpgait.sim.model import (
 )
 from qpgait.sim.outputs import SIM_CSV, SIM_JSON, SIM_PNG, plot_sim, write_sim_outputs
 from qpgait.sim.replay import SimResult, SimSettings, joint_targets, replay, simulate_run
+from qpgait.sim.stabilizer import DcmStabilizer, StabilizerSettings
 
 __all__ = [
     "MUJOCO_HINT",
     "SIM_CSV",
     "SIM_JSON",
     "SIM_PNG",
+    "DcmStabilizer",
     "ModelSettings",
     "MujocoMissingError",
     "ServoGains",
@@ -47,6 +50,7 @@ __all__ = [
     "SimResult",
     "SimSettings",
     "SoleBox",
+    "StabilizerSettings",
     "build_sim_model",
     "joint_loads",
     "joint_targets",

@@ -44,6 +44,12 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="servos without the run's inverse-dynamics torques (torques.csv) fed forward",
     )
+    p.add_argument(
+        "--stabilizer",
+        action="store_true",
+        help="close the loop with the balance stabilizer (DCM feedback on the contact moments; "
+        "the default with --online); without it the run is replayed open loop",
+    )
     p.set_defaults(func=cmd_simulate)
     from qpgait.online.sim_cli import add_online_arguments  # --online: the online walker in the loop
 
@@ -57,6 +63,10 @@ def _settings(args: argparse.Namespace):
 
     model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
     settings = SimSettings(model=model, feedforward=not getattr(args, "no_feedforward", False))
+    if getattr(args, "stabilizer", False):
+        from qpgait.sim.stabilizer import StabilizerSettings
+
+        settings = replace(settings, stabilizer=StabilizerSettings())
     changes = {k: getattr(args, k) for k in ("settle", "hold") if getattr(args, k) is not None}
     return replace(settings, **changes) if changes else settings
 

@@ -30,6 +30,7 @@ import numpy as np
 
 from qpgait.errors import InputError
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
+from qpgait.sim.stabilizer import DcmStabilizer, StabilizerSettings, measured_feet
 
 log = logging.getLogger(__name__)
 
@@ -56,6 +57,9 @@ class SimSettings:
         cop_period: sample period of the contacts' centre of pressure [s].
         model: how the robot becomes a MuJoCo model.
         feedforward: add the run's inverse-dynamics torques (``torques.csv``) to the servos.
+        stabilizer: the balance stabilizer (:mod:`qpgait.sim.stabilizer`); off by default: the
+            replay checks the plan open loop (``qpgait simulate --stabilizer`` turns it on).
+        control_period: the stabilizer's period [s] (a whole number of physics steps).
     """
 
     settle: float = 0.5
@@ -68,9 +72,11 @@ class SimSettings:
     cop_period: float = 0.002
     model: ModelSettings = field(default_factory=ModelSettings)
     feedforward: bool = True
+    stabilizer: StabilizerSettings = field(default_factory=lambda: StabilizerSettings(enabled=False))
+    control_period: float = 0.005
 
     def __post_init__(self) -> None:
-        positive = ("tilt_limit", "height_ratio_limit", "record_period", "cop_period")
+        positive = ("tilt_limit", "height_ratio_limit", "record_period", "cop_period", "control_period")
         check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=positive)
         if self.interpolation not in INTERPOLATIONS:
             raise InputError(
@@ -300,10 +306,24 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
     fall_index: int | None = None
     fall_reason = ""
     stop = n
+    stab = DcmStabilizer(robot.mass, 9.81, settings.stabilizer)
+    balance = stabilizer_references(robot, run, Q, times, settings) if settings.stabilizer.enabled else None
+    every = max(1, int(round(settings.control_period / dt)))
+    extra = None
     wall = _time.perf_counter()
     for k in range(n):
         rec_qpos[k] = data.qpos
-        data.ctrl[act] = ctrl[k]
+        if balance is not None and k % every == 0:  # the stabilizer, once per control period
+            tc, refs = balance
+            j = min(max(int(round((t[k] - tc[0]) / settings.control_period)), 0), len(refs) - 1)
+            mujoco.mj_subtreeVel(model, data)
+            p_feet, yaws = measured_feet(data, sim)
+            extra = stab.torques(
+                refs[j], data.subtree_com[sim.base_body], data.subtree_linvel[sim.base_body], p_feet, floor_z,
+                yaws,
+            )  # fmt: skip
+            extra = None if extra is None else extra / sim.gains.kp
+        data.ctrl[act] = ctrl[k] if extra is None else ctrl[k] + extra
         mujoco.mj_step(model, data)
         rec_sites[k] = data.site_xpos[site_ids]  # computed in the step from the state at t[k]
         rec_sole_z[k] = data.site_xmat[sole_ids, 8]
@@ -379,6 +399,7 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
         metrics={},
     )
     end = fall_index + 1 if fall_index is not None else stop
+    stabilizer = stab.summary()
     result.metrics = replay_metrics(
         sim,
         run,
@@ -393,7 +414,30 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
         sole_tilt=sole_tilt,
         wall_time=wall,
     )
+    result.metrics["stabilizer"] = stabilizer
     return result
+
+
+def stabilizer_references(robot: Any, run: Any, Q: np.ndarray, times: np.ndarray, settings: SimSettings):
+    """The stabilizer's references of a run, one per control period over its knots: ``(times
+    [s], BalanceReference list)`` — the plan's joint targets resampled at the control period and
+    put through the per-tick inverse dynamics of the online loop
+    (:class:`qpgait.online.sim.TickFeedforward`: the base from the stance foot, CoM and its
+    velocity, the soles on the floor, their Jacobians and load shares)."""
+    from qpgait.online.sim import TickFeedforward
+    from qpgait.viewer.motion import initial_stance_pose
+
+    period = settings.control_period
+    tc = times[0] + period * np.arange(int(np.floor((times[-1] - times[0]) / period + 1e-9)) + 2)
+    q_c, _ = joint_targets(times, Q, tc, settings.interpolation)
+    idx = np.clip(np.searchsorted(times, tc, side="right") - 1, 0, len(times) - 1)
+    stance = [run.stance[i] for i in idx]
+    ff = TickFeedforward(robot, period, initial_stance_pose(robot, run, Q[0]))
+    refs = []
+    for k in range(len(tc)):
+        ff.push(q_c[k], stance[k])
+        refs.append(ff.last_balance)  # of tick k − 1 (the first push: tick 0 at rest)
+    return tc[:-1], refs[1:]
 
 
 # ----------------------------------------------------------------------------------- measures

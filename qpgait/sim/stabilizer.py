@@ -33,18 +33,19 @@ import numpy as np
 
 from qpgait.sim.model import check_numbers
 
-__all__ = ["BalanceReference", "Contact", "DcmStabilizer", "StabilizerSettings"]
+__all__ = ["BalanceReference", "Contact", "DcmStabilizer", "StabilizerSettings", "measured_feet"]
 
 
 class Contact(NamedTuple):
     """A sole in contact in the reference: side, its Jacobian's joint columns (6 × nq,
     LOCAL_WORLD_ALIGNED at the foot frame), its share of the load, the foot frame's world
-    position [m] (3,)."""
+    position [m] (3,) and heading [rad]."""
 
     side: str
     J_joints: np.ndarray
     share: float
     p_world_foot: np.ndarray
+    yaw: float = 0.0
 
 
 class BalanceReference(NamedTuple):
@@ -103,10 +104,13 @@ class DcmStabilizer:
         v_world_com: np.ndarray,
         p_world_feet: dict[str, np.ndarray],
         floor_z: float = 0.0,
+        yaw_world_feet: dict[str, float] | None = None,
     ) -> np.ndarray | None:
         """Joint torques [N·m] (nq,) to add to the feedforward, from the measured CoM [m], CoM
-        velocity [m/s] and foot-frame positions [m] (side → (3,)); None when it does nothing
-        (disabled, or the reference has no contact)."""
+        velocity [m/s], foot-frame positions [m] (side → (3,)) and headings [rad] (side → yaw;
+        None: as the reference's); None when it does nothing (disabled, or the reference has no
+        contact). The measured DCM relative to the support is turned by the heading the main
+        support sole slipped by, into the reference's frame, before it is compared."""
         s = self.settings
         if not s.enabled or not ref.contacts:
             return None
@@ -117,6 +121,12 @@ class DcmStabilizer:
         support = sum(c.share * np.asarray(p_world_feet[c.side])[:2] for c in ref.contacts)
         xi_ref = ref.p_world_com[:2] + ref.v_world_com[:2] / omega - support_ref
         xi = np.asarray(p_world_com)[:2] + np.asarray(v_world_com)[:2] / omega - support
+        if yaw_world_feet is not None:
+            main = max(ref.contacts, key=lambda c: c.share)
+            turn = main.yaw - yaw_world_feet[main.side]
+            turn = math.atan2(math.sin(turn), math.cos(turn))
+            c, s_ = math.cos(turn), math.sin(turn)
+            xi = np.array([c * xi[0] - s_ * xi[1], s_ * xi[0] + c * xi[1]])
         shift = s.dcm_gain * (xi - xi_ref)
         norm = float(np.hypot(shift[0], shift[1]))
         if norm > s.max_shift:
@@ -130,3 +140,29 @@ class DcmStabilizer:
             wrench = np.array([0.0, 0.0, 0.0, mg * shift[1], -mg * shift[0], 0.0]) * c.share
             tau -= c.J_joints.T @ wrench
         return tau
+
+    def summary(self) -> dict:
+        """What it did (for ``sim.json``): its settings, the ZMP shifts' rms and largest [m], the
+        fraction of its periods at ``max_shift``."""
+        norms = np.array([math.hypot(s[0], s[1]) for s in self.shifts])
+        st = self.settings
+        return {
+            "enabled": st.enabled,
+            "dcm_gain": st.dcm_gain,
+            "max_shift_m": st.max_shift,
+            "shift_rms_m": float(np.sqrt(np.mean(norms**2))) if norms.size else None,
+            "shift_max_m": float(norms.max()) if norms.size else None,
+            "at_max_shift_fraction": (
+                float(np.mean(norms >= st.max_shift * (1 - 1e-9))) if norms.size else None
+            ),
+        }
+
+
+def measured_feet(data, sim) -> tuple[dict[str, np.ndarray], dict[str, float]]:
+    """The MuJoCo state's foot frames: side → world position [m] (3,), side → heading [rad]."""
+    pos, yaw = {}, {}
+    for side, site in sim.foot_site.items():
+        pos[side] = data.site_xpos[site]
+        R = data.site_xmat[site]
+        yaw[side] = math.atan2(R[3], R[0])
+    return pos, yaw

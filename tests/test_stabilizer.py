@@ -93,3 +93,23 @@ def test_the_feedforward_sees_the_swing_foot_leave_the_floor():
     single = [k for k in seen if len(k) == 1]
     assert single and seen.get(("left", "right"), 0) + sum(seen[k] for k in single) == sum(seen.values())
     assert sum(seen[k] for k in single) > 0.5 * sum(seen.values())  # mostly single support in a step
+
+
+def test_a_sole_that_turned_is_not_an_error_either():
+    """The robot turned 0.2 rad about its stance sole (a yaw slip) with its CoM over that sole as in
+    the reference: measured in the reference's frame, no correction; measured without the
+    headings, the same state looks like an error."""
+    J = np.eye(6, 8)
+    foot = np.array([0.0, 0.1, 0.0])
+    ref = BalanceReference(np.array([0.03, 0.08, 0.6]), np.array([0.1, -0.05, 0.0]),
+                           (Contact("left", J, 1.0, foot, 0.3),))  # fmt: skip
+    turn = 0.2
+    c, s = np.cos(turn), np.sin(turn)
+    R = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    com = foot + R @ (ref.p_world_com - foot)
+    vel = R @ ref.v_world_com
+    stab = DcmStabilizer(MASS, G)
+    tau = stab.torques(ref, com, vel, {"left": foot}, yaw_world_feet={"left": 0.3 + turn})
+    assert np.abs(tau).max() < 1e-9
+    stab.torques(ref, com, vel, {"left": foot})
+    assert np.hypot(*stab.last_shift) > 1e-3

@@ -293,6 +293,14 @@ def test_cli_writes_everything_and_exits_0_upright(tmp_path, capsys):
     assert rows[0] == ["time", *BASE_COLUMNS, *robot_by_name("paper24").joint_names]
     t = np.array([float(r[0]) for r in rows[1:]])
     assert t[0] == pytest.approx(-0.2) and t[-1] == pytest.approx(1.3) and np.allclose(np.diff(t)[:-1], 0.01)
+    assert doc["stabilizer"]["enabled"] is False
+    # closed loop on request: standing, the stabilizer has next to nothing to do
+    closed = tmp_path / "closed"
+    args = ["simulate", str(run), "--out", str(closed), "--settle", "0.2", "--hold", "0.3", "--no-figures"]
+    assert main([*args, "--stabilizer"]) == 0
+    capsys.readouterr()
+    stab = json.loads((closed / SIM_JSON).read_text())["stabilizer"]
+    assert stab["enabled"] is True and stab["shift_max_m"] < 0.005
 
 
 def test_cli_fallen_exits_1_with_everything_written(tmp_path, capsys):

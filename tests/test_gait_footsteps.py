@@ -240,3 +240,11 @@ def test_bad_initial_feet():
     with pytest.raises(ParameterError) as info:
         Foothold("left", np.nan, 0)
     assert info.value.field == "x"
+
+
+def test_foothold_inverse_transform():
+    from qpgait.gait import Foothold
+
+    for x, y, yaw in ((0.3, -0.2, 0.7), (-1.0, 2.0, -3.0), (0.0, 0.0, 0.0)):
+        f = Foothold("left", x, y, yaw)
+        assert np.allclose(f.T_inverse @ f.T, np.eye(4), atol=1e-14)

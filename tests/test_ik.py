@@ -508,3 +508,22 @@ def test_error_record_and_pose_agree_with_measuring_again(name):
         for a, b in ((pose.T_world_base, ws.T_world_base), (pose.T_world_stance, ws.T_world_stance),
                      (pose.T_world_swing, ws.T_world_swing), (pose.p_world_com, ws.p_world_com)):  # fmt: skip
             assert np.allclose(a, b, atol=1e-14)
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_stance_switch_keeps_the_landing_foot_where_it_is(name):
+    """Re-rooting at the swing foot roots the IK at that foot's world pose (the kinematics' own),
+    and the posture's world state does not move; a side that is not left/right is refused."""
+    robot = robot_by_name(name)
+    ik = make_solver("qp", robot, load_task_stack("fjacobian"))
+    T = np.eye(4)
+    T[:3, 3] = [0.1, -0.3, 0.0]
+    ik.start(robot.q_home + 0.02, "left", T)
+    before = ik.pose()
+    ik.set_stance("right")
+    after = ik.pose()
+    np.testing.assert_allclose(ik.T_world_stance, before.T_world_swing, atol=1e-14)
+    np.testing.assert_allclose(after.T_world_base, before.T_world_base, atol=1e-12)
+    np.testing.assert_allclose(after.p_world_com, before.p_world_com, atol=1e-12)
+    with pytest.raises(InputError, match="stance"):
+        ik.set_stance("middle")

@@ -101,6 +101,20 @@ class Foothold:
         T[:3, 3] = self.position
         return T
 
+    @property
+    def T_inverse(self) -> np.ndarray:
+        """Homogeneous transform sole frame → world (4×4): the inverse of :attr:`T`."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        x, y = self.x, self.y
+        return np.array(
+            [
+                [c, s, 0.0, -(c * x + s * y)],
+                [-s, c, 0.0, s * x - c * y],
+                [0.0, 0.0, 1.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+            ]
+        )
+
     def in_frame_of(self, other: Foothold) -> tuple[float, float, float]:
         """This foothold expressed in ``other``'s sole frame: ``(x, y, yaw)`` [m, m, rad]."""
         c, s = math.cos(other.yaw), math.sin(other.yaw)

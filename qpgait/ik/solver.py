@@ -212,8 +212,13 @@ class StanceIK(WalkingIK):
         if stance == self.stance:
             return
         self._refresh()
-        data = self.kin.data
-        T_new = self.kin.T_world_base @ data.oMf[self.robot.frame_ids[f"{stance}_foot"]].homogeneous
+        kin = self.kin
+        if stance == kin.swing:  # the swing foot lands: its world pose is the kinematics' already
+            T_new = np.eye(4)
+            T_new[:3, :3] = kin.R_world_swing
+            T_new[:3, 3] = kin.W[0]
+        else:
+            raise ParameterError(f"got {stance!r}; allowed: left, right", field="stance")
         self.stance = stance
         self.T_world_stance = T_new
         self._fresh = False

@@ -600,7 +600,7 @@ class Walker:
         T_root = getattr(self.ik, "T_world_stance", None)
         if T_root is None:
             T_root = self.ik.pose().T_world_stance
-        self._T_corr = T_root @ np.linalg.inv(foot.T)
+        self._T_corr = T_root @ foot.T_inverse
         self._frame_cache = None
 
     def targets_at(self, t: float) -> tuple[Targets, str, str, int]:

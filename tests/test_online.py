@@ -307,3 +307,24 @@ def test_knots_mode_spreads_each_knot_over_its_periods():
     assert busy <= 0.01 * len(after_start), busy
     assert sum(1 for n in after_start if n == 1) >= 0.8 * len(after_start)  # eight of nine periods
     assert outside == []
+
+
+def test_the_learned_zmp_correction_covers_the_closing_step():
+    """Once the ZMP learner has observations, the preview's reference is corrected on every step
+    to come — the closing step of a stop too (it is not learned from, but corrected)."""
+    walker, _setup = Walker.from_scenario("scenarios/g1_walk.yaml")
+    walker.command(0.118)
+    walker.start()
+    while walker.t < 4.0:
+        walker.tick()
+    walker.stop()
+    closing = None
+    while walker.walking and closing is None:
+        walker.tick()
+        closing = next((p.step for p in walker.plan.planned if p.closing), None)
+    assert closing is not None and walker.zmp_learner.observations > 0
+    walker._refresh_reference(walker._k)
+    times = (walker._ref_k0 + np.arange(len(walker._ref))) * walker.dt_p
+    inside = (times > closing.t_start) & (times < closing.t_end)
+    assert inside.any()
+    assert np.abs(walker._ref - walker._ref_raw)[inside].max() > 1e-4

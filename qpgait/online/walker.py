@@ -435,8 +435,11 @@ class Walker:
         self._ref = self._ref_raw = self.plan.zmp(times)
         learner = getattr(self, "zmp_learner", None)
         if learner is not None and self.plan.walking and learner.observations:
-            regular = [p.step for p in self.plan.planned if not p.closing]  # (a closing step is not)
-            self._ref = self._ref_raw - learner.correction(times, regular)
+            # every step gets the correction of its swing side's profile, the closing step too
+            # (it is not learned from — feet alongside — but its swing leg and upper body err as
+            # a regular step's do: on the G1, with it the last step no longer tips the robot)
+            steps = [p.step for p in self.plan.planned]
+            self._ref = self._ref_raw - learner.correction(times, steps)
 
     def _replan(self, t_plan: float) -> None:
         c0 = _clock()

@@ -38,7 +38,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from qpgait import __version__
+from qpgait import __version__, interrupts
 from qpgait.errors import InputError
 from qpgait.sweep.metrics import feasible
 from qpgait.sweep.points import Point
@@ -238,9 +238,15 @@ class _Recorder:
         previous = self.store.rows.get(point.point_id)
         if previous is not None and previous["status"] != "ok":
             self.failed -= 1
-        stored = self.store.add(_with_params(self.spec, point, row))
-        self.ran += 1
-        self.failed += stored["status"] != "ok"
+        # the row, written (and synced) to results.csv, and the session's count of it go together:
+        # a Ctrl-C in between would leave a row that sweep.json's "points_run" does not count
+        guard = interrupts.current
+        with guard.deferred() if guard is not None else contextlib.nullcontext():
+            stored = self.store.add(_with_params(self.spec, point, row))
+            self.ran += 1
+            self.failed += stored["status"] != "ok"
+        if guard is not None:
+            guard.check()  # (a signal that came during the write stops the sweep now)
         self.store.write_parquet()
         self.report(stored)
 

@@ -10,7 +10,7 @@ from qpgait.ik import load_task_stack, make_solver
 from qpgait.ik.qp import BoxFirstBackend, DaqpBackend
 from qpgait.ik.solver import _inside
 from tests.conftest import robot_by_name
-from tests.test_ik import shifted_targets
+from tests.test_ik import march_with_daqp, shifted_targets
 
 
 def _box_qp(rng, n=12, m=9):
@@ -115,17 +115,7 @@ def test_plain_qp_with_bounds_active_for_many_updates_equals_daqp(name):
     stack = load_task_stack("fjacobian")
     s = robot.leg_length / 0.281
     tg = shifted_targets(robot, dx=0.3 * s, dcom=0.1 * s)
-    fast = make_solver("qp", robot, stack, {"reuse_jacobian": False})
-    ref = make_solver("qp:daqp", robot, stack)
-    for ik in (fast, ref):
-        ik.start(robot.q_home, "left", np.eye(4))
-    for _ in range(12):
-        fast.update(tg)
-        ref.update(tg)
-        np.testing.assert_allclose(fast.q, ref.q, atol=1e-9)
-        assert np.all(fast.q >= robot.q_min) and np.all(fast.q <= robot.q_max)
-        fast.warm_start(ref.q)  # the next update from the same posture (see test_ik's twin)
-    step = fast.step
+    step = march_with_daqp(robot, stack, tg, 12).step
     # (with equality rows, as Talos's stack has here, the QP goes to daqp; else the active-set step)
     assert step.active_set_solves + step.fallback_solves > 0
     if name == "paper24":

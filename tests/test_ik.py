@@ -385,6 +385,23 @@ def test_frame_task_validation():
         parse_task_stack({"frames": {"com": {"frame": "l_hand"}}})
 
 
+def march_with_daqp(robot, stack, targets, updates: int):
+    """Plain `qp` (no reused Jacobian) and `qp:daqp` from home towards ``targets``, ``updates``
+    times, each update from the same posture (daqp's last); asserts after every update that both
+    give the same posture, inside the joint limits. Returns the `qp` solver."""
+    fast = make_solver("qp", robot, stack, {"reuse_jacobian": False})
+    ref = make_solver("qp:daqp", robot, stack)
+    for ik in (fast, ref):
+        ik.start(robot.q_home, "left", np.eye(4))
+    for _ in range(updates):
+        fast.update(targets)
+        ref.update(targets)
+        np.testing.assert_allclose(fast.q, ref.q, atol=1e-9)
+        assert np.all(fast.q >= robot.q_min) and np.all(fast.q <= robot.q_max)
+        fast.warm_start(ref.q)  # the next update from the same posture
+    return fast
+
+
 @pytest.mark.parametrize("name", ["paper24", "talos"])
 def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
     """`qp` (fused unconstrained step; with a bound hit, the active-set step checked against the
@@ -397,16 +414,7 @@ def test_plain_qp_fast_path_equals_daqp_with_and_without_active_bounds(name):
     counts = []
     for dx in (0.005 * s, 0.3 * s):  # reachable (no bound active), then far (bounds active)
         tg = shifted_targets(robot, dx=dx, dcom=dx / 3)
-        fast = make_solver("qp", robot, stack, {"reuse_jacobian": False})
-        ref = make_solver("qp:daqp", robot, stack)
-        for ik in (fast, ref):
-            ik.start(robot.q_home, "left", np.eye(4))
-        for _ in range(6):
-            fast.update(tg)
-            ref.update(tg)
-            np.testing.assert_allclose(fast.q, ref.q, atol=1e-9)
-            fast.warm_start(ref.q)
-        step = fast.step
+        step = march_with_daqp(robot, stack, tg, 6).step
         counts.append((step.fast_solves, step.fallback_solves + step.active_set_solves))
     assert counts[0] == (6, 0)  # nothing active: the unconstrained step every time
     assert counts[1][1] > 0  # a bound active: the QP with its active bounds solved

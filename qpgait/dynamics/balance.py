@@ -35,7 +35,14 @@ from qpgait.robot import Robot
 
 log = logging.getLogger(__name__)
 
-__all__ = ["CONTACT_HEIGHT", "BalanceReport", "analyse_balance", "polygon_margin", "support_polygon"]
+__all__ = [
+    "CONTACT_HEIGHT",
+    "BalanceReport",
+    "analyse_balance",
+    "load_shares",
+    "polygon_margin",
+    "support_polygon",
+]
 
 CONTACT_HEIGHT = 1e-3
 """A sole within this height [m] of the ground (and level within 0.05 rad) is in contact."""
@@ -63,7 +70,7 @@ def _hull(points: np.ndarray) -> np.ndarray:
     return np.array(lower[:-1] + upper[:-1])
 
 
-def _load_shares(p: np.ndarray, centres: list[np.ndarray]) -> np.ndarray:
+def load_shares(p: np.ndarray, centres: list[np.ndarray]) -> np.ndarray:
     """Share of the weight on each of two soles: linear in the ZMP's position along their axis."""
     a, b = centres
     d = b - a
@@ -271,7 +278,7 @@ def analyse_balance(
             )
             A = Jc[:, :6].T  # (6, 6 n_contacts): the base rows of Jcᵀ
             if len(in_contact) == 2:
-                share = _load_shares(zmp[i], [data.oMf[sole_ids[s]].translation[:2] for s in in_contact])
+                share = load_shares(zmp[i], [data.oMf[sole_ids[s]].translation[:2] for s in in_contact])
                 w = np.repeat(np.maximum(share, 1e-3), 6)  # weight of each contact's wrench
                 AW = A * w  # = A W, W = diag(w): λ = W Aᵀ (A W Aᵀ)⁻¹ b minimises Σ |λ_k|² / w_k
                 lam = w * (A.T @ np.linalg.lstsq(AW @ A.T, tau[:6], rcond=None)[0])

@@ -14,14 +14,12 @@ of :func:`qpgait.sim.build_sim_model` with the walker's joint targets:
   differences, which need the posture of the tick after it.
 * **Servos** as the offline replay's (:mod:`qpgait.sim.replay`): MuJoCo position actuators fed
   ``ctrl = q_ref + (kd / kp) q̇_ref + τ_ff / kp``, i.e. ``τ = τ_ff + kp (q_ref − q) + kd (q̇_ref − q̇)``.
-* **Feedforward** (:class:`TickFeedforward`), per tick, from the walker's own reference only: the
-  base pose is placed from the walker's stance foot (held where it landed, switched at each
-  support change, as :func:`qpgait.dynamics.knot_base_poses` does), the free-flyer velocity and
-  acceleration are central differences on the configuration manifold over the last three ticks,
-  pinocchio's RNEA gives the generalised forces, and the contact wrenches at the soles in contact
-  (within 1 mm of the floor and level, as :func:`qpgait.dynamics.analyse_balance`) balance the
-  base's six equations — in double support loaded in proportion to the multibody ZMP's position
-  between the soles. The joint torques that remain are the feedforward.
+* **Feedforward** (:class:`qpgait.sim.feedforward.TickFeedforward`, re-exported here), per
+  tick, from the walker's own reference only: the base placed from the walker's stance foot,
+  the free-flyer velocity and acceleration by central differences over the last three ticks,
+  pinocchio's RNEA, and the contact wrenches of the soles on the floor balancing the base's six
+  equations (split by the multibody ZMP in double support). The joint torques that remain are
+  the feedforward.
 * **Stabilizer** (:mod:`qpgait.sim.stabilizer`, on by default; ``--no-stabilizer`` for the
   open loop): once per control period the measured divergent component of motion (CoM from the
   physics), relative to the soles in contact, is compared with the reference's and the ZMP moved
@@ -46,21 +44,17 @@ from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
-import pinocchio as pin
 
 from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
+from qpgait.sim.feedforward import TickFeedforward
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
-from qpgait.sim.stabilizer import BalanceReference, Contact, DcmStabilizer, StabilizerSettings, measured_feet
+from qpgait.sim.stabilizer import BalanceReference, DcmStabilizer, StabilizerSettings, measured_feet
 
 __all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
 
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
-
-CONTACT_HEIGHT = 1e-3
-"""A sole within this height [m] of the floor (and level within 0.05 rad) carries load."""
-
 
 @dataclass(frozen=True)
 class OnlineSimSettings:
@@ -103,168 +97,6 @@ class OnlineSimSettings:
         check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=(
             "tilt_limit", "height_ratio_limit", "record_period", "cop_period", "jump_acceleration",
         ))  # fmt: skip
-
-
-# ----------------------------------------------------------------------------------- feedforward
-class TickFeedforward:
-    """Per-tick inverse dynamics of the walker's reference: joint torques to feed forward.
-
-    Call :meth:`push` with every tick's joint posture and stance side (in tick order, one control
-    period ``dt`` apart); it returns the reference of the tick *before* it (the central
-    differences need the tick after): ``(T_world_base, q_dot, tau)`` of that tick.
-
-    Args:
-        robot: the robot.
-        dt: control period [s].
-        T_world_stance0: world pose of the first tick's stance sole (4×4); the floor is z = 0.
-        model: the robot's free-flyer model (:meth:`~qpgait.robot.Robot.floating_model`), if built.
-        jump_acceleration: a tick whose base acceleration exceeds this [m/s²] is a jump of the
-            reference, not a motion (the walker's start, when the CoM target starts at its
-            pre-roll offset): its velocity and acceleration are taken as zero (:attr:`jumps`
-            counts them).
-    """
-
-    def __init__(
-        self,
-        robot,
-        dt: float,
-        T_world_stance0: np.ndarray,
-        model: pin.Model | None = None,
-        *,
-        jump_acceleration: float = 9.81,
-    ):
-        self.robot = robot
-        self.dt = float(dt)
-        self.jump_acceleration = float(jump_acceleration)
-        self.jumps = 0
-        self.model = model or robot.floating_model()
-        self.data = self.model.createData()
-        self.mass = float(sum(I.mass for I in self.model.inertias))
-        self.g = -np.asarray(self.model.gravity.linear)  # (0, 0, 9.81)
-        self.foot = {s: self.model.getFrameId(robot.frames[f"{s}_foot"]) for s in SIDES}
-        self._T_stance = np.asarray(T_world_stance0, dtype=float).copy()
-        self._stance: str | None = None
-        self._window: list[tuple[np.ndarray, np.ndarray]] = []  # (free-flyer q, T_world_base)
-        self._q_ff = pin.neutral(self.model)
-        self.times_s: list[float] = []
-        self.contacts: list[int] = []
-        self.last_balance: BalanceReference | None = None  # of the tick push() last returned
-
-    def _fk_foot(self, q_joints: np.ndarray, side: str) -> np.ndarray:
-        """Pose of ``side``'s foot frame in the base frame at posture ``q_joints`` (4×4)."""
-        q = self._q_ff
-        q[:7] = (0, 0, 0, 0, 0, 0, 1)
-        q[7:] = q_joints
-        pin.forwardKinematics(self.model, self.data, q)
-        return pin.updateFramePlacement(self.model, self.data, self.foot[side]).homogeneous
-
-    def base_pose(self, q_joints: np.ndarray, stance: str) -> np.ndarray:
-        """World pose of the base (4×4) with ``stance`` held where it is (switched at landing)."""
-        if self._stance is not None and stance != self._stance:
-            # the swing foot landed at the previous tick: it becomes the root where it is
-            q_prev, T_base_prev = self._window[-1][0][7:], self._window[-1][1]
-            self._T_stance = T_base_prev @ self._fk_foot(q_prev, stance)
-        self._stance = stance
-        return self._T_stance @ np.linalg.inv(self._fk_foot(q_joints, stance))
-
-    def push(self, q_joints: np.ndarray, stance: str):
-        """Add a tick's posture [rad] (nq,) and stance side; return the previous tick's
-        ``(T_world_base (4×4), q̇ [rad/s] (nq,), τ_ff [N·m] (nq,))``; for the first tick, that
-        tick's own at rest (static torques: the robot stands there before it)."""
-        c0 = _clock()
-        T = self.base_pose(np.asarray(q_joints, dtype=float), stance)
-        qf = np.empty(self.model.nq)
-        qf[:3] = T[:3, 3]
-        qf[3:7] = pin.Quaternion(T[:3, :3]).coeffs()
-        qf[7:] = q_joints
-        if self._window and qf[3:7] @ self._window[-1][0][3:7] < 0:
-            qf[3:7] *= -1
-        if not self._window:  # the first tick: at rest there before it
-            self._window = [(qf, T), (qf, T)]
-            v, tau = self.inverse_dynamics(qf, qf, qf)
-            self.times_s.append(_clock() - c0)
-            return T, v, tau
-        self._window.append((qf, T))
-        del self._window[:-3]
-        (q0, _), (q1, T1), (q2, _) = self._window
-        out = self.inverse_dynamics(q0, q1, q2)
-        self.times_s.append(_clock() - c0)
-        return T1, out[0], out[1]
-
-    def inverse_dynamics(self, q0: np.ndarray, q1: np.ndarray, q2: np.ndarray):
-        """Joint velocity [rad/s] and feedforward torque [N·m] at the middle of three free-flyer
-        configurations ``dt`` apart."""
-        model, data, dt = self.model, self.data, self.dt
-        d0 = pin.difference(model, q0, q1)
-        d1 = pin.difference(model, q1, q2)
-        v = (d0 + d1) / (2 * dt)
-        a = (d1 - d0) / (dt * dt)
-        if float(np.linalg.norm(a[:3])) > self.jump_acceleration:
-            # a jump of the reference (not a motion the robot can make): the servos take it as a
-            # position step; no velocity reference, no inertial feedforward
-            self.jumps += 1
-            v[:] = 0.0
-            a[:] = 0.0
-        tau = pin.rnea(model, data, q1, v, a)
-        # (rnea works in local frames: data.oMi is not the placement at q1 until this)
-        pin.framesForwardKinematics(model, data, q1)
-        in_contact = [
-            s
-            for s in SIDES
-            if data.oMf[self.foot[s]].translation[2] < CONTACT_HEIGHT
-            and data.oMf[self.foot[s]].rotation[2, 2] > math.cos(0.05)
-        ]
-        self.contacts.append(len(in_contact))
-        feet = [data.oMf[self.foot[s]].translation.copy() for s in in_contact]
-        yaws = [math.atan2(data.oMf[self.foot[s]].rotation[1, 0], data.oMf[self.foot[s]].rotation[0, 0])
-                for s in in_contact]  # fmt: skip
-        share = np.ones(len(in_contact))
-        if in_contact:
-            pin.computeJointJacobians(model, data, q1)
-            Jc = np.vstack(
-                [pin.getFrameJacobian(model, data, self.foot[s], pin.LOCAL_WORLD_ALIGNED) for s in in_contact]
-            )
-            A = Jc[:, :6].T
-            if len(in_contact) == 2:
-                zmp = self._zmp(q1, v, a)
-                share = _load_shares(zmp, feet[0][:2], feet[1][:2])
-                w = np.repeat(np.maximum(share, 1e-3), 6)
-                lam = w * (A.T @ np.linalg.lstsq((A * w) @ A.T, tau[:6], rcond=None)[0])
-            else:
-                lam = np.linalg.lstsq(A, tau[:6], rcond=None)[0]
-            tau_j = tau[6:] - Jc[:, 6:].T @ lam
-        else:
-            tau_j = tau[6:]
-        # what the stabilizer compares the physics with (qpgait.sim.stabilizer)
-        pin.centerOfMass(model, data, q1, v)
-        self.last_balance = BalanceReference(
-            data.com[0].copy(),
-            data.vcom[0].copy(),
-            tuple(
-                Contact(side, Jc[6 * i : 6 * i + 6, 6:].copy(), float(share[i]), feet[i], yaws[i])
-                for i, side in enumerate(in_contact)
-            ),
-        )
-        return v[6:].copy(), tau_j
-
-    def _zmp(self, q: np.ndarray, v: np.ndarray, a: np.ndarray) -> np.ndarray:
-        """Multibody ZMP on the floor z = 0 [m] (2,), from the centroidal dynamics."""
-        data = self.data
-        pin.computeCentroidalMomentumTimeVariation(self.model, data, q, v, a)
-        c = data.com[0]
-        f = data.dhg.linear + self.mass * self.g
-        dk = data.dhg.angular
-        fz = f[2] if abs(f[2]) > 1e-9 else 1e-9
-        return np.array([c[0] - (c[2] * f[0] + dk[1]) / fz, c[1] - (c[2] * f[1] - dk[0]) / fz])
-
-
-def _load_shares(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Shares of the weight on soles at ``a`` and ``b``: linear in ``p``'s position between them
-    (the rule of :mod:`qpgait.dynamics.balance`)."""
-    d = b - a
-    L2 = float(d @ d)
-    s = 0.5 if L2 < 1e-12 else float(np.clip((p - a) @ d / L2, 0.0, 1.0))
-    return np.array([1.0 - s, s])
 
 
 # ----------------------------------------------------------------------------------- the loop

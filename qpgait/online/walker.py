@@ -604,7 +604,6 @@ class Walker:
         if T_root is None:
             T_root = self.ik.pose().T_world_stance
         self._T_corr = T_root @ foot.T_inverse
-        self._frame_cache = None
 
     def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
         """Targets at plan time t [s] (after :meth:`_advance_plan` to t): (targets, stance, phase,

@@ -422,9 +422,9 @@ def stabilizer_references(robot: Any, run: Any, Q: np.ndarray, times: np.ndarray
     """The stabilizer's references of a run, one per control period over its knots: ``(times
     [s], BalanceReference list)`` — the plan's joint targets resampled at the control period and
     put through the per-tick inverse dynamics of the online loop
-    (:class:`qpgait.online.sim.TickFeedforward`: the base from the stance foot, CoM and its
+    (:class:`qpgait.sim.feedforward.TickFeedforward`: the base from the stance foot, CoM and its
     velocity, the soles on the floor, their Jacobians and load shares)."""
-    from qpgait.online.sim import TickFeedforward
+    from qpgait.sim.feedforward import TickFeedforward
     from qpgait.viewer.motion import initial_stance_pose
 
     period = settings.control_period

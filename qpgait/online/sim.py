@@ -278,7 +278,11 @@ def simulate_online(
     # at rest in the walker's standing posture, the base from its stance foot, the floor at the soles
     stance0 = walker._stance
     ff = TickFeedforward(
-        robot, walker.dt, walker.plan.feet[stance0].T, jump_acceleration=settings.jump_acceleration
+        robot,
+        walker.dt,
+        walker.plan.feet[stance0].T,
+        jump_acceleration=settings.jump_acceleration,
+        balance=settings.stabilizer.enabled,
     )
     q0 = walker.q0.copy()
     data = mujoco.MjData(sim.model)

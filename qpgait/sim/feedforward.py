@@ -44,6 +44,8 @@ class TickFeedforward:
             reference, not a motion (the walker's start, when the CoM target starts at its
             pre-roll offset): its velocity and acceleration are taken as zero (:attr:`jumps`
             counts them).
+        balance: also keep each tick's :attr:`last_balance` (the stabilizer's reference: CoM,
+            CoM velocity, the soles in contact with their Jacobians); off, no such work per tick.
     """
 
     def __init__(
@@ -54,8 +56,10 @@ class TickFeedforward:
         model: pin.Model | None = None,
         *,
         jump_acceleration: float = 9.81,
+        balance: bool = True,
     ):
         self.robot = robot
+        self.balance = bool(balance)
         self.dt = float(dt)
         self.jump_acceleration = float(jump_acceleration)
         self.jumps = 0
@@ -138,8 +142,6 @@ class TickFeedforward:
         ]
         self.contacts.append(len(in_contact))
         feet = [data.oMf[self.foot[s]].translation.copy() for s in in_contact]
-        yaws = [math.atan2(data.oMf[self.foot[s]].rotation[1, 0], data.oMf[self.foot[s]].rotation[0, 0])
-                for s in in_contact]  # fmt: skip
         share = np.ones(len(in_contact))
         if in_contact:
             pin.computeJointJacobians(model, data, q1)
@@ -157,7 +159,11 @@ class TickFeedforward:
             tau_j = tau[6:] - Jc[:, 6:].T @ lam
         else:
             tau_j = tau[6:]
+        if not self.balance:
+            return v[6:].copy(), tau_j
         # what the stabilizer compares the physics with (qpgait.sim.stabilizer)
+        yaws = [math.atan2(data.oMf[self.foot[s]].rotation[1, 0], data.oMf[self.foot[s]].rotation[0, 0])
+                for s in in_contact]  # fmt: skip
         pin.centerOfMass(model, data, q1, v)
         self.last_balance = BalanceReference(
             data.com[0].copy(),

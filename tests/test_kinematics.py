@@ -285,6 +285,27 @@ def test_pinocchio_arrays_read_in_place_equal_fresh_reads(name):
         np.testing.assert_allclose(live.W[0], (live.T_world_base @ live.data.oMf[fid].homogeneous)[:3, 3])
 
 
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1", *EXAMPLES[:1]])
+def test_one_pass_kinematics_equal_two_passes(name):
+    """On this pinocchio the CoM Jacobian pass alone fills the joint Jacobians too, and
+    StanceKinematics then makes one pass over the tree per update; the two-pass path gives
+    bit-identical results."""
+    robot = robot_by_name(name)
+    one, two = StanceKinematics(robot), StanceKinematics(robot)
+    assert one._one_call
+    two._one_call = False
+    rng = np.random.default_rng(11)
+    for _ in range(10):
+        q = random_posture(robot, rng)
+        stance = str(rng.choice(["left", "right"]))
+        for kin in (one, two):
+            kin.update(q, stance)
+        np.testing.assert_array_equal(one.data.J, two.data.J)
+        np.testing.assert_array_equal(one.W, two.W)
+        for kind in ("fjacobian", "conventional"):
+            np.testing.assert_array_equal(one.stacked(kind), two.stacked(kind))
+
+
 def test_copies_compute_with_their_own_pinocchio_data():
     """A deep copy (or pickle) of StanceKinematics binds its own views: it computes what a fresh
     object computes, from the copied posture on, and leaves the original alone."""

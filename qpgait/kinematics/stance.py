@@ -201,6 +201,7 @@ class StanceKinematics:
         self._valid = False
         self._views = self._fetch_views()
         self._live = self._views_are_live(robot.q_home)
+        self._one_call = self._com_jacobian_fills_J(robot.q_home)
 
     _BOUND = ("_views", "X", "_Xh_read", "_Xh_pts", "_Xh_com", "R_world_base", "p_world_base",
               "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com", "_T_parts")  # fmt: skip
@@ -280,6 +281,29 @@ class StanceKinematics:
                 return False
         return True
 
+    def _com_jacobian_fills_J(self, q: np.ndarray) -> bool:
+        """Whether ``jacobianCenterOfMass(model, data, q)`` alone leaves the same ``data.J``,
+        placements and CoM as ``computeJointJacobians`` followed by it (pinocchio's CoM Jacobian
+        pass writes every joint's column of ``J`` on its way): then :meth:`update` makes one
+        pass over the tree instead of two. Checked here at two postures, else two passes."""
+        model, data = self.model, self.data
+        fresh = model.createData()
+        rng = np.random.default_rng(1)
+        for dq in (np.zeros_like(q), rng.uniform(-0.3, 0.3, size=q.shape)):
+            pin.computeJointJacobians(model, fresh, q + dq)
+            pin.jacobianCenterOfMass(model, fresh, False)
+            data.J[:] = 0.0
+            pin.jacobianCenterOfMass(model, data, q + dq, False)
+            same = (
+                np.array_equal(data.J, fresh.J)
+                and np.array_equal(data.Jcom, fresh.Jcom)
+                and np.array_equal(data.com[0], fresh.com[0])
+                and all(np.array_equal(a.homogeneous, b.homogeneous) for a, b in zip(data.oMi, fresh.oMi))
+            )
+            if not same:
+                return False
+        return True
+
     # ------------------------------------------------------------------ kinematics
     def update(self, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None) -> None:
         """Compute forward kinematics, joint Jacobians and CoM for posture ``q`` [rad].
@@ -301,9 +325,12 @@ class StanceKinematics:
         if parts is None or parts[0] is not T_world_stance:  # (views: the same array, read anew)
             parts = self._T_parts = (T_world_stance, T_world_stance[:3, :3].T, T_world_stance[:3, 3])
         self.T_world_stance = T_world_stance
-        pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
+        if self._one_call:  # forward kinematics (oMi), data.J, data.com[0] and data.Jcom: one pass
+            pin.jacobianCenterOfMass(model, data, q, False)
+        else:
+            pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
+            pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         pin.updateFramePlacements(model, data)
-        pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         views = self._views if self._live else self._fetch_views()
         homogeneous, R_base_stance, p_base_stance, R_base_swing = views[stance]
         # base pose from the stance leg: T_WB = T_WS T_BS⁻¹, kept as _M = [R_WBᵀ; p_WB]

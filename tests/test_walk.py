@@ -242,3 +242,52 @@ def test_predicted_initial_guess_needs_one_update_per_knot():
     assert predicted["failed_knots"] == [] and plain["failed_knots"] == []
     assert predicted["iterations_per_moving_knot"] == pytest.approx(1.0)
     assert plain["iterations_per_moving_knot"] > 1.2
+
+
+def _result_with_postures(Q):
+    from qpgait.walk import KnotRecord, WalkResult
+
+    knots = [
+        KnotRecord(index=i, step=0, knot_in_step=i, time=0.01 * i, stance="left", stationary=False)
+        for i in range(len(Q))
+    ]
+    for k, q in zip(knots, Q):
+        k.q = np.asarray(q, dtype=float)
+    return WalkResult(
+        robot="r", dof=2, solver="qp", jacobian="fjacobian", tolerance_m=2e-4, knots=knots,
+        n_planned=len(knots), steps=1, joint_names=("smooth", "chatter"),
+    )  # fmt: skip
+
+
+def test_chattering_joints_found_and_smooth_reversals_not():
+    """A joint that reverses its knot-to-knot change at every knot chatters; one whose velocity
+    crosses zero (a smooth reversal) does not, and neither does round-off below the floor."""
+    t = np.linspace(0.0, 2.0, 200)
+    smooth = 0.5 * np.sin(2 * np.pi * t)  # reverses twice, smoothly
+    chatter = 0.1 * t + 0.01 * (-1.0) ** np.arange(t.size) * (t > 1.0)  # a 2-cycle in the second half
+    res = _result_with_postures(np.c_[smooth, chatter])
+    found = res.chattering_joints()
+    assert list(found) == ["chatter"]
+    assert 90 <= found["chatter"] <= 100  # ~ the knots of the second half
+    noise = _result_with_postures(np.c_[smooth, 1e-6 * (-1.0) ** np.arange(t.size)])
+    assert noise.chattering_joints() == {}
+    assert "chattering_joints" in res.summary()
+
+
+def test_default_stack_on_talos_chatters_and_is_reported():
+    """Talos under the chapter's task stack (hands and head weight 1, μ = 1e-6): its neck and arms
+    chatter from knot to knot (a weakly determined direction) and the walk result names them;
+    the shipped Talos stack (head weight 1e-3) and the chapter's robot do not."""
+    from qpgait.scenario import load_scenario, prepare_run
+    from qpgait.scenario.build import execute
+    from qpgait.scenario.schema import Scenario
+
+    base = load_scenario("scenarios/talos_walk.yaml")
+    no_balance = base.balance.model_copy(update={"analyse": False})
+    fields = base.model_dump(exclude={"tasks", "balance"})
+    fields.update(tasks="fjacobian", balance=no_balance.model_dump())
+    chapter_stack = Scenario.model_validate(fields)
+    found = execute(prepare_run(chapter_stack, max_steps=3)).chattering_joints()
+    assert "head_1_joint" in found and sum(found.values()) > 50
+    shipped = base.model_copy(update={"balance": no_balance})
+    assert execute(prepare_run(shipped, max_steps=3)).chattering_joints() == {}

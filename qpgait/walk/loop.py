@@ -297,6 +297,7 @@ def walk(
         q0=q0.copy(),
         leg_length=robot.leg_length,
         max_updates_per_knot=settings.max_updates_per_knot,
+        joint_names=tuple(robot.joint_names),
     )
     if not knots:
         return result

@@ -77,6 +77,7 @@ class WalkResult:
         balance: the whole-body balance figures (:meth:`qpgait.dynamics.BalanceReport.summary`),
             or None when not analysed; balance_report: the report itself.
         second_stage: one dict per pass of the second preview stage (pass 0 = the first stage).
+        joint_names: the robot's joint names, in ``q``'s order (for :meth:`chattering_joints`).
     """
 
     robot: str
@@ -96,6 +97,12 @@ class WalkResult:
     balance_report: object | None = None
     second_stage: list[dict] = field(default_factory=list)
     second_stage_note: str | None = None
+    joint_names: tuple[str, ...] = ()
+
+    #: :meth:`chattering_joints`: a knot-to-knot change below this [rad] is not a reversal
+    CHATTER_FLOOR = 1e-4
+    #: ... and a joint chatters at a knot where its change has reversed this many knots in a row
+    CHATTER_RUN = 3
 
     # ------------------------------------------------------------ aggregates
     @property
@@ -134,6 +141,31 @@ class WalkResult:
     def ok(self) -> bool:
         """Every planned knot solved within the tolerance, and (if analysed) the walk stays balanced."""
         return self.complete and not self.failed_knots and not self.tipping_steps
+
+    def chattering_joints(self) -> dict[str, int]:
+        """Joints whose solution chatters from knot to knot: name → number of knots at which its
+        change has reversed direction :attr:`CHATTER_RUN` knots in a row (each change over
+        :attr:`CHATTER_FLOOR`), most first; empty for a smooth walk.
+
+        A smooth joint reverses at one knot when its velocity crosses zero; a chattering one
+        reverses at every knot — a two-cycle of the IK in a weakly determined direction (a
+        non-converging task with a large weight, a near-singular point), often at its velocity
+        bound. Its accelerations, and the walk's multibody ZMP, are then meaningless.
+        """
+        qs = [k.q for k in self.knots if k.q is not None]
+        if len(qs) < self.CHATTER_RUN + 2:
+            return {}
+        d = np.diff(np.asarray(qs), axis=0)
+        big = np.abs(d) > self.CHATTER_FLOOR
+        rev = (d[1:] * d[:-1] < 0) & big[1:] & big[:-1]  # (knots - 2, nq)
+        run = np.zeros(rev.shape[1], dtype=int)
+        count = np.zeros(rev.shape[1], dtype=int)
+        for row in rev:
+            run = np.where(row, run + 1, 0)
+            count += run >= self.CHATTER_RUN
+        names = self.joint_names or tuple(f"joint {i}" for i in range(rev.shape[1]))
+        order = np.argsort(-count, kind="stable")
+        return {names[i]: int(count[i]) for i in order if count[i]}
 
     def max_errors(self) -> dict[str, float]:
         out: dict[str, float] = {}
@@ -189,6 +221,7 @@ class WalkResult:
             "joint_limit_violations": int(sum(v > 1e-9 for v in viol)),
             "max_limit_violation_rad": float(max(viol, default=0.0)),
             "stance_drift_max_m": float(max(drift, default=0.0)),
+            "chattering_joints": self.chattering_joints(),
             "com_distance_walked_m": walked,
             "stopped": self.stopped,
             "complete": self.complete,

@@ -172,6 +172,14 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
         word = balance_verdict(bal, bal.get("thin_margin_m", 0.0))
         if word:
             figures += f" ({word})"
+    chatter = s.get("chattering_joints") or {}
+    if chatter:
+        worst = ", ".join(f"{name} {n}" for name, n in list(chatter.items())[:3])
+        figures += (
+            f"; WARNING: {len(chatter)} joints chatter from knot to knot ({worst} knots; "
+            "summary.json: chattering_joints): a task the robot can hardly move along (its weight "
+            "too large for it) - try `tasks: humanoid` or a larger tasks.regularization (1e-3)"
+        )
     return f"{head}; {figures}; results in {out_dir}"
 
 

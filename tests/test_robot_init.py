@@ -271,3 +271,19 @@ def test_cli_init_of_an_xml_that_is_not_a_urdf(tmp_path, capsys):
     assert main(["robot", "init", str(bad)]) == 2
     err = capsys.readouterr().err
     assert "not a URDF: the root element is <sdf>" in err and err.count("\n") == 1
+
+
+@needs_erd
+def test_cli_init_reports_the_checks_and_fails_a_draft_that_cannot_stand(tmp_path, capsys):
+    """`robot init` runs `robot check`'s checks on what it wrote: a point-footed biped (Bolt) whose
+    drafted home has its CoM far outside the soles is written, its warnings printed, and the
+    command exits 1, not 0 as if the draft were ready to walk."""
+    urdf = ERD / "bolt_description/robots/bolt.urdf"
+    if not urdf.is_file():
+        pytest.skip("no Bolt in this example-robot-data")
+    out = tmp_path / "bolt.yaml"
+    assert main(["robot", "init", str(urdf), "--out", str(out), "--name", "bolt"]) == 1
+    text = capsys.readouterr().out
+    assert out.is_file()
+    assert "warning: home CoM outside the support polygon" in text
+    assert "does not stand at its home posture" in text

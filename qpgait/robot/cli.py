@@ -61,6 +61,7 @@ def _cmd_summary(name: str) -> int:
 
 
 def _cmd_init(argv: list[str]) -> int:
+    from qpgait.robot.check import check_robot
     from qpgait.robot.draft import DEFAULT_CROUCH, draft_spec, spec_yaml, urdf_reference
     from qpgait.robot.model import build_robot
 
@@ -91,9 +92,20 @@ def _cmd_init(argv: list[str]) -> int:
     robot = build_robot(draft0.spec().model_copy(update={"urdf": draft0.doc["urdf"]}), out.resolve())
     print(
         f"wrote {out}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "
-        f"leg {robot.leg_length * 1000:.0f} mm "
-        f"(check it: qpgait robot check {out})"
+        f"leg {robot.leg_length * 1000:.0f} mm"
     )
+    # the checks of `qpgait robot check` on what was written: a draft is only a start
+    report = check_robot(robot)
+    for line in report.warnings:
+        print(f"  warning: {line}")
+    if any("falls at home" in w for w in report.warnings):
+        print(
+            f"the draft does not stand at its home posture: edit home (and the soles) in {out} "
+            "before walking it; `qpgait robot check` rechecks it"
+        )
+        return 1
+    said = f"{len(report.warnings)} warning(s)" if report.warnings else "no warnings"
+    print(f"{said}; `qpgait robot check {out}` shows the figures")
     return 0
 
 

@@ -287,3 +287,14 @@ def test_cli_init_reports_the_checks_and_fails_a_draft_that_cannot_stand(tmp_pat
     assert out.is_file()
     assert "warning: home CoM outside the support polygon" in text
     assert "does not stand at its home posture" in text
+
+
+@needs_erd
+def test_cli_init_takes_the_example_robot_data_prefix(tmp_path, capsys):
+    """`robot init example-robot-data:<path>` reads the URDF where a spec's urdf field would."""
+    out = tmp_path / "t.yaml"
+    ref = "example-robot-data:talos_data/robots/talos_reduced.urdf"
+    assert main(["robot", "init", ref, "--out", str(out), "--name", "t"]) == 0
+    assert qpgait.load_robot(out).nq >= 30
+    assert main(["robot", "init", "example-robot-data:no/such.urdf", "--out", str(tmp_path / "u.yaml")]) == 2
+    assert "URDF file not found" in capsys.readouterr().err

@@ -29,7 +29,9 @@ def _init_parser() -> argparse.ArgumentParser:
         "kinematic tree, feet/hands/head frames, locked grippers and mimic joints, and a bent-knee "
         "home posture inside the limits with the CoM over the feet.",
     )
-    p.add_argument("urdf", help="the URDF file")
+    p.add_argument(
+        "urdf", help="the URDF file, or example-robot-data:<path inside its robots/ folder> (as in a spec)"
+    )
     p.add_argument("--out", "-o", help="spec YAML to write (default: <name>.yaml in the current directory)")
     p.add_argument("--name", help="robot name (default: the URDF's robot name)")
     p.add_argument(
@@ -64,9 +66,13 @@ def _cmd_init(argv: list[str]) -> int:
     from qpgait.robot.check import check_robot
     from qpgait.robot.draft import DEFAULT_CROUCH, draft_spec, spec_yaml, urdf_reference
     from qpgait.robot.model import build_robot
+    from qpgait.robot.resources import ERD_PREFIX, resolve_urdf
 
     args = _init_parser().parse_args(argv)
-    urdf = Path(args.urdf)
+    if args.urdf.startswith(ERD_PREFIX):  # as in a spec's urdf field
+        urdf = resolve_urdf(args.urdf, Path.cwd(), source="qpgait robot init")
+    else:
+        urdf = Path(args.urdf)
     if not urdf.is_file():
         raise InputError("URDF file not found", source=str(urdf))
     crouch = DEFAULT_CROUCH if args.crouch is None else args.crouch

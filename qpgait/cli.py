@@ -20,8 +20,15 @@ from qpgait.errors import InputError
 log = logging.getLogger("qpgait")
 
 
+class _OneLineParser(argparse.ArgumentParser):
+    """argparse's usage errors as one line on stderr (and where the usage is), exit status 2."""
+
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message} (usage: {self.prog} -h)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _OneLineParser(
         prog="qpgait",
         description="Walking gaits for biped and humanoid robots: tension-spline swing ankle, "
         "ZMP preview-control CoM and stance-rooted (F-Jacobian) IK, one QP per update.",
@@ -30,7 +37,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "-v", "--verbose", action="count", default=0, help="more log output (-vv: debug)"
     )
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_OneLineParser)
 
     _add_optional_commands(sub)
     return parser

@@ -326,3 +326,22 @@ def test_default_out_dir(tmp_path, monkeypatch):
     )
     assert status == 0
     assert (tmp_path / "runs" / "paper24-rdls-conventional" / "summary.json").is_file()
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["run", "scenarios/paper24.yaml", "--tolerance-mm", "abc"],
+        ["run"],
+        ["simulate", "--online", "scenarios/paper24.yaml", "--mode", "bogus"],
+        ["no-such-command"],
+    ],
+)
+def test_usage_errors_are_one_line_and_exit_2(argv, capsys):
+    """argparse's own errors (a value of the wrong type, a missing argument, an unknown choice or
+    command) follow the bad-input rule too: one line on stderr, exit status 2."""
+    with pytest.raises(SystemExit) as stop:
+        main(argv)
+    assert stop.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "error:" in err[0] and "-h)" in err[0]

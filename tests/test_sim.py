@@ -1,5 +1,6 @@
-"""MuJoCo replay (``qpgait simulate``): the model matches the robot, standing stays up, a thrown
-torso falls, a short walk of the chapter's robot stays up, and the CLI's files and exit statuses.
+"""MuJoCo replay (``qpgait simulate``): the model matches the robot (mimic joints held at home as in
+pinocchio), standing stays up, a thrown torso falls, a short walk of the chapter's robot stays up,
+the settings' bounds, and the CLI's files and exit statuses.
 
 Run directories are written here in the ``qpgait run`` layout (``summary.json``, ``joints.csv``,
 ``plan.json``) or by ``qpgait.scenario`` itself; each replay takes well under a few seconds.
@@ -16,7 +17,8 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from qpgait.errors import InputError
+import qpgait
+from qpgait.errors import InputError, ParameterError
 from tests.conftest import ROBOTS, robot_by_name
 
 mujoco = pytest.importorskip("mujoco", reason='qpgait simulate needs MuJoCo (pip install "qpgait[sim]")')
@@ -33,6 +35,7 @@ from qpgait.sim import (  # noqa: E402
     require_mujoco,
     simulate_run,
 )
+from qpgait.sim.model import MAX_DURATION, TIMESTEP_RANGE, ModelSettings, SimModelError  # noqa: E402
 from qpgait.sim.outputs import BASE_COLUMNS  # noqa: E402
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
@@ -72,6 +75,47 @@ def throw_torso_run(out: Path, name: str = "paper24") -> Path:
         (i,) = [k for k, j in zip(robot.limb_index[leg], robot.limbs[leg]) if "hip_pitch" in j]
         q[i] = max(robot.q_min[i], q[i] - 1.2)
     return write_run(out, name, [(0.0, robot.q_home), (0.3, q), (1.0, q)])
+
+
+PAPER24_URDF = Path(qpgait.__file__).resolve().parent / "robot" / "data" / "paper24.urdf"
+HAND = """
+  <link name="{name}_link">
+    <inertial>
+      <origin xyz="0.04 0 -0.03" rpy="0 0 0"/>
+      <mass value="0.1"/>
+      <inertia ixx="1e-05" ixy="0" ixz="0" iyy="1e-05" iyz="0" izz="1e-05"/>
+    </inertial>
+  </link>
+  <joint name="{name}" type="revolute">
+    <parent link="{parent}"/>
+    <child link="{name}_link"/>
+    <origin xyz="0 0 -0.02" rpy="0 0 0"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="-1.5" upper="1.5" effort="1" velocity="6"/>
+    {mimic}
+  </joint>
+"""
+
+
+def hand_robot(tmp_path: Path, edit=lambda urdf: urdf) -> qpgait.Robot:
+    """paper24 with a left hand of mimic joints: ``l_finger`` follows ``l_elbow_pitch`` (a robot
+    joint), ``l_finger_tip`` follows ``l_finger``, ``l_grip_follower`` follows ``l_grip`` (locked in
+    the spec, home 0.3 rad). ``edit`` rewrites the URDF text first."""
+    links = [
+        ("l_finger", "l_hand", '<mimic joint="l_elbow_pitch" multiplier="-1" offset="0.2"/>'),
+        ("l_finger_tip", "l_finger_link", '<mimic joint="l_finger" multiplier="1" offset="0"/>'),
+        ("l_grip", "l_hand", ""),
+        ("l_grip_follower", "l_grip_link", '<mimic joint="l_grip" multiplier="1" offset="0"/>'),
+    ]
+    hand = "".join(HAND.format(name=n, parent=p, mimic=m) for n, p, m in links)
+    urdf = PAPER24_URDF.read_text().replace("</robot>", hand + "</robot>")
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    (tmp_path / "hand.urdf").write_text(edit(urdf))
+    spec = (PAPER24_URDF.parent / "paper24.yaml").read_text()
+    spec = spec.replace("urdf: paper24.urdf", "urdf: hand.urdf\nlocked: [l_grip]")
+    spec = spec.replace("name: paper24", "name: paper24_hand").replace("home:", "home:\n  l_grip: 0.3", 1)
+    (tmp_path / "hand.yaml").write_text(spec)
+    return robot_by_name(str(tmp_path / "hand.yaml"))
 
 
 @pytest.fixture(scope="module")
@@ -160,6 +204,75 @@ def test_soles_come_from_the_robot(models):
             np.testing.assert_allclose(box.T_joint_sole, box.T_joint_foot)  # the foot frame is the sole
         geom = sim.model.geom("left_sole")
         np.testing.assert_allclose(2 * geom.size[:2], (sim.soles["left"].length, sim.soles["left"].width))
+
+
+def test_mimic_joints_are_held_at_home_as_in_pinocchio(tmp_path):
+    """URDF ``<mimic>`` joints: pinocchio's robot locks them at home (the plan never moves them), so
+    the MuJoCo model does too: it compiles (no equality constraint naming a removed joint), every
+    robot joint has its servo, and the mass sits where pinocchio puts it whatever the leaders do."""
+    robot = hand_robot(tmp_path)
+    held = {"l_finger": 0.0, "l_finger_tip": 0.0, "l_grip": 0.3, "l_grip_follower": 0.0}
+    assert set(held) <= set(robot.locked_joints) and "l_elbow_pitch" in robot.joint_names
+    sim = build_sim_model(robot)
+    m = sim.model
+    assert m.neq == 0 and m.njnt == robot.nq + 1 and m.nu == robot.nq
+    for i, joint in enumerate(robot.joint_names):
+        assert m.actuator_trnid[sim.actuator[i], 0] == mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, joint)
+    assert {j: sim.locked[j] for j in held} == pytest.approx(held)
+    assert sum(m.body_mass) == pytest.approx(robot.mass, rel=1e-5)
+    # the elbow (the finger's leader) far from home: the finger stays where pinocchio holds it
+    q = robot.q_home.copy()
+    q[robot.joint_names.index("l_elbow_pitch")] = -1.5
+    data = mujoco.MjData(m)
+    sim.set_state(data, np.eye(4), q)
+    mujoco.mj_forward(m, data)
+    pd = robot.model.createData()
+    pin.forwardKinematics(robot.model, pd, q)
+    inertias = robot.model.inertias  # with the universe's (the base link's): pin.centerOfMass skips it
+    p_com = sum(I.mass * pd.oMi[i].act(I.lever) for i, I in enumerate(inertias)) / robot.mass
+    np.testing.assert_allclose(data.subtree_com[sim.base_body], p_com, atol=1e-6)  # a finger moved: mm
+
+
+def test_compile_failures_name_whose_fault(tmp_path, monkeypatch):
+    """A URDF MuJoCo does not compile is bad input; a model of a good URDF that does not compile is
+    qpgait's fault (:class:`SimModelError`, not an :class:`InputError`); both one line."""
+    bad_inertia = hand_robot(tmp_path / "inertia", lambda urdf: urdf.replace(
+        'ixx="0.001293333333" ixy="0" ixz="0" iyy="0.0004933333333" iyz="0" izz="0.001453333333"',
+        'ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.01"', 1,
+    ))  # fmt: skip
+    with pytest.raises(InputError, match=r"cannot compile the URDF: .*A \+ B >= C.*pelvis") as exc:
+        build_sim_model(bad_inertia)
+    assert "\n" not in str(exc.value)
+    # the mimic tags left in (the bug this guards): an equality constraint names a removed joint
+    monkeypatch.setattr("qpgait.sim.model._STRIPPED_JOINT_TAGS", ())
+    robot = hand_robot(tmp_path / "mimic")
+    with pytest.raises(SimModelError, match=r"unknown element 'l_finger'.*qpgait bug") as exc:
+        build_sim_model(robot)
+    assert not isinstance(exc.value, InputError) and "\n" not in str(exc.value)
+    run = write_run(tmp_path / "run", str(tmp_path / "mimic" / "hand.yaml"), [(0.0, robot.q_home)])
+    with pytest.raises(SimModelError):  # not exit status 2: an internal failure
+        main(["simulate", str(run), "--no-figures"])
+    assert not (run / SIM_JSON).exists()
+
+
+def test_settings_bounds():
+    """The time step within the range the servos and contacts are designed for, the settle / hold
+    / after-fall times finite and at most a minute, in the library API (the CLI's options too)."""
+    from qpgait.online.sim import OnlineSimSettings
+
+    lo, hi = TIMESTEP_RANGE
+    assert lo <= ModelSettings().timestep <= hi
+    for ok in (lo, hi):
+        assert ModelSettings(timestep=ok).timestep == ok
+    for bad in (1.0, 1.5e-3, 1e-5, 0.0, -1e-3, float("nan"), float("inf"), "0.001", True):
+        with pytest.raises(ParameterError, match=r"timestep: got .*\[0\.0001, 0\.001\] s"):
+            ModelSettings(timestep=bad)
+    for cls in (SimSettings, OnlineSimSettings):
+        for name in ("settle", "hold", "after_fall"):
+            assert getattr(cls(**{name: MAX_DURATION}), name) == MAX_DURATION
+            for bad in (MAX_DURATION + 1, 1e9, -0.1, float("nan")):
+                with pytest.raises(ParameterError, match=rf"{name}: got .*\[0, 60\] s"):
+                    cls(**{name: bad})
 
 
 # ------------------------------------------------------------------------------ targets
@@ -323,6 +436,12 @@ def test_cli_bad_input_exits_2(tmp_path, capsys):
     (tmp_path / "file").write_text("")
     assert main(["simulate", str(run), "--out", str(tmp_path / "file")]) == 2
     assert "not a directory" in capsys.readouterr().err
+    # numbers out of their bounds (--timestep 1 made MuJoCo diverge and the verdict meaningless)
+    bad = (("--timestep", "1"), ("--timestep", "1e-6"), ("--settle", "1e9"), ("--hold", "nan"))
+    for option, value in bad:
+        assert main(["simulate", str(run), option, value]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and option[2:] in err and "must be a finite number in [" in err
     assert not (run / SIM_JSON).exists()
 
 

@@ -1,7 +1,12 @@
 """``qpgait simulate RUN``: replay a solved run in MuJoCo, print a verdict, write sim.json/csv/png.
 
-Exit status: 0 the robot stayed upright; 1 it fell (everything is still written); 2 bad input or
-MuJoCo not installed (handled by :func:`qpgait.cli.main`: one line on stderr).
+Exit status: 0 the robot stayed upright; 1 it fell (everything is still written); 2 bad input
+(including ``--timestep`` outside 0.1 to 1 ms, ``--settle`` / ``--hold`` outside 0 to 60 s: the
+settings' own checks, :mod:`qpgait.sim.model`) or MuJoCo not installed (handled by
+:func:`qpgait.cli.main`: one line on stderr). An internal failure, such as MuJoCo rejecting the
+model qpgait built of a robot whose URDF it compiles (:class:`~qpgait.sim.model.SimModelError`,
+a one-line message), is not bad input: like every non-input error of qpgait it is left to
+Python (a traceback, exit status 1, and no ``sim.json``: a fall always writes one).
 """
 
 from __future__ import annotations
@@ -10,6 +15,7 @@ import argparse
 from pathlib import Path
 
 from qpgait.errors import InputError
+from qpgait.sim.model import MAX_DURATION, TIMESTEP_RANGE
 
 EXIT_UPRIGHT, EXIT_FALLEN = 0, 1
 
@@ -32,12 +38,22 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         type=float,
         metavar="S",
         default=None,
-        help="time the first posture is held first [s] (0.5)",
+        help=f"time the first posture is held first [s] (0.5; 0 to {MAX_DURATION:g})",
     )
     p.add_argument(
-        "--hold", type=float, metavar="S", default=None, help="time the last posture is held [s] (1.0)"
+        "--hold",
+        type=float,
+        metavar="S",
+        default=None,
+        help=f"time the last posture is held [s] (1.0; 0 to {MAX_DURATION:g})",
     )
-    p.add_argument("--timestep", type=float, metavar="S", default=None, help="simulation step [s] (0.0005)")
+    p.add_argument(
+        "--timestep",
+        type=float,
+        metavar="S",
+        default=None,
+        help=f"simulation step [s] (0.0005; {TIMESTEP_RANGE[0]:g} to {TIMESTEP_RANGE[1]:g})",
+    )
     p.add_argument("--no-figures", action="store_true", help="do not draw sim.png")
     p.add_argument(
         "--no-feedforward",

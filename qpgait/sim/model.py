@@ -2,12 +2,15 @@
 
 The robot's URDF goes through MuJoCo's own URDF importer (``mujoco.MjSpec.from_string``) after its
 ``<visual>`` and ``<collision>`` elements (meshes with ``package://`` paths), ``<transmission>``,
-``<gazebo>`` and ``<mujoco>`` elements are removed: the bodies, joints, joint ranges and the
-``<inertial>`` data are MuJoCo's reading of the file. Then, on the :class:`mujoco.MjSpec`:
+``<gazebo>`` and ``<mujoco>`` elements and the joints' ``<mimic>`` tags are removed
+(:func:`urdf_for_mujoco`): the bodies, joints, joint ranges and the ``<inertial>`` data are
+MuJoCo's reading of the file. Then, on the :class:`mujoco.MjSpec`:
 
 - joints the robot does not move (its ``locked_joints``, and any other joint outside
   ``robot.joint_names``) are removed, their child body turned to the robot's home value of the
   joint, so the model's joints are exactly ``robot.joint_names`` (mapped by name, never by order);
+  a mimic joint is read as an independent joint and held at home like the others, as in the
+  robot's pinocchio model (:func:`qpgait.robot.build_robot` locks every mimic joint);
 - a free joint is added at the root body (the robot's base);
 - a floor plane, and one box per foot whose bottom face is the sole's contact rectangle
   (:func:`sole_geometry`): the soles are the only geoms, so only they touch the floor;
@@ -27,7 +30,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 
-from qpgait.errors import InputError
+from qpgait.errors import InputError, ParameterError, QpgaitError
 from qpgait.robot import Robot
 
 log = logging.getLogger(__name__)
@@ -39,10 +42,26 @@ DEFAULT_SOLE_PER_LEG = (0.22 / 0.6, 0.10 / 0.6)
 
 _STRIPPED_LINK_TAGS = ("visual", "collision")
 _STRIPPED_ROBOT_TAGS = ("transmission", "gazebo", "mujoco", "material")
+_STRIPPED_JOINT_TAGS = ("mimic",)
+
+TIMESTEP_RANGE = (1e-4, 1e-3)
+"""Allowed simulation steps [s]. The servo gains and the contacts are designed for 0.5 ms; from 0.1 to
+1 ms the built-in robots' walks replay with the same verdicts (docs/simulate.md, "Integrator and
+timestep"). At 1.5 ms all three fall: a servo at its effort limit on the light swing foot chatters
+(its force clipped, the implicit stiffness no longer holds it); at 1 s MuJoCo diverges. Below
+0.1 ms nothing changes but the cost: every step is simulated and recorded."""
+MAX_DURATION = 60.0
+"""Longest settle / hold / after-fall time [s]: the robot comes to rest within a second (servo and
+contact time constants of 20–30 ms); each further second is 2000 steps simulated and recorded."""
 
 
 class MujocoMissingError(InputError):
     """MuJoCo (the ``mujoco`` package) is not installed."""
+
+
+class SimModelError(QpgaitError):
+    """MuJoCo rejects the model qpgait built of a robot whose URDF MuJoCo itself reads: a fault of
+    the conversion (a qpgait bug to report), not bad input; the message is one line."""
 
 
 def require_mujoco():
@@ -65,7 +84,7 @@ class ModelSettings:
     """How the robot becomes a MuJoCo model.
 
     Attributes:
-        timestep: simulation step [s].
+        timestep: simulation step [s], within :data:`TIMESTEP_RANGE` (0.1 to 1 ms).
         integrator: MuJoCo integrator name: ``discrete`` (the default: implicit in the servos'
             stiffness and damping, and the contact forces solved in the same metric; MuJoCo ≥ 3.13),
             or ``implicitfast``, ``implicit``, ``euler``, ``rk4``.
@@ -93,28 +112,38 @@ class ModelSettings:
     gravity: float = 9.81
 
     def __post_init__(self) -> None:
+        lo, hi = TIMESTEP_RANGE
+        if not (_is_finite_number(self.timestep) and lo <= self.timestep <= hi):
+            raise ParameterError(
+                f"got {self.timestep!r}; must be a finite number in [{lo:g}, {hi:g}] s (the servos and "
+                f"contacts are designed for {ModelSettings.timestep:g} s: longer steps make the replay "
+                "diverge, shorter ones only cost time)",
+                field="timestep",
+            )
         check_numbers(self, positive=(
-            "timestep", "bandwidth_ratio", "damping_ratio", "gravity_deflection", "stability", "friction",
-            "gravity",
+            "bandwidth_ratio", "damping_ratio", "gravity_deflection", "stability", "friction", "gravity",
         ))  # fmt: skip
+
+
+def _is_finite_number(value: Any) -> bool:
+    return isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
 
 
 def check_numbers(
     settings: Any, *, non_negative: tuple[str, ...] = (), positive: tuple[str, ...] = ()
 ) -> None:
-    """Check settings fields: each ``non_negative`` one a finite number >= 0 (a duration [s]),
-    each ``positive`` one a finite number > 0.
+    """Check settings fields: each ``non_negative`` one a duration [s], a finite number in
+    ``[0, MAX_DURATION]``; each ``positive`` one a finite number > 0.
 
     Raises:
-        InputError: the first that is not, named, with its value.
+        ParameterError: the first that is not, named, with its value.
     """
     for names, strict in ((non_negative, False), (positive, True)):
         for name in names:
             value = getattr(settings, name)
-            ok = isinstance(value, numbers.Real) and not isinstance(value, bool) and math.isfinite(value)
-            if not (ok and (value > 0 if strict else value >= 0)):
-                bound = "> 0" if strict else ">= 0 [s]"
-                raise InputError(f"got {value!r}; must be a finite number {bound}", field=name)
+            if not (_is_finite_number(value) and (value > 0 if strict else 0 <= value <= MAX_DURATION)):
+                bound = "> 0" if strict else f"in [0, {MAX_DURATION:g}] s (every step is simulated, recorded)"
+                raise ParameterError(f"got {value!r}; must be a finite number {bound}", field=name)
 
 
 @dataclass(frozen=True)
@@ -258,8 +287,16 @@ def _finite_or_none(x: float) -> float | None:
 
 
 # ----------------------------------------------------------------------------------- URDF text
-def urdf_without_geometry(path: str) -> str:
-    """The URDF at ``path`` as text, without visuals, collisions, transmissions, gazebo/mujoco tags.
+def urdf_for_mujoco(path: str) -> str:
+    """The URDF at ``path`` as text for MuJoCo's importer: without visuals, collisions,
+    transmissions, gazebo/mujoco tags, and without the joints' ``<mimic>`` tags.
+
+    A mimic joint is an independent joint in the robot's pinocchio model (``buildModelFromUrdf``
+    without ``mimic=True``), which :func:`qpgait.robot.build_robot` locks at home (a mimic joint in
+    a limb is refused): the plan never moves one. MuJoCo must read it the same way, so
+    :func:`build_sim_model` holds it at home with the other joints outside the robot. Left in,
+    each ``<mimic>`` would become a joint equality constraint naming a joint the model no longer
+    has (the model does not compile), or coupling joints the plan moves on their own.
 
     Raises:
         InputError: the file cannot be read or parsed as XML.
@@ -272,10 +309,23 @@ def urdf_without_geometry(path: str) -> str:
         for tag in _STRIPPED_LINK_TAGS:
             for e in link.findall(tag):
                 link.remove(e)
+    stripped = 0
+    for joint in root.iter("joint"):
+        for tag in _STRIPPED_JOINT_TAGS:
+            for e in joint.findall(tag):
+                joint.remove(e)
+                stripped += 1
+    if stripped:
+        log.debug("%s: %d <mimic> tags removed (mimic joints are held at home)", path, stripped)
     for e in list(root):
         if e.tag in _STRIPPED_ROBOT_TAGS:
             root.remove(e)
     return ET.tostring(root, encoding="unicode")
+
+
+def _mujoco_message(exc: BaseException) -> str:
+    """MuJoCo's error message on one line (its lines joined by ``; ``)."""
+    return "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
 
 
 # ----------------------------------------------------------------------------------- soles
@@ -452,24 +502,49 @@ def _lock_joint(mujoco, joint, value: float) -> None:
         raise InputError(f"cannot lock joint {joint.name!r} of type {joint.type}")
 
 
+def _import_urdf(mujoco, text: str, source: str):
+    """MuJoCo's import of the URDF ``text`` as a :class:`mujoco.MjSpec`, with qpgait's compiler options.
+
+    Raises:
+        InputError: MuJoCo cannot import it.
+    """
+    try:
+        spec = mujoco.MjSpec.from_string(text)
+    except ValueError as exc:
+        raise InputError(f"MuJoCo cannot import the URDF: {_mujoco_message(exc)}", source=source) from None
+    spec.compiler.fusestatic = True
+    spec.compiler.discardvisual = True
+    spec.compiler.boundmass = 1e-6
+    spec.compiler.boundinertia = 1e-9
+    return spec
+
+
+def _compile_error(mujoco, text: str, robot: Robot, exc: ValueError) -> QpgaitError:
+    """The error for a model that does not compile: the URDF's (:class:`InputError`) when MuJoCo's
+    import of it does not compile either, else qpgait's (:class:`SimModelError`)."""
+    source = str(robot.urdf_path)
+    try:
+        _import_urdf(mujoco, text, source).compile()
+    except ValueError as raw:
+        return InputError(f"MuJoCo cannot compile the URDF: {_mujoco_message(raw)}", source=source)
+    return SimModelError(
+        f"{robot.name}: MuJoCo {mujoco.__version__} cannot compile qpgait's model of the robot, though it "
+        f"compiles the URDF ({source}): {_mujoco_message(exc)} (a qpgait bug: please report it)"
+    )
+
+
 def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimModel:
     """Convert ``robot`` into a MuJoCo model (see the module docstring).
 
     Raises:
         MujocoMissingError: mujoco is not installed.
-        InputError: MuJoCo cannot import the URDF, or the joints do not match the robot's.
+        InputError: MuJoCo cannot import or compile the URDF, or the joints do not match the robot's.
+        SimModelError: MuJoCo compiles the URDF but not the model qpgait made of it (a qpgait bug).
     """
     mujoco = require_mujoco()
     settings = settings or ModelSettings()
-    text = urdf_without_geometry(str(robot.urdf_path))
-    try:
-        spec = mujoco.MjSpec.from_string(text)
-    except ValueError as exc:
-        raise InputError(f"MuJoCo cannot import the URDF: {exc}", source=str(robot.urdf_path)) from None
-    spec.compiler.fusestatic = True
-    spec.compiler.discardvisual = True
-    spec.compiler.boundmass = 1e-6
-    spec.compiler.boundinertia = 1e-9
+    text = urdf_for_mujoco(str(robot.urdf_path))
+    spec = _import_urdf(mujoco, text, str(robot.urdf_path))
     spec.modelname = robot.name
     spec.option.timestep = settings.timestep
     spec.option.gravity = [0.0, 0.0, -settings.gravity]
@@ -559,12 +634,12 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
     try:
         model = spec.compile()
     except ValueError as exc:
-        raise InputError(f"MuJoCo cannot compile the model: {exc}", source=str(robot.urdf_path)) from None
+        raise _compile_error(mujoco, text, robot, exc) from exc
 
     def oid(kind, name: str) -> int:
         i = mujoco.mj_name2id(model, kind, name)
-        if i < 0:
-            raise InputError(f"MuJoCo model has no {kind.name[6:].lower()} {name!r}")
+        if i < 0:  # every name looked up is the robot's or one qpgait gave
+            raise SimModelError(f"{robot.name}: MuJoCo model has no {kind.name[6:].lower()} {name!r}")
         return int(i)
 
     jids = [oid(mujoco.mjtObj.mjOBJ_JOINT, n) for n in robot.joint_names]

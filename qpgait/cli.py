@@ -15,9 +15,12 @@ import sys
 from collections.abc import Sequence
 
 from qpgait import __version__
-from qpgait.errors import InputError
+from qpgait.errors import InputError, QpgaitError
 
 log = logging.getLogger("qpgait")
+
+#: exit status of a failure that is qpgait's, not the input's (one line on stderr, no traceback)
+INTERNAL_ERROR = 3
 
 
 class _OneLineParser(argparse.ArgumentParser):
@@ -104,6 +107,9 @@ def _main(argv: Sequence[str] | None) -> int:
     except InputError as exc:
         print(f"qpgait: error: {_one_line(str(exc))}", file=sys.stderr)
         return 2
+    except QpgaitError as exc:  # not the input's fault: qpgait's (a model it built, a solver)
+        print(f"qpgait: internal error: {_one_line(str(exc))}", file=sys.stderr)
+        return INTERNAL_ERROR
     except BrokenPipeError:  # e.g. `qpgait run ... | head -1`: the reader went away
         with contextlib.suppress(OSError):
             sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keeps the interpreter's flush quiet

@@ -233,7 +233,7 @@ def test_mimic_joints_are_held_at_home_as_in_pinocchio(tmp_path):
     np.testing.assert_allclose(data.subtree_com[sim.base_body], p_com, atol=1e-6)  # a finger moved: mm
 
 
-def test_compile_failures_name_whose_fault(tmp_path, monkeypatch):
+def test_compile_failures_name_whose_fault(tmp_path, monkeypatch, capsys):
     """A URDF MuJoCo does not compile is bad input; a model of a good URDF that does not compile is
     qpgait's fault (:class:`SimModelError`, not an :class:`InputError`); both one line."""
     bad_inertia = hand_robot(tmp_path / "inertia", lambda urdf: urdf.replace(
@@ -250,8 +250,9 @@ def test_compile_failures_name_whose_fault(tmp_path, monkeypatch):
         build_sim_model(robot)
     assert not isinstance(exc.value, InputError) and "\n" not in str(exc.value)
     run = write_run(tmp_path / "run", str(tmp_path / "mimic" / "hand.yaml"), [(0.0, robot.q_home)])
-    with pytest.raises(SimModelError):  # not exit status 2: an internal failure
-        main(["simulate", str(run), "--no-figures"])
+    assert main(["simulate", str(run), "--no-figures"]) == 3  # not 2: an internal failure, one line
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("qpgait: internal error:") and "qpgait bug" in err[0]
     assert not (run / SIM_JSON).exists()
 
 

@@ -129,5 +129,11 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     out = _out_dir(args)
     result = simulate_run(args.run_dir, settings)
     write_sim_outputs(result, out, figures=not args.no_figures, record_period=settings.record_period)
-    print(verdict_line(result.metrics, out))
+    line = verdict_line(result.metrics, out)
+    if not result.upright and not settings.stabilizer.enabled:
+        line += (
+            "; this was the plan replayed open loop: --stabilizer closes a balance loop (DCM feedback "
+            "on the contact moments) around it"
+        )
+    print(line)
     return EXIT_UPRIGHT if result.upright else EXIT_FALLEN

@@ -6,7 +6,7 @@
   hostile file from exhausting memory),
 * text that is not UTF-8 (the error names the byte offset),
 * duplicate keys in a mapping (PyYAML keeps the last one silently; the error names the key and
-  both lines),
+  both lines, or the line and both columns for a mapping on one line),
 * nesting deeper than :data:`MAX_DEPTH` (the deepest real file nests 5 levels; deeper input would
   exhaust the parser's recursion),
 * documents whose aliases expand to more than :data:`MAX_NODES` nodes ("billion laughs": a few
@@ -73,7 +73,7 @@ class _BoundedLoader(yaml.SafeLoader):
     # ----------------------------------------------------------------- constructing
     def construct_mapping(self, node, deep=False):  # noqa: D102 - PyYAML's hook
         if isinstance(node, MappingNode):
-            seen: dict[Any, int] = {}
+            seen: dict[Any, tuple[int, int]] = {}
             for key_node, _ in node.value:
                 if key_node.tag == "tag:yaml.org,2002:merge":
                     continue
@@ -82,14 +82,17 @@ class _BoundedLoader(yaml.SafeLoader):
                     hash(key)
                 except TypeError:
                     continue  # PyYAML reports unhashable keys itself
-                line = key_node.start_mark.line + 1
+                mark = key_node.start_mark
+                here = (mark.line + 1, mark.column + 1)
                 if key in seen:
+                    (line0, col0), (line, col) = seen[key], here
+                    where = (f"line {line}, columns {col0} and {col}" if line0 == line
+                             else f"lines {line0} and {line}")
                     raise InputError(
-                        f"duplicate key {key!r} at lines {seen[key]} and {line} (each key may appear "
-                        "once in a mapping)",
+                        f"duplicate key {key!r} at {where} (each key may appear once in a mapping)",
                         source=self._source,
                     )
-                seen[key] = line
+                seen[key] = here
         return super().construct_mapping(node, deep=deep)
 
     def construct_yaml_int(self, node):  # noqa: D102 - PyYAML's hook

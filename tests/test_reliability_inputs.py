@@ -248,3 +248,133 @@ def test_compare_max_steps_1_writes_its_outputs(tmp_path, capsys):
     data = json.loads((out / "comparison.json").read_text())
     assert all((out / p).is_file() for p in data["figures"].values())
     assert "fig11_12" in data["figures"]
+
+
+# ----------------------------------------------------------------------------- the right field
+def api_message(path: Path) -> str:
+    """The one line the Python API raises for the scenario at ``path`` (as the CLI prints it)."""
+    from qpgait.scenario import load_scenario, prepare_run
+
+    with pytest.raises(InputError) as exc:
+        prepare_run(load_scenario(path), max_steps=1)
+    return f"qpgait: error: {exc.value}"
+
+
+def same_as_api(tmp_path: Path, line: str) -> str:
+    assert line == api_message(tmp_path / "s.yaml")
+    for internal in ("Section", "instance of", "Input should", "Value error", "TaskSpec", "Traceback"):
+        assert internal not in line, (internal, line)
+    return line
+
+
+@pytest.mark.parametrize(
+    "tasks, words",
+    [
+        ("{frames: {x: {frame: nosuchframe, type: position}}}",
+         ["tasks.frames.x.frame: got 'nosuchframe'", "not a frame of robot paper24", "l_hand", "l_sole"]),
+        ("{tasks: {com: {}}, frames: {x: {frame: l_hnd}}}",
+         ["tasks.frames.x.frame", "did you mean 'l_hand'"]),
+        ("{tasks: {left_hand: {mask: [0, 5]}}}",
+         ["tasks.tasks.left_hand.mask: got [0, 5]", "row indices from 0 to 2", "3 rows"]),
+        ("{tasks: {swing_foot: {mask: []}}}", ["tasks.tasks.swing_foot.mask: got []", "from 0 to 5"]),
+        ("{tasks: {lefthand: {weight: 1}}}",
+         ["tasks.tasks.lefthand: unknown task 'lefthand'", "did you mean 'left_hand'", "posture"]),
+        ("{tasks: {com: {}}, frames: {x: {frame: l_hand, type: pose, mask: [6]}}}",
+         ["tasks.frames.x.mask: got [6]", "from 0 to 5", "a pose task has 6 rows"]),
+        ("{frames: {com: {frame: l_hand}}}", ["tasks.frames.com: frame task name 'com'", "pick another"]),
+        ("{tasks: {com: 5}}", ["tasks.tasks.com: got 5", "a mapping with the fields weight, priority"]),
+    ],
+)
+def test_inline_task_errors_name_the_task_field(tmp_path, capsys, tasks, words):
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, f"robot: paper24\ntasks: {tasks}\n"))
+    assert "solver.options" not in line and "tasks.tasks: got a mapping" not in line, line
+    for word in words:
+        assert word in line, (word, line)
+
+
+def test_task_stack_file_errors_name_the_file_and_field(tmp_path, capsys):
+    stack = tmp_path / "stack.yaml"
+    for text, words in [
+        ("tasks: {com: {}}\nframes: {x: {frame: nosuch}}\n", ["stack.yaml: frames.x.frame: got 'nosuch'"]),
+        ("tasks: {left_hand: {mask: [0, 5]}}\n", ["stack.yaml: tasks.left_hand.mask: got [0, 5]"]),
+        ("tasks: {bogus: {}}\n", ["stack.yaml: tasks.bogus: unknown task 'bogus'", "allowed:"]),
+        ("tasks: {com: {wieght: 1}}\n", ["tasks.com.wieght", "did you mean 'weight'", "allowed:"]),
+    ]:
+        stack.write_text(text)
+        line = same_as_api(tmp_path, run_bad(tmp_path, capsys, f"robot: paper24\ntasks: {stack}\n"))
+        for word in words:
+            assert word in line, (word, line)
+
+
+def test_tiny_step_durations_blame_the_durations(tmp_path, capsys):
+    text = "robot: paper24\ngait: {single_support: 0.001, double_support: 0.001}\n"
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, text))
+    assert "gait.single_support: got 0.001 s" in line and "com.dt = 0.005 s" in line, line
+    assert "gait.double_support = 0.001 s" in line and "start_standing" not in line, line
+    line = run_bad(tmp_path, capsys, "robot: paper24\ngait: {double_support: 0.002}\n")
+    assert "gait.double_support: got 0.002 s" in line and "single_support" not in line, line
+    # many standing knots from a fine knot spacing: the knot count names its terms
+    text = "robot: paper24\ngait: {single_support: 0.01, double_support: 0.01, knots_per_step: 1000}\n"
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, text))
+    for word in ("gait.knots_per_step: got 1000", "9000 knots", "100000 standing knots", "0.02 ms",
+                 "at most 20000"):
+        assert word in line, (word, line)
+
+
+def test_robot_spec_path_not_found(tmp_path, capsys):
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, "robot: /nonexistent/robot.yaml\n"))
+    assert "robot.name: got '/nonexistent/robot.yaml'; robot spec file not found" in line, line
+    assert "unknown robot" not in line and "paper24" in line
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, "robot: sub/robot.yml\n"))
+    assert "robot spec file not found" in line and str(tmp_path / "sub" / "robot.yml") in line, line
+    assert "next to the scenario file" in line
+    (tmp_path / "dir.yaml").mkdir()
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, "robot: dir.yaml\n"))
+    assert "is not a file" in line, line
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, "robot: paper42\n"))
+    assert "unknown robot; did you mean 'paper24'" in line, line
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("robot: 5\n", ["robot: got 5", "a built-in robot name (g1, paper24, talos)", "robot spec .yaml",
+                        "a mapping with the fields name and limits"]),
+        ("robot: paper24\noutput: 5\n", ["output: got 5", "an output directory (text)", "dir and figures"]),
+        ("robot: paper24\ngait: 5\n", ["gait: got 5", "a mapping with the fields steps, step_length"]),
+        ("robot: paper24\nsolver: [qp]\n", ["solver: got ['qp']", "a solver name (qp", "name and options"]),
+        ("robot: paper24\ntasks: 5\n", ["tasks: got 5", "fjacobian", "task stack .yaml", "inline stack"]),
+        ("robot: paper24\ncom: {weights: 5}\n", ["com.weights: got 5", "fields zmp, jerk"]),
+        ("robot: paper24\ngait: {footholds: [5]}\n", ["gait.footholds[0]: got 5", "side, x, y, yaw"]),
+        ("robot: {name: paper24, limits: 5}\n", ["robot.limits: got 5", "joint: [lower, upper]"]),
+        ("robot: {nme: paper24}\n", ["robot.nme: unknown field 'nme'; did you mean 'name'"]),
+    ],
+)
+def test_wrong_types_say_what_is_allowed_without_class_names(tmp_path, capsys, text, words):
+    line = same_as_api(tmp_path, run_bad(tmp_path, capsys, text))
+    for word in words:
+        assert word in line, (word, line)
+
+
+def test_duplicate_keys_on_one_line_name_the_columns(tmp_path, capsys):
+    line = run_bad(tmp_path, capsys, "robot: paper24\ngait: {steps: 3, steps: 4}\n")
+    assert "duplicate key 'steps' at line 2, columns 8 and 18" in line, line
+    with pytest.raises(InputError, match="at line 1, columns 2 and 8"):
+        load_yaml_text("{a: 1, a: 2}")
+
+
+def test_robot_spec_unknown_field_as_in_scenarios(tmp_path, capsys):
+    src = (ROOT / "qpgait" / "robot" / "data" / "paper24.yaml").read_text()
+    spec = tmp_path / "spec.yaml"
+    base = src.replace("urdf: ", f"urdf: {ROOT / 'qpgait' / 'robot' / 'data'}/", 1)
+    spec.write_text(base + "\nfooo: 1\n")
+    line = run_bad(tmp_path, capsys, f"robot: {spec}\n")
+    assert f"{spec}: fooo: unknown field 'fooo' (allowed: description, extra_frames" in line, line
+    spec.write_text(base + "\nlimts: {}\n")
+    line = run_bad(tmp_path, capsys, f"robot: {spec}\n")
+    assert "limts: unknown field 'limts'; did you mean 'limits'?" in line, line
+    with pytest.raises(InputError, match="limts: unknown field 'limts'; did you mean 'limits'"):
+        qpgait.load_robot(spec)
+    spec.write_text(base + "\nextra_frames: {tip: 5}\n")
+    with pytest.raises(InputError, match=r"extra_frames\.tip: got 5; must be a mapping with the fields par"):
+        qpgait.load_robot(spec)

@@ -60,6 +60,33 @@ BAD_INPUTS = {
         "robot: paper24\nsolver: {name: rdls, options: {bogus: 1}}\n",
         ["solver.options", "bogus"],
     ),
+    "robot_not_a_name_or_mapping": ("robot: 5\n", ["robot: got 5", "built-in robot name", "spec .yaml"]),
+    "output_not_a_string_or_mapping": ("robot: paper24\noutput: 5\n", ["output: got 5", "directory"]),
+    "gait_not_a_mapping": ("robot: paper24\ngait: 5\n", ["gait: got 5", "fields steps"]),
+    "robot_spec_missing": (
+        "robot: /nonexistent/robot.yaml\n",
+        ["robot.name", "robot spec file not found", "/nonexistent/robot.yaml"],
+    ),
+    "inline_task_mask": (
+        "robot: paper24\ntasks: {tasks: {left_hand: {mask: [0, 5]}}}\n",
+        ["tasks.tasks.left_hand.mask: got [0, 5]", "0 to 2"],
+    ),
+    "inline_unknown_task": (
+        "robot: paper24\ntasks: {tasks: {nosuchtask: {weight: 1}}}\n",
+        ["tasks.tasks.nosuchtask: unknown task", "allowed:"],
+    ),
+    "frame_not_in_robot": (
+        "robot: paper24\ntasks: {frames: {x: {frame: nosuchframe, type: position}}}\n",
+        ["tasks.frames.x.frame: got 'nosuchframe'", "paper24"],
+    ),
+    "tiny_durations": (
+        "robot: paper24\ngait: {single_support: 0.001, double_support: 0.001}\n",
+        ["gait.single_support: got 0.001 s", "com.dt"],
+    ),
+    "duplicate_key_one_line": (
+        "robot: paper24\ngait: {steps: 3, steps: 4}\n",
+        ["duplicate key 'steps' at line 2, columns 8 and 18"],
+    ),
 }
 
 
@@ -77,6 +104,8 @@ def test_bad_input_is_one_line_exit_2(tmp_path, capsys, case):
     assert str(path) in lines[0] and lines[0].startswith("qpgait: error: ")
     for word in words:
         assert word in lines[0], (word, lines[0])
+    for internal in ("Section", "instance of", "Input should", "Value error"):
+        assert internal not in lines[0], (internal, lines[0])
     assert not (tmp_path / "out").exists()
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import difflib
 import logging
+import os
 from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -554,7 +555,7 @@ def load_robot(
         spec, path = load_spec(DATA_DIR / BUILTIN_ROBOTS[key])
         return build_robot(spec, path, limits=limits, limits_source=limits_source)
     path = Path(key)
-    if path.suffix.lower() in (".yaml", ".yml") or path.exists():
+    if path.suffix.lower() in (".yaml", ".yml") or path.exists() or "/" in key or os.sep in key:
         spec, path = load_spec(path)
         return build_robot(spec, path, limits=limits, limits_source=limits_source)
     raise UnknownNameError(

@@ -125,14 +125,11 @@ class RobotSpec(_Strict):
 
 
 def _format_validation_error(err: ValidationError, source: str) -> RobotSpecError:
-    first = err.errors()[0]
-    loc = ".".join(str(p) for p in first["loc"]) or "<document>"
-    msg = first["msg"]
-    if first["type"] == "extra_forbidden":
-        msg = "unknown field"
-    given = first.get("input")
-    given_txt = "" if isinstance(given, dict) else f" (given: {given!r})"
-    return RobotSpecError(f"{msg}{given_txt}", source=source, field=loc)
+    """One line as for scenario files: the field, the given value, what is allowed (an unknown
+    field with the nearest valid name and the section's fields)."""
+    from qpgait.scenario.messages import format_validation_error
+
+    return format_validation_error(err, RobotSpec, source, error_class=RobotSpecError)
 
 
 def load_spec(path: str | Path) -> tuple[RobotSpec, Path]:

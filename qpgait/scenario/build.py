@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import difflib
 import logging
+import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -25,9 +26,10 @@ from qpgait.gait import (
     build_gait_plan,
     plan_footsteps,
 )
-from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver, parse_task_stack
+from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver
 from qpgait.robot import Robot, builtin_robot_names, load_robot
 from qpgait.scenario.schema import FROM_HOME, Scenario
+from qpgait.scenario.stacks import check_frames, check_stack_doc, stack_file
 from qpgait.walk import KnotRecord, WalkResult, WalkSettings, home_com_offset, initial_footholds, walk
 
 log = logging.getLogger(__name__)
@@ -142,6 +144,40 @@ class RunCache:
         return PreviewController(dt, z_c, g=g, preview_time=preview_time, Qe=Qe, R=R)
 
 
+def _looks_like_path(value: str) -> bool:
+    """A robot spec path rather than a robot name: a ``.yaml``/``.yml`` file or a path separator."""
+    seps = {"/", os.sep, *([os.altsep] if os.altsep else [])}
+    return Path(value).suffix.lower() in (".yaml", ".yml") or any(sep in value for sep in seps)
+
+
+def _robot_not_found(name: str, base: Path, src: str) -> InputError:
+    """The message for a robot that is neither built in nor an existing spec file."""
+    builtin = builtin_robot_names()
+    if _looks_like_path(name):
+        p = Path(name).expanduser()
+        candidates = [p] if p.is_absolute() else [base / p, p]
+        other = next((c for c in candidates if c.exists()), None)
+        if other is not None:
+            what = f"robot spec path {other.resolve()} is not a file"
+        elif p.is_absolute():
+            what = f"robot spec file not found: no file {p}"
+        else:
+            here, cwd = (base / p).resolve(), p.resolve()
+            where = f"{here} (next to the scenario file)"
+            where += f", nor {cwd} (from the current directory)" if cwd != here else ""
+            what = f"robot spec file not found: no file {where}"
+        return InputError(f"got {name!r}; {what}; built-in robots: {', '.join(builtin)}",
+                          source=src, field="robot.name")
+    near = difflib.get_close_matches(name, builtin, n=1)
+    hint = f"; did you mean {near[0]!r}?" if near else ""
+    return UnknownNameError(
+        f"got {name!r}; unknown robot{hint} (built-in robots: {', '.join(builtin)}, "
+        "or the path of a robot spec .yaml)",
+        source=src,
+        field="robot.name",
+    )
+
+
 def _load_robot(scenario: Scenario, cache: RunCache) -> tuple[Robot, str]:
     src = _source(scenario)
     name = scenario.robot.name
@@ -150,12 +186,7 @@ def _load_robot(scenario: Scenario, cache: RunCache) -> tuple[Robot, str]:
     else:
         path = _resolve_path(name, scenario.base_dir)
         if path is None:
-            raise UnknownNameError(
-                f"got {name!r}; unknown robot (built-in robots: {', '.join(builtin_robot_names())}, "
-                "or the path of a robot spec .yaml)",
-                source=src,
-                field="robot.name",
-            )
+            raise _robot_not_found(name, scenario.base_dir, src)
         ref = path
     limits = scenario.robot.limits
     try:  # the scenario's limits replace the URDF's before the home posture is checked
@@ -167,20 +198,41 @@ def _load_robot(scenario: Scenario, cache: RunCache) -> tuple[Robot, str]:
     return robot, str(ref)
 
 
-def _load_stack(scenario: Scenario, jacobian: str | None) -> tuple[TaskStack, str]:
+def _stack_file_error(exc: InputError) -> InputError:
+    """A task stack file's validation error, re-found by :func:`check_stack_doc` (which names the
+    task's own field and what is allowed); ``exc`` itself when that finds nothing."""
+    from qpgait.yamlio import load_yaml_file
+
+    if not exc.source or not exc.field or not Path(exc.source).is_file():
+        return exc
+    try:
+        check_stack_doc(load_yaml_file(exc.source, what="task stack"), exc.source)
+    except InputError as better:
+        return better
+    return exc
+
+
+def _load_stack(
+    scenario: Scenario, jacobian: str | None, robot: Robot | None = None
+) -> tuple[TaskStack, str]:
+    """The task stack and where it came from; with ``robot``, its frame tasks' frames checked."""
     src = _source(scenario)
     tasks = scenario.tasks
     if isinstance(tasks, dict):
-        stack = parse_task_stack(tasks, f"{src}: tasks")
+        stack = check_stack_doc(tasks, src, prefix=("tasks",))
         stack = stack.model_copy(update={"name": stack.name or "inline"})
         where = "inline"
+        if robot is not None:
+            check_frames(stack, robot, src, prefix=("tasks",))
     else:
         path = _resolve_path(tasks, scenario.base_dir) if Path(tasks).suffix else None
         try:
             stack = load_task_stack(path or tasks)
         except InputError as exc:
-            raise _rewrap(exc, src, "tasks") from None
+            raise _rewrap(_stack_file_error(exc), src, "tasks") from None
         where = str(path) if path is not None else tasks
+        if robot is not None:
+            check_frames(stack, robot, str(stack_file(tasks, path)))
     if jacobian is not None:
         if jacobian not in JACOBIANS:
             raise InputError(
@@ -315,7 +367,7 @@ def prepare_run(
     _check_solver(solver_name, src)
     cache = cache or RunCache()
     robot, robot_source = _load_robot(scenario, cache)
-    stack, tasks_source = _load_stack(scenario, jacobian)
+    stack, tasks_source = _load_stack(scenario, jacobian, robot)
     t0 = _clock()
     try:
         plan, z_c, offset, preview = _plan(scenario, robot, max_steps, cache)

@@ -1,6 +1,9 @@
 """One-line messages for pydantic validation errors: the field, the given value, what is allowed.
 
 Unknown fields get the nearest valid name (difflib) and the list of valid names of their section.
+A field whose ``json_schema_extra`` holds ``accepts`` (text, or a function returning text) says
+that instead of pydantic's type message when its value has the wrong type; a section given as
+something else than a mapping lists its fields (pydantic's message would name its class).
 """
 
 from __future__ import annotations
@@ -72,30 +75,89 @@ def _given(value: Any) -> str:
 _TYPE_TAG = re.compile(r"^(literal\[.*\]|float|int|str|bool|(tuple|dict|list)\[.*\]|function-.*)$")
 
 
-def format_validation_error(
-    exc: ValidationError, model: type[BaseModel], source: str, prefix: tuple = ()
-) -> InputError:
-    """One :class:`InputError` from the first error of a pydantic ``ValidationError``.
+def _field_info(model: type[BaseModel], loc: tuple) -> Any:
+    """The ``FieldInfo`` of the last element of ``loc`` (None if ``loc`` ends inside a dict/list)."""
+    owner = _model_at(model, loc)
+    if owner is None or not loc or not isinstance(loc[-1], str):
+        return None
+    return owner.model_fields.get(loc[-1])
 
-    Unknown fields get the nearest valid name (difflib) and the list of valid ones.
+
+def _accepts(model: type[BaseModel], loc: tuple) -> str | None:
+    """What the field at ``loc`` accepts, in user terms (its ``json_schema_extra['accepts']``)."""
+    info = _field_info(model, loc)
+    extra = getattr(info, "json_schema_extra", None)
+    accepts = extra.get("accepts") if isinstance(extra, dict) else None
+    return accepts() if callable(accepts) else accepts
+
+
+def _section_fields(model: type[BaseModel], loc: tuple) -> list[str]:
+    """The field names of the model expected at ``loc`` itself (empty if not a model)."""
+    owner = _model_at(model, (*loc, ""))
+    return list(owner.model_fields) if owner is not None else []
+
+
+#: pydantic's wording -> the user's (YAML: mappings and lists, not dictionaries and tuples)
+_WORDS = (
+    ("Input should be ", "must be "),
+    ("a valid dictionary", "a mapping"),
+    ("a valid tuple", "a list"),
+    ("a valid list", "a list"),
+    ("a valid string", "text (a string)"),
+    ("a valid boolean", "true or false"),
+    ("a valid number", "a number"),
+    ("a valid integer", "an integer"),
+)
+
+
+def _user_words(msg: str) -> str:
+    for lead in ("Value error, ", "Assertion failed, "):
+        if msg.startswith(lead):
+            msg = msg[len(lead) :]
+    for old, new in _WORDS:
+        msg = msg.replace(old, new)
+    return msg
+
+
+def format_validation_error(
+    exc: ValidationError,
+    model: type[BaseModel],
+    source: str,
+    prefix: tuple = (),
+    error_class: type[InputError] = InputError,
+) -> InputError:
+    """One :class:`InputError` (or ``error_class``) from the first error of a pydantic
+    ``ValidationError``.
+
+    An unknown field is reported first, with the nearest valid name (difflib) and the list of
+    valid ones; a wrong type says what the field accepts (its ``accepts``, or the fields of the
+    section expected).
     """
-    first = exc.errors()[0]
+    errors = exc.errors()
+    # an unknown field (a typo) explains more than the "missing" it causes
+    first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
     loc = tuple(first["loc"])
     # errors of tagged unions / before-validators may carry the type name in the location
     loc = tuple(p for p in loc if not (isinstance(p, str) and _TYPE_TAG.match(p)))
     field = _fmt_loc(prefix + loc)
-    if first["type"] == "extra_forbidden":
+    kind = first["type"]
+    if kind == "extra_forbidden":
         owner = _model_at(model, loc)
         valid = sorted(owner.model_fields) if owner is not None else []
         name = str(loc[-1]) if loc else "?"
         near = difflib.get_close_matches(name, valid, n=1, cutoff=0.5)
         hint = f"; did you mean {near[0]!r}?" if near else ""
         allowed = f" (allowed: {', '.join(valid)})" if valid else ""
-        return InputError(f"unknown field {name!r}{hint}{allowed}", source=source, field=field)
-    if first["type"] == "missing":
-        return InputError("required field is missing", source=source, field=field)
-    msg = str(first["msg"])
-    for lead in ("Value error, ", "Assertion failed, "):
-        if msg.startswith(lead):
-            msg = msg[len(lead) :]
-    return InputError(f"got {_given(first.get('input'))}; {msg}", source=source, field=field)
+        return error_class(f"unknown field {name!r}{hint}{allowed}", source=source, field=field)
+    if kind == "missing":
+        return error_class("required field is missing", source=source, field=field)
+    given = _given(first.get("input"))
+    if kind.endswith("_type") or kind == "none_required":
+        accepts = _accepts(model, loc)
+        if accepts:
+            return error_class(f"got {given}; must be {accepts}", source=source, field=field)
+        if kind in ("model_type", "model_attributes_type"):
+            fields = _section_fields(model, loc)
+            what = f"a mapping with the fields {', '.join(fields)}" if fields else "a mapping"
+            return error_class(f"got {given}; must be {what}", source=source, field=field)
+    return error_class(f"got {given}; {_user_words(str(first['msg']))}", source=source, field=field)

@@ -35,9 +35,9 @@ from pydantic import (
 )
 
 from qpgait.errors import InputError
-from qpgait.ik.stack import TaskStack
 from qpgait.limits import SIZES, check_range
 from qpgait.scenario.messages import format_validation_error
+from qpgait.scenario.stacks import check_stack_doc, shipped_stacks
 
 log = logging.getLogger(__name__)
 
@@ -103,6 +103,33 @@ def _from_home_or_number(value: Any, field: str, unit: str, positive: bool) -> A
     return float(value)
 
 
+def _robot_accepts() -> str:
+    from qpgait.robot import builtin_robot_names
+
+    return (f"a built-in robot name ({', '.join(builtin_robot_names())}), the path of a robot spec "
+            ".yaml, or a mapping with the fields name and limits")
+
+
+def _solver_name_accepts() -> str:
+    from qpgait.ik.registry import available_solvers
+
+    return f"a solver name ({', '.join(available_solvers())})"
+
+
+def _solver_accepts() -> str:
+    return f"{_solver_name_accepts()} or a mapping with the fields name and options"
+
+
+def _tasks_accepts() -> str:
+    return (f"a shipped task stack name ({', '.join(shipped_stacks())}), the path of a task stack "
+            ".yaml, or an inline stack: a mapping with the fields jacobian, regularization, tasks, frames")
+
+
+def _accepts(text: Any) -> Any:
+    """``json_schema_extra`` saying what a field accepts, for messages (see :mod:`.messages`)."""
+    return {"accepts": text}
+
+
 class RobotSection(_Section):
     """The robot and optional joint-limit overrides.
 
@@ -112,8 +139,10 @@ class RobotSection(_Section):
         limits: ``{joint: [lower, upper]}`` [rad] replacing the URDF limits of some joints.
     """
 
-    name: str = Field(min_length=1)
-    limits: dict[str, tuple[_bounded("joint_limit"), _bounded("joint_limit")]] = Field(default_factory=dict)
+    name: str = Field(min_length=1, json_schema_extra=_accepts(
+        "a built-in robot name or the path of a robot spec .yaml (text)"))
+    limits: dict[str, tuple[_bounded("joint_limit"), _bounded("joint_limit")]] = Field(
+        default_factory=dict, json_schema_extra=_accepts("a mapping of joint: [lower, upper] [rad]"))
 
     @field_validator("limits")
     @classmethod
@@ -274,8 +303,9 @@ class SolverSection(_Section):
             ``alpha0``, ``h_s``, ``schedule``, ...).
     """
 
-    name: str = Field("qp", min_length=1)
-    options: dict[str, Any] = Field(default_factory=dict)
+    name: str = Field("qp", min_length=1, json_schema_extra=_accepts(_solver_name_accepts))
+    options: dict[str, Any] = Field(default_factory=dict, json_schema_extra=_accepts(
+        "a mapping of option: value (see docs/guide.md, Solvers)"))
 
 
 class OutputSection(_Section):
@@ -287,7 +317,7 @@ class OutputSection(_Section):
         figures: write the PNG figures.
     """
 
-    dir: str | None = None
+    dir: str | None = Field(None, json_schema_extra=_accepts("a directory (text) or null (the default)"))
     figures: StrictBool = True
 
 
@@ -321,11 +351,11 @@ class Scenario(_Section):
 
     name: str = Field("", max_length=1000)
     description: str = Field("", max_length=100_000)
-    robot: RobotSection
+    robot: RobotSection = Field(json_schema_extra=_accepts(_robot_accepts))
     gait: GaitSection = Field(default_factory=GaitSection)
     com: ComSection = Field(default_factory=ComSection)
-    tasks: str | dict[str, Any] = "fjacobian"
-    solver: SolverSection = Field(default_factory=SolverSection)
+    tasks: str | dict[str, Any] = Field("fjacobian", json_schema_extra=_accepts(_tasks_accepts))
+    solver: SolverSection = Field(default_factory=SolverSection, json_schema_extra=_accepts(_solver_accepts))
     tolerance_mm: _bounded("tolerance_mm") = 0.2
     max_updates_per_knot: _bounded_int("max_updates_per_knot", 1) = 50
     min_updates_per_knot: StrictInt = Field(1, ge=0, le=1)
@@ -333,7 +363,8 @@ class Scenario(_Section):
     predict: StrictBool = True
     posture_weight: Annotated[float, Field(strict=True, allow_inf_nan=False, ge=0, le=1.0)] = 1e-4
     balance: BalanceSection = Field(default_factory=BalanceSection)
-    output: OutputSection = Field(default_factory=OutputSection)
+    output: OutputSection = Field(default_factory=OutputSection, json_schema_extra=_accepts(
+        "an output directory (text) or a mapping with the fields dir and figures"))
 
     _source: Path | None = PrivateAttr(default=None)
     _label: str = PrivateAttr(default="<scenario>")
@@ -387,24 +418,70 @@ def _check_solver_options(scenario: Scenario, source: str) -> None:
         validate_options(scenario.solver.name, scenario.solver.options, source=source)
 
 
+def _check_phases(scenario: Scenario, source: str) -> None:
+    """Each support phase lasts at least one preview-control sample ``com.dt``: a shorter phase
+    falls between the samples of the ZMP reference (and its knots between the preview's)."""
+    g, dt = scenario.gait, scenario.com.dt
+    short = [name for name in ("single_support", "double_support") if getattr(g, name) < dt]
+    if not short:
+        return
+    name = short[0]
+    also = (f"; gait.{short[1]} = {getattr(g, short[1]):g} s is shorter than that too"
+            if len(short) > 1 else "")
+    raise InputError(
+        f"got {getattr(g, name):g} s; must be at least com.dt = {dt:g} s, one preview-control sample "
+        f"(a shorter support phase falls between the samples of the ZMP reference){also}",
+        source=source,
+        field=f"gait.{name}",
+    )
+
+
+def _knots_culprit(g: GaitSection, moving: int, standing: int) -> str:
+    """The gait field that makes the knot count large: the factor furthest above its default.
+
+    Standing knots are ``(start_standing + end_standing) x knots_per_step / (single_support +
+    double_support)``; moving ones ``steps x knots_per_step``.
+    """
+    d = {name: GaitSection.model_fields[name].default for name in GaitSection.model_fields}
+    if standing <= moving:
+        return "knots_per_step" if g.knots_per_step > g.steps else "steps"
+    stand = max(g.start_standing + g.end_standing, 1e-12)
+    shorter = ("single_support" if g.single_support / d["single_support"]
+               <= g.double_support / d["double_support"] else "double_support")
+    ratios = {
+        "start_standing" if g.start_standing >= g.end_standing else "end_standing":
+            stand / (d["start_standing"] + d["end_standing"]),
+        "knots_per_step": g.knots_per_step / d["knots_per_step"],
+        shorter: (d["single_support"] + d["double_support"]) / (g.single_support + g.double_support),
+    }
+    return max(ratios, key=ratios.__getitem__)
+
+
 def _check_sizes(scenario: Scenario, source: str) -> None:
     """Bounds across fields: knots, updates and preview-control samples of the whole walk.
 
     The knot count is that of the steps plus the standing knots at the same spacing (an upper
     bound of what the planner makes); each bound is checked before anything is planned.
     """
+    _check_phases(scenario, source)
     g, c = scenario.gait, scenario.com
     period = g.single_support + g.double_support
     standing = math.ceil((g.start_standing + g.end_standing) * g.knots_per_step / period)
-    knots = g.steps * g.knots_per_step + standing
+    moving = g.steps * g.knots_per_step
+    knots = moving + standing
     bound, why = SIZES["knots"]
     if knots > bound:
+        name = _knots_culprit(g, moving, standing)
+        value = getattr(g, name)
+        spacing = period / g.knots_per_step
         raise InputError(
-            f"got {knots} knots (steps x knots_per_step plus the standing knots at the same spacing); "
-            f"at most {bound} ({why})",
+            f"got {value:g}{'' if isinstance(value, int) else ' s'}: {g.steps} steps x {g.knots_per_step} "
+            f"knots_per_step = {moving} knots, plus {standing} standing knots "
+            f"({g.start_standing + g.end_standing:g} s of start_standing + end_standing at the steps' knot "
+            f"spacing (single_support + double_support) / knots_per_step = {spacing * 1e3:.3g} ms) = "
+            f"{knots} knots; at most {bound} ({why})",
             source=source,
-            field=("gait.start_standing" if standing > g.steps * g.knots_per_step
-                   else "gait.knots_per_step" if g.knots_per_step > g.steps else "gait.steps"),
+            field=f"gait.{name}",
         )
     bound, why = SIZES["updates"]
     if knots * scenario.max_updates_per_knot > bound:
@@ -461,10 +538,7 @@ def parse_scenario(doc: Any, source: str = "<scenario>", path: Path | None = Non
         raise format_validation_error(exc, Scenario, source) from None
     _check_solver_options(scenario, source)
     if isinstance(scenario.tasks, dict):
-        try:
-            TaskStack.model_validate(scenario.tasks)
-        except ValidationError as exc:
-            raise format_validation_error(exc, TaskStack, source, prefix=("tasks",)) from None
+        check_stack_doc(scenario.tasks, source, prefix=("tasks",))
     g = scenario.gait
     if 2 * g.hold_knots >= g.knots_per_step:
         raise InputError(

@@ -129,6 +129,8 @@ def _fmt(err: ValidationError, source: str) -> InputError:
     first = err.errors()[0]
     loc = ".".join(str(p) for p in first["loc"]) or "<document>"
     msg = "unknown field" if first["type"] == "extra_forbidden" else first["msg"]
+    if first["type"] == "value_error":  # our own validators' text, without pydantic's prefix
+        msg = msg.removeprefix("Value error, ")
     given = first.get("input")
     given_txt = "" if isinstance(given, dict) else f" (given: {given!r})"
     return InputError(f"{msg}{given_txt}", source=source, field=loc)

@@ -126,3 +126,20 @@ def test_with_limits():
 
 def test_top_level_api():
     assert qpgait.load_robot is load_robot
+
+
+def test_a_spec_whose_urdf_is_not_one_is_one_line_without_native_output(tmp_path, capfd):
+    """urdfdom prints its own lines on the process's stderr when it cannot parse a file; loading a
+    robot keeps them out of the terminal and puts the parser's words into the one-line error."""
+    spec = (DATA_DIR / "paper24.yaml").read_text()
+    not_urdf = tmp_path / "notes.txt"
+    not_urdf.write_text("just some text\n")
+    path = tmp_path / "bad.yaml"
+    path.write_text("\n".join(
+        f"urdf: {not_urdf}" if line.startswith("urdf:") else line for line in spec.splitlines()
+    ))  # fmt: skip
+    with pytest.raises(RobotSpecError, match=r"cannot parse URDF .*notes\.txt.*XML_ERROR") as exc:
+        load_robot(path)
+    assert "\n" not in str(exc.value)
+    captured = capfd.readouterr()
+    assert "XML_ERROR" not in captured.err and "model.cpp" not in captured.err

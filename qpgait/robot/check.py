@@ -24,7 +24,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.robot.model import Robot, build_robot
-from qpgait.robot.resources import DATA_DIR, resolve_urdf
+from qpgait.robot.resources import DATA_DIR, resolve_urdf, urdf_model
 from qpgait.robot.spec import RobotSpec, load_spec
 
 log = logging.getLogger(__name__)
@@ -76,7 +76,7 @@ def check_spec(path: str | Path) -> CheckReport:
 def _limits(spec: RobotSpec, spec_path: Path) -> tuple[pin.Model, dict[str, tuple[float, float]]]:
     """The URDF's model and each joint's limits after the spec's ``limits`` (if the spec has them)."""
     urdf = resolve_urdf(spec.urdf, spec_path.parent if spec_path else DATA_DIR, source=str(spec_path))
-    full = pin.buildModelFromUrdf(str(urdf))
+    full = urdf_model(urdf)
     out = {}
     for j in range(1, full.njoints):
         if full.nqs[j] == 1:

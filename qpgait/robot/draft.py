@@ -49,7 +49,7 @@ from qpgait.robot.limbs import (
     head_point,
     simple_chain,
 )
-from qpgait.robot.resources import ERD_PREFIX, example_robot_data_dir, package_dirs_for
+from qpgait.robot.resources import ERD_PREFIX, example_robot_data_dir, package_dirs_for, urdf_model
 from qpgait.robot.soles import sole_from_collision
 from qpgait.robot.spec import RobotSpec
 from qpgait.robot.spec_yaml import spec_yaml  # (re-exported: the draft's writer)
@@ -122,7 +122,7 @@ def _read_urdf(path: Path) -> tuple[pin.Model, dict[str, str]]:
         if m is not None and joint.get("name"):
             mimic[joint.get("name", "")] = m.get("joint", "?")
     try:
-        model = pin.buildModelFromUrdf(str(path))
+        model = urdf_model(path)
     except (RuntimeError, ValueError) as exc:
         raise RobotSpecError(f"cannot parse the URDF: {exc}", source=src) from None
     if model.njoints < 7:

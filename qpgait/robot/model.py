@@ -13,7 +13,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import RobotSpecError, UnknownNameError
-from qpgait.robot.resources import DATA_DIR, package_dirs_for, resolve_urdf
+from qpgait.robot.resources import DATA_DIR, package_dirs_for, resolve_urdf, urdf_model
 from qpgait.robot.soles import DEFAULT_SOLE_PER_LEG, Sole, sole_from_collision
 from qpgait.robot.spec import FRAME_KEYS, LIMB_KEYS, ExtraFrame, RobotSpec, load_spec
 
@@ -109,7 +109,7 @@ class Robot:
         Same joints (locked ones held at home), same order, same added frames (soles, extra
         frames) as :attr:`model`; for whole-body dynamics (:mod:`qpgait.dynamics`).
         """
-        full = pin.buildModelFromUrdf(str(self.urdf_path), pin.JointModelFreeFlyer())
+        full = urdf_model(self.urdf_path, pin.JointModelFreeFlyer())
         if self.locked_joints:
             q_ref = _full_reference(full, self.spec)
             full = pin.buildReducedModel(full, [full.getJointId(j) for j in self.locked_joints], q_ref)
@@ -118,7 +118,7 @@ class Robot:
 
     def visual_model(self) -> pin.GeometryModel:
         """The URDF's visual geometry for ``model`` (meshes resolved to files where possible)."""
-        full = pin.buildModelFromUrdf(str(self.urdf_path))
+        full = urdf_model(self.urdf_path)
         geom = pin.buildGeomFromUrdf(
             full,
             str(self.urdf_path),
@@ -253,7 +253,7 @@ def build_robot(
     spec_dir = spec_path.parent if spec_path else DATA_DIR
     urdf_path = resolve_urdf(spec.urdf, spec_dir, source=src)
     try:
-        full = pin.buildModelFromUrdf(str(urdf_path))
+        full = urdf_model(urdf_path)
     except (RuntimeError, ValueError) as exc:
         raise RobotSpecError(f"cannot parse URDF {urdf_path}: {exc}", source=src, field="urdf") from None
 

@@ -2,11 +2,18 @@
 
 from __future__ import annotations
 
+import contextlib
+import logging
 import os
+import sys
+import tempfile
+from collections.abc import Iterator
 from importlib import metadata
 from pathlib import Path
 
 from qpgait.errors import RobotSpecError
+
+log = logging.getLogger(__name__)
 
 ERD_PREFIX = "example-robot-data:"
 DATA_DIR = Path(__file__).resolve().parent / "data"
@@ -75,3 +82,72 @@ def package_dirs_for(urdf_path: Path) -> list[str]:
         # example-robot-data meshes are written package://example-robot-data/robots/...
         dirs += [str(root), str(root.parent), str(root.parent.parent)]
     return dirs
+
+
+class NativeOutput:
+    """What native code wrote to the process's stderr inside :func:`native_stderr_captured`."""
+
+    text: str = ""
+
+    @property
+    def first_line(self) -> str:
+        """Its first non-empty line, stripped (empty if nothing was written)."""
+        return next((line.strip() for line in self.text.splitlines() if line.strip()), "")
+
+
+@contextlib.contextmanager
+def native_stderr_captured() -> Iterator[NativeOutput]:
+    """Capture what C/C++ code (urdfdom, called by pinocchio's URDF parser) prints on file
+    descriptor 2, so that a bad URDF gives qpgait's one-line error and not extra native lines.
+
+    The captured text is on the yielded object (for the caller's message) and logged at debug
+    level; Python's own ``sys.stderr`` is flushed first and keeps working.
+    """
+    out = NativeOutput()
+    fd = 2  # native code writes to the descriptor, whatever Python's sys.stderr is now
+    try:
+        os.fstat(fd)
+    except OSError:  # no stderr at all: nothing to capture
+        yield out
+        return
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        with contextlib.suppress(AttributeError, OSError, ValueError):
+            sys.stderr.flush()
+        saved = os.dup(fd)
+        os.dup2(tmp.fileno(), fd)
+        try:
+            yield out
+        finally:
+            os.dup2(saved, fd)
+            os.close(saved)
+            tmp.seek(0)
+            out.text = tmp.read().decode("utf-8", "replace")
+            if out.text.strip():
+                log.debug("native output: %s", out.text.strip())
+
+
+def urdf_model(path: str | Path, root_joint=None):
+    """``pinocchio.buildModelFromUrdf`` without urdfdom's own lines on stderr, its error one line.
+
+    Args:
+        path: the URDF file.
+        root_joint: a pinocchio joint model for the root (e.g. ``JointModelFreeFlyer()``), or None.
+
+    Raises:
+        ValueError, RuntimeError: as pinocchio does, the message on one line without the parser's
+            source location.
+    """
+    import re
+
+    import pinocchio as pin
+
+    args = (str(path),) if root_joint is None else (str(path), root_joint)
+    failure = None
+    with native_stderr_captured() as native:
+        try:
+            return pin.buildModelFromUrdf(*args)
+        except (RuntimeError, ValueError) as exc:
+            failure = exc
+    said = " ".join(f"{failure} {native.text}".split())  # the parser's own words, on one line
+    said = re.sub(r"\s*at line \d+ in \S+", "", said).replace(".Error:", ". Error:")
+    raise type(failure)(said) from None

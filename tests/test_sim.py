@@ -265,8 +265,8 @@ def test_settings_bounds():
     assert lo <= ModelSettings().timestep <= hi
     for ok in (lo, hi):
         assert ModelSettings(timestep=ok).timestep == ok
-    for bad in (1.0, 1.5e-3, 1e-5, 0.0, -1e-3, float("nan"), float("inf"), "0.001", True):
-        with pytest.raises(ParameterError, match=r"timestep: got .*\[0\.0001, 0\.001\] s"):
+    for bad in (1.0, 1e-3, 1e-5, 0.0, -1e-3, float("nan"), float("inf"), "0.0005", True):
+        with pytest.raises(ParameterError, match=r"timestep: got .*\[0\.0001, 0\.0006\] s"):
             ModelSettings(timestep=bad)
     for cls in (SimSettings, OnlineSimSettings):
         for name in ("settle", "hold", "after_fall"):

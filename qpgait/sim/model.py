@@ -44,12 +44,16 @@ _STRIPPED_LINK_TAGS = ("visual", "collision")
 _STRIPPED_ROBOT_TAGS = ("transmission", "gazebo", "mujoco", "material")
 _STRIPPED_JOINT_TAGS = ("mimic",)
 
-TIMESTEP_RANGE = (1e-4, 1e-3)
+TIMESTEP_RANGE = (1e-4, 6e-4)
 """Allowed simulation steps [s]. The servo gains and the contacts are designed for 0.5 ms; from 0.1 to
-1 ms the built-in robots' walks replay with the same verdicts (docs/simulate.md, "Integrator and
-timestep"). At 1.5 ms all three fall: a servo at its effort limit on the light swing foot chatters
-(its force clipped, the implicit stiffness no longer holds it); at 1 s MuJoCo diverges. Below
-0.1 ms nothing changes but the cost: every step is simulated and recorded."""
+0.6 ms the built-in robots' walks replay with the same verdicts (docs/simulate.md, "Integrator and
+timestep"). Longer steps lose the light swing ankles: at 0.75 ms the G1's ankle-pitch servo
+saturates (a 0.1 rad tracking error), at 1 ms the G1 falls and Talos' ankle lags 0.15 rad; at 1 s
+MuJoCo diverges. Below 0.1 ms nothing changes but the cost: every step is simulated and recorded."""
+#: a contact's time constant is at least this many time steps (MuJoCo advises at least 2)
+CONTACT_TIMESTEPS = 4
+#: the default contact time constant, in time steps (ModelSettings.contact_timeconst)
+CONTACT_STEPS_DEFAULT = 14
 MAX_DURATION = 60.0
 """Longest settle / hold / after-fall time [s]: the robot comes to rest within a second (servo and
 contact time constants of 20–30 ms); each further second is 2000 steps simulated and recorded."""
@@ -84,7 +88,7 @@ class ModelSettings:
     """How the robot becomes a MuJoCo model.
 
     Attributes:
-        timestep: simulation step [s], within :data:`TIMESTEP_RANGE` (0.1 to 1 ms).
+        timestep: simulation step [s], within :data:`TIMESTEP_RANGE` (0.1 to 0.6 ms).
         integrator: MuJoCo integrator name: ``discrete`` (the default: implicit in the servos'
             stiffness and damping, and the contact forces solved in the same metric; MuJoCo ≥ 3.13),
             or ``implicitfast``, ``implicit``, ``euler``, ``rk4``.
@@ -96,6 +100,14 @@ class ModelSettings:
             ``ω_n · timestep`` a servo may reach on the lightest inertia it can see; joint armature
             is added where it would exceed it [-].
         friction: sole–floor sliding friction coefficient [-].
+        contact_timeconst: time constant of the sole–floor contact [s] (MuJoCo's ``solref``,
+            critically damped), at least :data:`CONTACT_TIMESTEPS` time steps; None (the
+            default): :data:`CONTACT_STEPS_DEFAULT` time steps, 7 ms at 0.5 ms. MuJoCo's own
+            default, 20 ms, is a rubbery floor: under the G1 (33 kg on 6 cm wide soles) the stance
+            foot rocks by 0.015 rad and the CoP strays 21 mm (rms, sideways) from the plan's ZMP;
+            at 7 ms the sole stays within 0.002 rad and the CoP within 5 mm. A contact stiffer
+            than about 10 steps makes the stance ankle's stiff servo saturate (at 1 ms: 7 ms
+            stiffens the stance ankle's servo loop, hence the scaling with the step.
         sole_thickness_per_leg: sole box thickness per metre of leg [m/m] (only its bottom face
             touches the floor).
         gravity: gravity [m/s²] (along −z).
@@ -108,6 +120,7 @@ class ModelSettings:
     gravity_deflection: float = 0.01
     stability: float = 0.25
     friction: float = 1.0
+    contact_timeconst: float | None = None
     sole_thickness_per_leg: float = 0.02
     gravity: float = 9.81
 
@@ -123,6 +136,19 @@ class ModelSettings:
         check_numbers(self, positive=(
             "bandwidth_ratio", "damping_ratio", "gravity_deflection", "stability", "friction", "gravity",
         ))  # fmt: skip
+        tc = self.contact_timeconst
+        if tc is not None and not (_is_finite_number(tc) and CONTACT_TIMESTEPS * self.timestep <= tc <= 1.0):
+            raise ParameterError(
+                f"got {tc!r}; must be a finite number in [{CONTACT_TIMESTEPS} × timestep = "
+                f"{CONTACT_TIMESTEPS * self.timestep:g}, 1] s (a stiffer contact than the time step "
+                "resolves is unstable)",
+                field="contact_timeconst",
+            )
+
+    def contact_time(self) -> float:
+        """The sole–floor contact's time constant in effect [s] (see ``contact_timeconst``)."""
+        tc = self.contact_timeconst
+        return CONTACT_STEPS_DEFAULT * self.timestep if tc is None else float(tc)
 
 
 def _is_finite_number(value: Any) -> bool:
@@ -592,6 +618,7 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
         contype=1,
         conaffinity=2,
         friction=[settings.friction, 0.005, 0.0001],
+        solref=[settings.contact_time(), 1.0],
     )
     soles = sole_geometry(robot)
     thickness = settings.sole_thickness_per_leg * robot.leg_length
@@ -610,6 +637,7 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
             contype=2,
             conaffinity=1,
             friction=[settings.friction, 0.005, 0.0001],
+            solref=[settings.contact_time(), 1.0],
             mass=0.0,
             density=0.0,
         )

@@ -37,6 +37,9 @@ log = logging.getLogger(__name__)
 INTERPOLATIONS = ("cubic", "pchip")
 COP_EDGE = 0.002
 """A centre of pressure closer than this to its sole's edge [m] has the foot on its edge (rolling)."""
+CONTACT_SETTLE = 0.05
+"""The first this many seconds of the settle [s] are not in the centre-of-pressure figures: the soles
+take the robot's weight then (a sole 0.3 mm lower than the other touches first)."""
 
 
 @dataclass(frozen=True)
@@ -586,7 +589,9 @@ def replay_metrics(
     # edge and rolls), and the time the plan's stance sole spends off the floor
     cop_margin, cop_margin_t, cop_margin_side = None, None, None
     stance_off = on_edge = single = 0.0
-    cop_ok = r.t_cop <= t_stop
+    # (not in the first moments of the settle: the soles take the robot's weight then)
+    contact_start = float(t[0]) + min(CONTACT_SETTLE, 0.5 * (float(r.knot_times[0]) - float(t[0])))
+    cop_ok = (r.t_cop <= t_stop) & (r.t_cop >= contact_start)
     cop_dt = float(r.t_cop[1] - r.t_cop[0]) if len(r.t_cop) > 1 else 0.0
     step_of = np.clip(np.searchsorted(t, r.t_cop), 0, len(t) - 1)
     knot_of = np.clip(np.searchsorted(r.knot_times, r.t_cop, side="right") - 1, 0, len(r.knot_times) - 1)

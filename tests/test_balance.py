@@ -151,7 +151,9 @@ def test_a_walk_that_tips_fails_and_names_its_steps(tmp_path, capsys):
 
 
 # ------------------------------------------------------------------------------ acceptance
-ACCEPTANCE = {"paper24": "paper24.yaml", "g1": "g1_walk.yaml"}
+#: the G1's turn is the hardest: 60 mm soles, 15 degrees a step (it fell on MuJoCo's default soft
+#: contacts, at 6.2 s open loop)
+ACCEPTANCE = {"paper24": "paper24.yaml", "g1": "g1_walk.yaml", "g1_turn": "g1_turn.yaml"}
 
 
 @pytest.fixture(scope="module", params=sorted(ACCEPTANCE))

@@ -455,3 +455,21 @@ def test_without_mujoco_one_line_naming_the_extra(tmp_path, capsys, monkeypatch)
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and 'pip install "qpgait[sim]"' in err
     assert not (run / SIM_JSON).exists()
+
+
+def test_contacts_are_as_stiff_as_the_time_step_resolves(models):
+    """The soles' and the floor's contact time constant is 14 time steps by default (7 ms at
+    0.5 ms: MuJoCo's own 20 ms lets a narrow-soled robot rock on its stance foot), scales with
+    the step, and a value under 4 steps is refused."""
+    import mujoco
+
+    settings = ModelSettings()
+    assert settings.contact_time() == pytest.approx(14 * settings.timestep)
+    assert ModelSettings(timestep=2.5e-4).contact_time() == pytest.approx(3.5e-3)
+    assert ModelSettings(contact_timeconst=0.02).contact_time() == 0.02
+    with pytest.raises(ParameterError, match=r"contact_timeconst: got 0.001"):
+        ModelSettings(contact_timeconst=0.001)
+    model = models["paper24"].model
+    for name in ("floor", "left_sole", "right_sole"):
+        gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
+        assert model.geom_solref[gid][0] == pytest.approx(settings.contact_time())

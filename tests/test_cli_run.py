@@ -241,9 +241,18 @@ def test_talos_thinned_walk_shortened(tmp_path):
     assert 1.0 <= s["iterations_per_moving_knot"] <= 2.0
 
 
+def test_g1_turn_shortened(tmp_path):
+    """The G1 turning 15 degrees a step (its whole walk is replayed in tests/test_balance.py)."""
+    status, s = run(tmp_path, SCENARIOS / "g1_turn.yaml", "--max-steps", "3", "--no-figures")
+    assert status == 0 and s["failed_knots"] == [] and s["joint_limit_violations"] == 0
+    assert s["iterations_per_moving_knot"] <= 1.0
+    plan = json.loads((tmp_path / "plan.json").read_text())
+    assert plan["footholds"][-1]["yaw"] == pytest.approx(2 * 0.2618, abs=1e-6)
+
+
 def test_every_shipped_scenario_is_tested():
     shipped = {p.stem for p in SCENARIOS.glob("*.yaml")}
-    assert shipped == {"paper24", "paper24_turn", "talos_walk", "talos_thin", "g1_walk"}
+    assert shipped == {"paper24", "paper24_turn", "talos_walk", "talos_thin", "g1_walk", "g1_turn"}
 
 
 def _write(tmp: Path, text: str) -> Path:

@@ -535,3 +535,37 @@ def test_stance_switch_keeps_the_landing_foot_where_it_is(name):
     np.testing.assert_allclose(after.p_world_com, before.p_world_com, atol=1e-12)
     with pytest.raises(InputError, match="stance"):
         ik.set_stance("middle")
+
+
+def test_misused_targets_and_solvers_say_what_is_wrong():
+    """The library's own errors, each naming the field, for targets that cannot be meant: a
+    'rotation' that is not one, a posture target of the wrong length, a frame target for a task
+    the stack lacks or of the wrong shape, a user task that is not one, a negative tolerance."""
+    from qpgait.errors import ParameterError
+    from qpgait.ik import parse_task_stack
+
+    with pytest.raises(ParameterError, match=r"R_world_base: not a rotation matrix"):
+        Targets(R_world_base=np.ones((3, 3)))
+    T = np.eye(4)
+    T[3, 0] = 1.0
+    with pytest.raises(ParameterError, match=r"T_world_swing: got bottom row"):
+        Targets(T_world_swing=T)
+    robot = robot_by_name("paper24")
+    stack = parse_task_stack({
+        "tasks": {"com": {"weight": 1.0}},
+        "frames": {"wrist": {"frame": "l_hand", "type": "position", "weight": 1.0}},
+    })  # fmt: skip
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    p_com = ik.pose().p_world_com
+    with pytest.raises(ParameterError, match=rf"q_posture: got shape \(3,\); must be \({robot.nq},\)"):
+        ik.update(Targets(p_world_com=p_com, q_posture=np.zeros(3)))
+    with pytest.raises(UnknownNameError, match=r"frames: no frame task 'wirst'; did you mean 'wrist'"):
+        ik.update(Targets(p_world_com=p_com, frames={"wirst": np.zeros(3)}))
+    with pytest.raises(ParameterError, match=r"frames.wrist: got shape \(4, 4\); a position task"):
+        ik.update(Targets(p_world_com=p_com, frames={"wrist": np.eye(4)}))
+    ik.update(Targets(p_world_com=p_com, frames={"wrist": ik.pose().T_world_base[:3, 3]}))  # fine
+    with pytest.raises(ParameterError, match=r"tasks\[0\]: got 'hello'; must be a task"):
+        make_solver("qp", robot, stack, tasks=["hello"])
+    with pytest.raises(ParameterError, match=r"tolerance_m: got -1"):
+        ik.set_tolerance(-1)

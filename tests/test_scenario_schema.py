@@ -141,7 +141,7 @@ def test_defaults_and_short_forms():
     assert sc.gait.steps == 9 and sc.gait.knots_per_step == 27 and sc.gait.hold_knots == 3
     assert sc.tolerance_mm == 0.2 and sc.tolerance_m == pytest.approx(2e-4)
     assert sc.com.z_c == "from_home" and sc.gait.step_width == "from_home"
-    assert sc.tasks == "fjacobian" and sc.max_updates_per_knot == 50 and sc.strict is False
+    assert sc.tasks == "auto" and sc.max_updates_per_knot == 50 and sc.strict is False
 
 
 def test_ints_accepted_for_floats_and_bools_rejected():
@@ -172,3 +172,17 @@ def test_shipped_scenarios_validate(path):
     sc = load_scenario(path)
     assert sc.name == path.stem
     assert "#" in path.read_text()  # commented: a user's template
+
+
+def test_tasks_auto_is_the_chapters_stack_on_paper24_and_humanoid_elsewhere():
+    """`tasks: auto` (the default): the chapter's stack for the chapter's robot; the `humanoid`
+    stack (light, unchecked hands and head) on any other, where the chapter's weight-1 hands and
+    head make joints chatter (tests/test_walk.py)."""
+    from qpgait.scenario.build import _load_stack
+    from qpgait.scenario.schema import auto_stack
+
+    assert auto_stack("paper24") == "fjacobian" and auto_stack("talos") == "humanoid"
+    for robot, weight in (("paper24", 1.0), ("g1", 0.01)):
+        sc = Scenario.model_validate({"robot": robot})
+        stack, _where = _load_stack(sc, None)
+        assert stack.tasks["head"].weight == weight

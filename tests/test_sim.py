@@ -473,3 +473,15 @@ def test_contacts_are_as_stiff_as_the_time_step_resolves(models):
     for name in ("floor", "left_sole", "right_sole"):
         gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
         assert model.geom_solref[gid][0] == pytest.approx(settings.contact_time())
+
+
+def test_a_fall_with_saturated_servos_names_the_joint():
+    from qpgait.sim.cli import fall_head
+
+    why = "trunk tilt 0.50 rad off the plan > 0.5 rad"
+    base = {"upright": False, "fall_time_s": 1.36, "fall_reason": why}
+    quiet = fall_head({**base, "torque_saturated_fraction": 0.01, "torque_limit_ratio_max_joint": "WAIST_P"})
+    assert quiet == "FALLEN at t = 1.36 s (trunk tilt 0.50 rad off the plan > 0.5 rad)"
+    loud = fall_head({**base, "torque_saturated_fraction": 0.99, "torque_limit_ratio_max_joint": "WAIST_P"})
+    assert "on its effort limit 99 % of the time, the worst WAIST_P" in loud
+    assert fall_head({"upright": True}) == "UPRIGHT"

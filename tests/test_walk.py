@@ -291,3 +291,25 @@ def test_default_stack_on_talos_chatters_and_is_reported():
     assert "head_1_joint" in found and sum(found.values()) > 50
     shipped = base.model_copy(update={"balance": no_balance})
     assert execute(prepare_run(shipped, max_steps=3)).chattering_joints() == {}
+
+
+def test_a_knot_stalled_above_the_tolerance_stops_updating():
+    """A knot whose error is the same update after update (a soft task's residual floor above the
+    tolerance) stops after a few updates with a reason, instead of repeating the update 50
+    times; converging knots are untouched (the walk's other knots keep one update)."""
+    from qpgait.walk.loop import STALL_UPDATES, _stalled
+
+    assert _stalled([1e-3, 5.3e-5, 5.36e-5, 5.36e-5, 5.36e-5, 5.36e-5])
+    assert not _stalled([1e-3, 3e-4, 1e-4, 3e-5, 1e-5])  # converging
+    assert not _stalled([1e-3, 5e-5, 6e-5, 5e-5, 6e-5])  # oscillating: not this rule's
+    # G1: its checked hands' residual floor is ~0.02-0.05 mm under the shipped stack
+    from qpgait.scenario import load_scenario, prepare_run
+    from qpgait.scenario.build import execute
+
+    sc = load_scenario("scenarios/g1_walk.yaml")
+    no_balance = sc.balance.model_copy(update={"analyse": False})
+    sc = sc.model_copy(update={"tolerance_mm": 0.02, "balance": no_balance})
+    res = execute(prepare_run(sc, max_steps=1))
+    stalled = [k for k in res.knots if (k.failure or "").startswith("stalled")]
+    assert stalled and all(k.updates <= 2 * STALL_UPDATES + 3 for k in stalled)
+    assert "mm after" in stalled[0].failure and max(k.updates for k in res.knots) < 50

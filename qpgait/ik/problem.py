@@ -14,12 +14,13 @@ standard form :math:`\tfrac12 x^T H x + g^T x`: :math:`H = 2(J^T W J + \mu I)`,
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from qpgait.errors import UnknownNameError
+from qpgait.errors import ParameterError, UnknownNameError
 from qpgait.ik.base import block_names
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
@@ -263,8 +264,33 @@ class ProblemBuilder:
         self._e_eq0 = np.zeros(0)
 
     # ------------------------------------------------------------------ errors
+    def _check_targets(self, targets: Targets) -> None:
+        """Targets that fit this robot and stack: ``q_posture`` of nq joints, ``frames`` keyed by
+        the stack's frame tasks with their type's shape; else a ParameterError naming the field."""
+        q = targets.q_posture
+        if q is not None and q.shape != (self.robot.nq,):
+            raise ParameterError(f"got shape {q.shape}; must be ({self.robot.nq},)", field="q_posture")
+        if targets.frames:
+            kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}
+            shapes = {"position": (3,), "orientation": (3, 3), "pose": (4, 4)}
+            for key, value in targets.frames.items():
+                if key not in kinds:
+                    near = difflib.get_close_matches(key, list(kinds), n=1)
+                    hint = f"; did you mean {near[0]!r}?" if near else ""
+                    allowed = ", ".join(kinds) or "none: the stack has no frame tasks"
+                    raise UnknownNameError(
+                        f"no frame task {key!r}{hint} (the stack's: {allowed})", field="frames"
+                    )
+                if value.shape != shapes[kinds[key]]:
+                    raise ParameterError(
+                        f"got shape {value.shape}; a {kinds[key]} task's target must be {shapes[kinds[key]]}",
+                        field=f"frames.{key}",
+                    )
+
     def _cache_targets(self, targets: Targets) -> None:
         """Lay the targets out like ``kin.W`` (swing foot, points, CoM) once per targets object."""
+        if targets.q_posture is not None or targets.frames:
+            self._check_targets(targets)
         T_sw, p_com, R_base = targets.T_world_swing, targets.p_world_com, targets.R_world_base
         points = targets.points
         # which targets are given: the None pattern of the fields and the point keys (cheap to hash)

@@ -82,6 +82,20 @@ class StanceIK(WalkingIK):
         self._pull: tuple[float, np.ndarray] | None = None  # posture pull (weight, q_ref)
         self.extra_tasks = tuple(tasks)  # user tasks and constraints (qpgait.ik.contract)
         self.constraints = tuple(constraints)
+        for i, task in enumerate(self.extra_tasks):
+            needed = ("name", "weight", "converge", "compute_error", "compute_jacobian")
+            if not all(hasattr(task, a) for a in needed):
+                raise ParameterError(
+                    f"got {task!r}; must be a task (qpgait.ik.contract.Task: name, weight, converge, "
+                    "compute_error, compute_jacobian)",
+                    field=f"tasks[{i}]",
+                )
+        for i, con in enumerate(self.constraints):
+            if not hasattr(con, "compute"):
+                raise ParameterError(
+                    f"got {con!r}; must be a constraint (qpgait.ik.contract.Constraint: compute)",
+                    field=f"constraints[{i}]",
+                )
         names = [t.name for t in self.extra_tasks]
         clash = sorted({n for n in names if names.count(n) > 1 or n in stack.tasks or n in stack.frames})
         if clash:
@@ -161,6 +175,10 @@ class StanceIK(WalkingIK):
 
         Only used to decide when a reused-Jacobian step is worth taking (see :meth:`_fast_update`).
         """
+        if tolerance_m is not None and not (isinstance(tolerance_m, (int, float)) and tolerance_m > 0):
+            raise ParameterError(
+                f"got {tolerance_m!r}; must be a number > 0 [m], or None", field="tolerance_m"
+            )
         self.tolerance_m = tolerance_m
 
     def _seen_norms(self, targets: Targets) -> np.ndarray | None:
@@ -339,11 +357,13 @@ class StanceIK(WalkingIK):
         for task in self.extra_tasks:
             Jt = np.atleast_2d(np.asarray(task.compute_jacobian(cfg), dtype=float))
             et = np.atleast_1d(np.asarray(task.compute_error(cfg), dtype=float))
-            if Jt.shape != (et.size, self.robot.nv) or not (np.isfinite(Jt).all() and np.isfinite(et).all()):
+            if Jt.shape != (et.size, self.robot.nv):
                 raise SolverError(
-                    f"task {task.name!r}: error {et.shape} / Jacobian {Jt.shape}; "
-                    "must be (m,) / (m, nv), finite"
+                    f"task {task.name!r}: error {et.shape} / Jacobian {Jt.shape}; must be (m,) / (m, nv)"
                 )
+            if not (np.isfinite(Jt).all() and np.isfinite(et).all()):
+                what = "error" if not np.isfinite(et).all() else "Jacobian"
+                raise SolverError(f"task {task.name!r}: its {what} has NaN or infinite entries")
             J.append(Jt)
             e.append(et)
             w.append(np.full(et.size, task.weight))

@@ -31,6 +31,31 @@ def _frozen(name: str, value, shape: tuple[int, ...] | None) -> np.ndarray:
     return a
 
 
+#: how far from orthonormal (‖RᵀR − I‖, max entry) a rotation target may be: round-off, not a mistake
+ROTATION_TOLERANCE = 1e-6
+
+
+def _check_rotation(name: str, R: np.ndarray) -> None:
+    """A rotation matrix (orthonormal, determinant +1), else a ParameterError naming ``name``
+    (NaN or infinite entries are left to the solver's update, which refuses them)."""
+    if not np.all(np.isfinite(R)):
+        return
+    off = float(np.max(np.abs(R.T @ R - np.eye(3))))
+    if off > ROTATION_TOLERANCE or np.linalg.det(R) < 0.0:
+        raise ParameterError(
+            f"not a rotation matrix (|RᵀR − I| up to {off:.2g}, det {np.linalg.det(R):+.3g}); must be "
+            "orthonormal with determinant +1",
+            field=name,
+        )
+
+
+def _check_transform(name: str, T: np.ndarray) -> None:
+    """A rigid transform: rotation block, bottom row [0, 0, 0, 1]."""
+    if np.all(np.isfinite(T)) and not np.array_equal(T[3], [0.0, 0.0, 0.0, 1.0]):
+        raise ParameterError(f"got bottom row {T[3].tolist()}; must be [0, 0, 0, 1]", field=name)
+    _check_rotation(name, T[:3, :3])
+
+
 @dataclass(frozen=True, eq=False)
 class Targets:
     """World-frame targets of the chapter's row blocks; a None field means "no target".
@@ -49,8 +74,9 @@ class Targets:
             orientation or 4×4 pose, as the task's ``type``.
 
     Raises:
-        ParameterError: a target of the wrong shape or not numbers (non-finite targets are
-            refused by the solver's update, which leaves the posture unchanged).
+        ParameterError: a target of the wrong shape or not numbers, or a rotation that is not one
+            (non-finite targets are refused by the solver's update, which leaves the posture
+            unchanged).
     """
 
     R_world_base: np.ndarray | None = None
@@ -65,6 +91,10 @@ class Targets:
             value = getattr(self, name)
             if value is not None:
                 object.__setattr__(self, name, _frozen(name, value, shape))
+        if self.R_world_base is not None:
+            _check_rotation("R_world_base", self.R_world_base)
+        if self.T_world_swing is not None:
+            _check_transform("T_world_swing", self.T_world_swing)
         for name in ("points", "frames"):
             table = getattr(self, name)
             if not isinstance(table, Mapping):

@@ -88,8 +88,10 @@ def _settings(args: argparse.Namespace):
 def verdict_line(metrics: dict, out: Path) -> str:
     """One line: upright or fallen, distance and heading against the walker's footholds and the
     commands, slip, the per-tick cost."""
+    from qpgait.sim.cli import fall_head
+
     m, o = metrics, metrics["online"]
-    head = "UPRIGHT" if m["upright"] else f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']})"
+    head = fall_head(m)
     px, py = m["distance_planned_m"]
     planned = (px * px + py * py) ** 0.5
     ratio = m["distance_ratio"]

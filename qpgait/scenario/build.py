@@ -28,7 +28,7 @@ from qpgait.gait import (
 )
 from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver
 from qpgait.robot import Robot, builtin_robot_names, load_robot
-from qpgait.scenario.schema import FROM_HOME, Scenario
+from qpgait.scenario.schema import AUTO_STACK, FROM_HOME, Scenario, auto_stack
 from qpgait.scenario.stacks import check_frames, check_stack_doc, stack_file
 from qpgait.walk import KnotRecord, WalkResult, WalkSettings, home_com_offset, initial_footholds, walk
 
@@ -218,6 +218,8 @@ def _load_stack(
     """The task stack and where it came from; with ``robot``, its frame tasks' frames checked."""
     src = _source(scenario)
     tasks = scenario.tasks
+    if tasks == AUTO_STACK:
+        tasks = auto_stack(scenario.robot.name)
     if isinstance(tasks, dict):
         stack = check_stack_doc(tasks, src, prefix=("tasks",))
         stack = stack.model_copy(update={"name": stack.name or "inline"})

@@ -172,6 +172,12 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
         word = balance_verdict(bal, bal.get("thin_margin_m", 0.0))
         if word:
             figures += f" ({word})"
+    if bal is not None and (bal.get("torque_limit_ratio_max") or 0.0) > 1.0:
+        figures += (
+            f"; WARNING: the planned motion needs {bal['torque_limit_ratio_max']:.2f}x the effort limit of "
+            f"{bal.get('torque_limit_joint', 'a joint')} (the URDF's): a robot, and the MuJoCo replay, "
+            "cannot follow it there (slower steps, or a lighter task on that joint)"
+        )
     chatter = s.get("chattering_joints") or {}
     if chatter:
         worst = ", ".join(f"{name} {n}" for name, n in list(chatter.items())[:3])

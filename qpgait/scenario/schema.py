@@ -5,7 +5,7 @@ A scenario says which robot walks which gait, with which IK tasks, solver and to
     robot: paper24                 # built-in name or robot spec path, or {name: ..., limits: ...}
     gait: {steps: 9, step_length: -0.05, lift: 0.02}
     com: {z_c: from_home}
-    tasks: fjacobian               # a stack of tasks/ (or a path, or an inline mapping)
+    tasks: auto                    # fjacobian on paper24, humanoid elsewhere; or a stack, path, mapping
     solver: qp                     # or {name: rdls, options: {alpha0: 1.0e-3}}
     tolerance_mm: 0.2
 
@@ -120,8 +120,19 @@ def _solver_accepts() -> str:
     return f"{_solver_name_accepts()} or a mapping with the fields name and options"
 
 
+#: ``tasks: auto`` (the default): the chapter's stack on the chapter's robot, ``humanoid`` on any other
+AUTO_STACK = "auto"
+
+
+def auto_stack(robot_name: str) -> str:
+    """The stack ``tasks: auto`` stands for: ``fjacobian`` (the chapter's tasks and weights) on
+    ``paper24``, ``humanoid`` (light, unchecked hand and head tasks) on every other robot — on a big
+    robot the chapter's weight-1 hands and head make joints chatter (docs/guide.md, *Task stacks*)."""
+    return "fjacobian" if robot_name == "paper24" else "humanoid"
+
+
 def _tasks_accepts() -> str:
-    return (f"a shipped task stack name ({', '.join(shipped_stacks())}), the path of a task stack "
+    return (f"auto, a shipped task stack name ({', '.join(shipped_stacks())}), the path of a task stack "
             ".yaml, or an inline stack: a mapping with the fields jacobian, regularization, tasks, frames")
 
 
@@ -330,8 +341,9 @@ class Scenario(_Section):
         robot: the robot (a string is short for ``{name: ...}``).
         gait: footsteps, timing and knots.
         com: centre-of-mass planning.
-        tasks: a task stack: a name of ``tasks/`` (``fjacobian``, ``conventional``), a path, or an
-            inline mapping in the ``tasks/*.yaml`` format.
+        tasks: a task stack: ``auto`` (the default: :func:`auto_stack`), a name of ``tasks/``
+            (``fjacobian``, ``conventional``, ``humanoid``), a path, or an inline mapping in the
+            ``tasks/*.yaml`` format.
         solver: the IK solver (a string is short for ``{name: ...}``).
         tolerance_mm: acceptable position error [mm] (angles: this divided by the leg length).
         max_updates_per_knot: give up on a knot after this many IK updates.
@@ -354,7 +366,7 @@ class Scenario(_Section):
     robot: RobotSection = Field(json_schema_extra=_accepts(_robot_accepts))
     gait: GaitSection = Field(default_factory=GaitSection)
     com: ComSection = Field(default_factory=ComSection)
-    tasks: str | dict[str, Any] = Field("fjacobian", json_schema_extra=_accepts(_tasks_accepts))
+    tasks: str | dict[str, Any] = Field(AUTO_STACK, json_schema_extra=_accepts(_tasks_accepts))
     solver: SolverSection = Field(default_factory=SolverSection, json_schema_extra=_accepts(_solver_accepts))
     tolerance_mm: _bounded("tolerance_mm") = 0.2
     max_updates_per_knot: _bounded_int("max_updates_per_knot", 1) = 50

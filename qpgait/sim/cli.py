@@ -98,10 +98,27 @@ def _out_dir(args: argparse.Namespace) -> Path:
     return out
 
 
+#: a replay whose servos sit on their effort limit longer than this fraction of the time says so
+SATURATION_NOTE = 0.05
+
+
+def fall_head(m: dict) -> str:
+    """``UPRIGHT``, or ``FALLEN at t = … s (why)`` naming a servo that sat on its effort limit."""
+    if m["upright"]:
+        return "UPRIGHT"
+    head = f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']}"
+    if (m.get("torque_saturated_fraction") or 0.0) > SATURATION_NOTE:
+        head += (
+            f"; a servo on its effort limit {100 * m['torque_saturated_fraction']:.0f} % of the time, "
+            f"the worst {m.get('torque_limit_ratio_max_joint', '?')}"
+        )
+    return head + ")"
+
+
 def verdict_line(metrics: dict, out: Path) -> str:
     """One line: upright or fallen, distance walked against the plan, tilt, slip, where the files are."""
     m = metrics
-    head = "UPRIGHT" if m["upright"] else f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']})"
+    head = fall_head(m)
     ratio = m["distance_ratio"]
     px, py = m["distance_planned_m"]
     planned = (px * px + py * py) ** 0.5
@@ -112,9 +129,15 @@ def verdict_line(metrics: dict, out: Path) -> str:
         )
     else:
         walk = f"no displacement planned, drifted {1e3 * m['lateral_drift_m']:.1f} mm"
+    # a base link whose z axis is not up (the planned base itself tilted: e.g. a root +y up) has
+    # its tilt from the vertical meaningless: then the tilt off the plan
+    if (m.get("planned_tilt_max_rad") or 0.0) > 0.5:
+        tilt = f"max trunk tilt off the plan {m['tilt_error_max_rad']:.3f} rad"
+    else:
+        tilt = f"max trunk tilt {m['tilt_max_rad']:.3f} rad"
     return (
-        f"{head}: {m['robot']} in MuJoCo {m['versions']['mujoco']}: {walk}, max trunk tilt "
-        f"{m['tilt_max_rad']:.3f} rad, foot slip {1e3 * m['foot_slip_max_m']:.1f} mm; results in {out}"
+        f"{head}: {m['robot']} in MuJoCo {m['versions']['mujoco']}: {walk}, {tilt}, "
+        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm; results in {out}"
     )
 
 

@@ -419,9 +419,9 @@ def _failure_detail(
             continue
         angular = name in checker._angular
         if angular and v > checker.ang_tol:
-            off.append(f"{name} {v * 1e3:.2f} mrad")
+            off.append(f"{name} {v * 1e3:.3g} mrad")
         elif not angular and not v <= checker.tol:
-            off.append(f"{name} {v * 1e3:.2f} mm")
+            off.append(f"{name} {v * 1e3:.3g} mm")  # (3 digits: a 0.02 mm tolerance, 0.0236 mm off)
     parts = [f"off: {', '.join(off[:4])}"] if off else []
     span = robot.q_max - robot.q_min
     at_lo = np.flatnonzero(q <= robot.q_min + 1e-6 * span)
@@ -439,6 +439,21 @@ def _failure_detail(
             )
             parts.append(f"joint velocity limit reached: {names}")
     return "".join(f"; {p}" for p in parts)
+
+
+#: a knot whose checked error has been the same (to this relative change) for this many updates
+#: in a row is stalled: a fixed point of the update above the tolerance, further updates repeat it
+STALL_UPDATES, STALL_RELATIVE = 3, 1e-6
+
+
+def _stalled(history: list[float]) -> bool:
+    """Whether the last :data:`STALL_UPDATES` errors after updates are equal to
+    :data:`STALL_RELATIVE` (``history[0]`` is the error before the first update)."""
+    if len(history) < STALL_UPDATES + 2:
+        return False
+    last = history[-STALL_UPDATES - 1 :]
+    top = max(last)
+    return top > 0.0 and top - min(last) <= STALL_RELATIVE * top
 
 
 def _solve_knot(
@@ -474,6 +489,12 @@ def _solve_knot(
             ok = False
             break
         rec.error_history.append(worst)
+        if _stalled(rec.error_history):
+            rec.failure = (
+                f"stalled at {worst * 1e3:.3g} mm after {rec.updates} updates (the same error update after "
+                "update: a residual these tasks cannot remove)"
+            )
+            break
     rec.converged = ok
     # the per-task record, outside the timed path: the last check's norms when the solver keeps
     # them (qpgait's own), else measured again

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import gc
 import logging
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
@@ -333,6 +334,12 @@ def run_method(
         status, message = STOPPED, result.stopped
     elif result.failed_knots:
         status, message = FAILED, f"{len(result.failed_knots)} knots over the tolerance"
+        excess = max((k.limit_violation_rad for k in result.knots), default=0.0)
+        if excess > math.pi or any(k.failure and "diverged" in k.failure for k in result.knots):
+            message += (
+                f"; diverged: joints up to {excess:.3g} rad outside their limits (a method without "
+                "hard limits whose steps grew without bound)"
+            )
     else:
         status, message = OK, ""
     return MethodRun(

@@ -134,3 +134,13 @@ def test_benchmark_script_runs():
     out = subprocess.run([sys.executable, str(script), "--help"], capture_output=True, text=True,
                          check=True, cwd=ROOT)
     assert "bench" in out.stdout
+
+
+def test_a_diverged_method_says_so():
+    """The chapter's WLN with the conventional Jacobian diverges on paper24 (joints tens of
+    thousands of radians outside their limits): its row says so, not only "knots over"."""
+    setup = load_setup(PAPER24, max_steps=3)
+    run = run_method(setup, Method("wln", "conventional"), tolerance_m=2e-4, warmup_knots=0)
+    assert run.status == "failed knots" and "diverged: joints up to" in run.message
+    fine = run_method(setup, Method("qp", "fjacobian"), tolerance_m=2e-4, warmup_knots=0)
+    assert fine.status == "ok" and "diverged" not in fine.message

@@ -298,3 +298,15 @@ def test_cli_init_takes_the_example_robot_data_prefix(tmp_path, capsys):
     assert qpgait.load_robot(out).nq >= 30
     assert main(["robot", "init", "example-robot-data:no/such.urdf", "--out", str(tmp_path / "u.yaml")]) == 2
     assert "URDF file not found" in capsys.readouterr().err
+
+
+@needs_erd
+def test_init_names_knee_limits_that_are_not_mirrored(tmp_path, capsys):
+    """example-robot-data's simple humanoid has its knees' limits unmirrored (the left bends one
+    way, the right the other): the draft says that, not that the knees do not move the ankles."""
+    urdf = ERD / "simple_humanoid_description/urdf/simple_humanoid.urdf"
+    if not urdf.is_file():
+        pytest.skip("no simple humanoid in this example-robot-data")
+    assert main(["robot", "init", str(urdf), "--out", str(tmp_path / "s.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert "bend the two legs in opposite directions" in err and "LLEG_KNEE [" in err

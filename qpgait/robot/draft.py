@@ -294,6 +294,18 @@ def draft_spec(
         fwd_votes.append(-delta)
     fwd = sum(fwd_votes)
     fwd = fwd - (fwd @ up) * up - (fwd @ side_vec) * side_vec
+    votes = [v - (v @ side_vec) * side_vec for v in fwd_votes]
+    if np.linalg.norm(fwd) < 1e-4 and all(np.linalg.norm(v) > 1e-4 for v in votes):
+        names = ", ".join(tree.name(k) for k in knees)
+        ranges = "; ".join(
+            f"{tree.name(k)} [{lo_all[full.idx_qs[k]]:+.3f}, {hi_all[full.idx_qs[k]]:+.3f}]" for k in knees
+        )
+        raise RobotSpecError(
+            f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
+            f"directions within their limits ({ranges} rad): are one leg's limits not mirrored? "
+            "Correct them in (a copy of) the URDF",
+            source=src,
+        )
     if np.linalg.norm(fwd) < 1e-4:
         raise RobotSpecError(
             f"cannot tell forward from backward: the knees ({', '.join(tree.name(k) for k in knees)}) "

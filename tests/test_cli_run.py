@@ -354,3 +354,11 @@ def test_usage_errors_are_one_line_and_exit_2(argv, capsys):
     assert stop.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "error:" in err[0] and "-h)" in err[0]
+
+
+def test_python_dash_m_qpgait_is_the_command():
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "qpgait", "--version"], capture_output=True, text=True)
+    assert out.returncode == 0 and out.stdout.startswith("qpgait ")

@@ -484,3 +484,18 @@ def test_bad_options_are_input_errors(tmp_path, capsys):
         assert len(capsys.readouterr().err.strip().splitlines()) == 1
     with pytest.raises(InputError, match="point 0"):
         parse_sweep(sweep_doc(axes={"gait.single_support": [-1.0]}), "t.yaml", tmp_path / "t.yaml")
+
+
+def test_an_axis_into_the_default_stack_keeps_the_whole_stack():
+    """An axis on tasks.* of a scenario without `tasks` (or with `tasks: auto`) sweeps a field of
+    the stack that scenario walks with, not of an empty stack that would hold only that field."""
+    from pathlib import Path
+
+    from qpgait.sweep.points import materialize_paths
+
+    doc = materialize_paths({"robot": "g1"}, ["tasks.tasks.com.weight"], Path("."), "s.yaml")
+    assert set(doc["tasks"]["tasks"]) >= {"com", "swing_foot", "base_orientation", "left_hand"}
+    assert doc["tasks"]["tasks"]["head"]["weight"] == 0.01  # humanoid: auto on the G1
+    doc = materialize_paths({"robot": {"name": "paper24"}, "tasks": "auto"}, ["tasks.regularization"],
+                            Path("."), "s.yaml")  # fmt: skip
+    assert doc["tasks"]["tasks"]["head"]["weight"] == 1.0  # the chapter's stack on paper24

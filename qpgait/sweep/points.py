@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 
 from qpgait.errors import InputError
+from qpgait.scenario.schema import AUTO_STACK, auto_stack
 from qpgait.sweep.schema import MAX_POINTS, AxisSpec
 
 __all__ = ["Point", "apply_params", "axis_values", "expand_points", "materialize_paths", "point_id"]
@@ -193,12 +194,19 @@ def _tasks_document(value: str, base_dir: Path, source: str) -> dict[str, Any]:
     )
 
 
+def _robot_name(doc: dict[str, Any]) -> str:
+    """The scenario document's robot name (``robot: NAME`` or ``robot: {name: NAME}``)."""
+    robot = doc.get("robot")
+    return str(robot.get("name", "")) if isinstance(robot, dict) else str(robot or "")
+
+
 def materialize_paths(doc: dict[str, Any], paths: list[str], base_dir: Path, source: str) -> dict[str, Any]:
     """A copy of the scenario document in which every axis path leads through mappings.
 
     Short forms on the way are expanded: ``robot: g1`` → ``{name: g1}``, ``solver: qp`` →
     ``{name: qp}``, ``output: DIR`` → ``{dir: DIR}``, and ``tasks: NAME`` (or a path) → the task
-    stack's own mapping, so that ``tasks.tasks.com.weight`` or ``tasks.jacobian`` can be swept.
+    stack's own mapping, so that ``tasks.tasks.com.weight`` or ``tasks.jacobian`` can be swept;
+    ``tasks: auto`` or no ``tasks`` → the mapping of the stack ``auto`` stands for on the robot.
 
     Raises:
         InputError: a path that goes through a value that is neither a mapping nor a short form.
@@ -209,7 +217,10 @@ def materialize_paths(doc: dict[str, Any], paths: list[str], base_dir: Path, sou
         node: Any = doc
         for depth, part in enumerate(parts[:-1]):
             child = node.get(part) if isinstance(node, dict) else None
-            if child is None:
+            if depth == 0 and part == "tasks" and (child is None or child == AUTO_STACK):
+                # the stack the scenario would walk with (tasks: auto, the default), as a mapping
+                child = node[part] = _tasks_document(auto_stack(_robot_name(doc)), base_dir, source)
+            elif child is None:
                 child = node[part] = {}
             elif isinstance(child, str) and depth == 0 and part in ("robot", "solver"):
                 child = node[part] = {"name": child}

@@ -218,7 +218,8 @@ def _load_stack(
     """The task stack and where it came from; with ``robot``, its frame tasks' frames checked."""
     src = _source(scenario)
     tasks = scenario.tasks
-    if tasks == AUTO_STACK:
+    auto = tasks == AUTO_STACK
+    if auto:
         tasks = auto_stack(scenario.robot.name)
     if isinstance(tasks, dict):
         stack = check_stack_doc(tasks, src, prefix=("tasks",))
@@ -232,7 +233,7 @@ def _load_stack(
             stack = load_task_stack(path or tasks)
         except InputError as exc:
             raise _rewrap(_stack_file_error(exc), src, "tasks") from None
-        where = str(path) if path is not None else tasks
+        where = str(path) if path is not None else (f"auto: {tasks}" if auto else tasks)
         if robot is not None:
             check_frames(stack, robot, str(stack_file(tasks, path)))
     if jacobian is not None:

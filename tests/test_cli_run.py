@@ -362,3 +362,13 @@ def test_python_dash_m_qpgait_is_the_command():
 
     out = subprocess.run([sys.executable, "-m", "qpgait", "--version"], capture_output=True, text=True)
     assert out.returncode == 0 and out.stdout.startswith("qpgait ")
+
+
+def test_a_stalled_knot_says_so_in_the_verdict(tmp_path, capsys):
+    """Below what the shipped G1 stack can reach (its hands' residual floor), the verdict's first
+    failure reads "stalled at ... after N updates", not only the error left."""
+    status, s = run(tmp_path, SCENARIOS / "g1_walk.yaml", "--tolerance-mm", "0.005", "--max-steps", "1",
+                    "--no-figures")  # fmt: skip
+    line = capsys.readouterr().out.strip().splitlines()[-1]
+    assert status == 1 and "stalled at" in line and "updates (the same error update after update" in line
+    assert s["iterations_per_knot_max"] < 50

@@ -236,13 +236,19 @@ def test_mimic_joints_are_held_at_home_as_in_pinocchio(tmp_path):
 def test_compile_failures_name_whose_fault(tmp_path, monkeypatch, capsys):
     """A URDF MuJoCo does not compile is bad input; a model of a good URDF that does not compile is
     qpgait's fault (:class:`SimModelError`, not an :class:`InputError`); both one line."""
+    # an inertia with a negative principal moment: no rigid body has it (one that only breaks the
+    # triangle inequality, as Romeo's shoulders, is balanced by MuJoCo: compiler.balanceinertia)
     bad_inertia = hand_robot(tmp_path / "inertia", lambda urdf: urdf.replace(
+        'ixx="0.001293333333"', 'ixx="-0.001293333333"', 1,
+    ))  # fmt: skip
+    with pytest.raises(InputError, match=r"cannot compile the URDF: .*positive eigenvalues.*pelvis") as exc:
+        build_sim_model(bad_inertia)
+    assert "\n" not in str(exc.value)
+    unbalanced = hand_robot(tmp_path / "triangle", lambda urdf: urdf.replace(
         'ixx="0.001293333333" ixy="0" ixz="0" iyy="0.0004933333333" iyz="0" izz="0.001453333333"',
         'ixx="0.0001" ixy="0" ixz="0" iyy="0.0001" iyz="0" izz="0.01"', 1,
     ))  # fmt: skip
-    with pytest.raises(InputError, match=r"cannot compile the URDF: .*A \+ B >= C.*pelvis") as exc:
-        build_sim_model(bad_inertia)
-    assert "\n" not in str(exc.value)
+    assert build_sim_model(unbalanced).model.nbody > 1  # A + B < C: balanced, compiled
     # the mimic tags left in (the bug this guards): an equality constraint names a removed joint
     monkeypatch.setattr("qpgait.sim.model._STRIPPED_JOINT_TAGS", ())
     robot = hand_robot(tmp_path / "mimic")
@@ -485,3 +491,9 @@ def test_a_fall_with_saturated_servos_names_the_joint():
     loud = fall_head({**base, "torque_saturated_fraction": 0.99, "torque_limit_ratio_max_joint": "WAIST_P"})
     assert "on its effort limit 99 % of the time, the worst WAIST_P" in loud
     assert fall_head({"upright": True}) == "UPRIGHT"
+    # saturated although the plan needs half the limits: the time step, not the plan
+    sat = {**base, "torque_saturated_fraction": 0.36, "torque_limit_ratio_max_joint": "hip"}
+    step = fall_head(sat, 0.47)
+    assert "the plan needs at most 0.47x the limits: try a shorter --timestep" in step
+    plan = fall_head(sat, 2.9)
+    assert "--timestep" not in plan

@@ -109,10 +109,11 @@ def verdict_line(metrics: dict, out: Path) -> str:
         if tm.get("count")
         else ""
     )
+    parts = [f"{o['steps']} steps", walk, f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm", turn,
+             f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm"]  # fmt: skip
     return (
-        f"{head}: {m['robot']} online in MuJoCo {m['versions']['mujoco']}: {o['steps']} steps, {walk}, "
-        f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm, {turn}, foot slip "
-        f"{1e3 * m['foot_slip_max_m']:.1f} mm; {cost}; results in {out}"
+        f"{head}: {m['robot']} online in MuJoCo {m['versions']['mujoco']}: "
+        f"{', '.join(p for p in parts if p)}; {cost + '; ' if cost else ''}results in {out}"
     )
 
 

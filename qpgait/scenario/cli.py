@@ -151,6 +151,8 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
         first = next(k for k in result.knots if k.index == failed[0])
         why = (first.failure or "").split("; ", 1)
         detail = f": {why[1]}" if len(why) > 1 else ""
+        if why[0].startswith("stalled"):  # (the reason itself says what happened)
+            detail = f": {why[0]}" + (f"; {why[1]}" if len(why) > 1 else "")
         head = (
             f"FAILED: {what}: {len(failed)} of {result.n_planned} knots above {tol_mm:g} mm "
             f"(first: knot {failed[0]}, step {first.step}{detail})"
@@ -181,10 +183,17 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
     chatter = s.get("chattering_joints") or {}
     if chatter:
         worst = ", ".join(f"{name} {n}" for name, n in list(chatter.items())[:3])
+        if "humanoid" in setup.tasks_source:  # already the light stack: what else to change
+            advice = (
+                "raise tasks.regularization (1e-3; copy the stack inline) or lighten those joints' "
+                "tasks; if knots fail on a joint limit, that limit is the first cause"
+            )
+        else:
+            advice = "try `tasks: humanoid` or a larger tasks.regularization (1e-3)"
         figures += (
             f"; WARNING: {len(chatter)} joints chatter from knot to knot ({worst} knots; "
             "summary.json: chattering_joints): a task the robot can hardly move along (its weight "
-            "too large for it) - try `tasks: humanoid` or a larger tasks.regularization (1e-3)"
+            f"too large for it) - {advice}"
         )
     return f"{head}; {figures}; results in {out_dir}"
 

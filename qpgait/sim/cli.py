@@ -1,12 +1,11 @@
 """``qpgait simulate RUN``: replay a solved run in MuJoCo, print a verdict, write sim.json/csv/png.
 
 Exit status: 0 the robot stayed upright; 1 it fell (everything is still written); 2 bad input
-(including ``--timestep`` outside 0.1 to 1 ms, ``--settle`` / ``--hold`` outside 0 to 60 s: the
+(including ``--timestep`` outside 0.1 to 0.6 ms, ``--settle`` / ``--hold`` outside 0 to 60 s: the
 settings' own checks, :mod:`qpgait.sim.model`) or MuJoCo not installed (handled by
-:func:`qpgait.cli.main`: one line on stderr). An internal failure, such as MuJoCo rejecting the
-model qpgait built of a robot whose URDF it compiles (:class:`~qpgait.sim.model.SimModelError`,
-a one-line message), is not bad input: like every non-input error of qpgait it is left to
-Python (a traceback, exit status 1, and no ``sim.json``: a fall always writes one).
+:func:`qpgait.cli.main`: one line on stderr); 3 an internal failure, such as MuJoCo rejecting the
+model qpgait built of a robot whose URDF it compiles (:class:`~qpgait.sim.model.SimModelError`):
+one line on stderr, no ``sim.json`` (a fall always writes one).
 """
 
 from __future__ import annotations
@@ -29,7 +28,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "in MuJoCo: free-floating base on a floor, the soles as contact boxes, joint position servos "
         "with the URDF's effort limits. Writes sim.json (upright or fallen and when, tilt, distance "
         "walked vs planned, drift, foot slip), sim.csv and sim.png. Exit status: 0 upright, 1 fallen, "
-        '2 bad input or MuJoCo not installed (pip install "qpgait[sim]").',
+        '2 bad input or MuJoCo not installed (pip install "qpgait[sim]"), 3 an internal failure.',
     )
     p.add_argument("run_dir", metavar="RUN", help="run directory written by 'qpgait run'")
     p.add_argument("--out", metavar="DIR", help="output directory (default: RUN)")
@@ -102,8 +101,13 @@ def _out_dir(args: argparse.Namespace) -> Path:
 SATURATION_NOTE = 0.05
 
 
-def fall_head(m: dict) -> str:
-    """``UPRIGHT``, or ``FALLEN at t = … s (why)`` naming a servo that sat on its effort limit."""
+def fall_head(m: dict, planned_ratio: float | None = None) -> str:
+    """``UPRIGHT``, or ``FALLEN at t = … s (why)`` naming a servo that sat on its effort limit.
+
+    ``planned_ratio``: the run's largest planned torque over its effort limit (``summary.json``),
+    if known; a servo saturated although the plan needs well under its limit points at the
+    simulation's time step (the stiff servo loop is resolved too coarsely), and the line says so.
+    """
     if m["upright"]:
         return "UPRIGHT"
     head = f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']}"
@@ -112,13 +116,29 @@ def fall_head(m: dict) -> str:
             f"; a servo on its effort limit {100 * m['torque_saturated_fraction']:.0f} % of the time, "
             f"the worst {m.get('torque_limit_ratio_max_joint', '?')}"
         )
+        if planned_ratio is not None and planned_ratio < 0.9:
+            head += (
+                f", where the plan needs at most {planned_ratio:.2f}x the limits: try a shorter "
+                "--timestep (0.0002)"
+            )
     return head + ")"
 
 
-def verdict_line(metrics: dict, out: Path) -> str:
+def planned_torque_ratio(run_dir: str | Path) -> float | None:
+    """The run's largest planned torque over its effort limit (its ``summary.json``), or None."""
+    import json
+
+    try:
+        value = json.loads((Path(run_dir) / "summary.json").read_text()).get("torque_limit_ratio_max")
+    except (OSError, ValueError, AttributeError):
+        return None
+    return float(value) if isinstance(value, (int, float)) else None
+
+
+def verdict_line(metrics: dict, out: Path, planned_ratio: float | None = None) -> str:
     """One line: upright or fallen, distance walked against the plan, tilt, slip, where the files are."""
     m = metrics
-    head = fall_head(m)
+    head = fall_head(m, planned_ratio)
     ratio = m["distance_ratio"]
     px, py = m["distance_planned_m"]
     planned = (px * px + py * py) ** 0.5
@@ -152,7 +172,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     out = _out_dir(args)
     result = simulate_run(args.run_dir, settings)
     write_sim_outputs(result, out, figures=not args.no_figures, record_period=settings.record_period)
-    line = verdict_line(result.metrics, out)
+    line = verdict_line(result.metrics, out, planned_torque_ratio(args.run_dir))
     if not result.upright and not settings.stabilizer.enabled:
         line += (
             "; this was the plan replayed open loop: --stabilizer closes a balance loop (DCM feedback "

@@ -49,7 +49,9 @@ TIMESTEP_RANGE = (1e-4, 6e-4)
 0.6 ms the built-in robots' walks replay with the same verdicts (docs/simulate.md, "Integrator and
 timestep"). Longer steps lose the light swing ankles: at 0.75 ms the G1's ankle-pitch servo
 saturates (a 0.1 rad tracking error), at 1 ms the G1 falls and Talos' ankle lags 0.15 rad; at 1 s
-MuJoCo diverges. Below 0.1 ms nothing changes but the cost: every step is simulated and recorded."""
+MuJoCo diverges. Fast walks (short steps of big strides) may need shorter steps than the default:
+a servo loop too stiff for the step saturates (qpgait simulate then says so). Below 0.1 ms
+nothing changes but the cost: every step is simulated and recorded."""
 #: a contact's time constant is at least this many time steps (MuJoCo advises at least 2)
 CONTACT_TIMESTEPS = 4
 #: the default contact time constant, in time steps (ModelSettings.contact_timeconst)
@@ -130,7 +132,7 @@ class ModelSettings:
             raise ParameterError(
                 f"got {self.timestep!r}; must be a finite number in [{lo:g}, {hi:g}] s (the servos and "
                 f"contacts are designed for {ModelSettings.timestep:g} s: longer steps make the replay "
-                "diverge, shorter ones only cost time)",
+                "diverge, shorter ones cost time and resolve the stiff servo loops of fast walks better)",
                 field="timestep",
             )
         check_numbers(self, positive=(
@@ -542,6 +544,9 @@ def _import_urdf(mujoco, text: str, source: str):
     spec.compiler.discardvisual = True
     spec.compiler.boundmass = 1e-6
     spec.compiler.boundinertia = 1e-9
+    # an inertia that breaks the triangle inequality (A + B >= C: no rigid body has it, e.g.
+    # Romeo's shoulder links) is moved to the nearest one that does, as pinocchio takes it as given
+    spec.compiler.balanceinertia = True
     return spec
 
 

@@ -186,3 +186,23 @@ def test_tasks_auto_is_the_chapters_stack_on_paper24_and_humanoid_elsewhere():
         sc = Scenario.model_validate({"robot": robot})
         stack, _where = _load_stack(sc, None)
         assert stack.tasks["head"].weight == weight
+
+
+def test_an_inline_stack_on_a_shipped_base_changes_only_what_it_says(tmp_path):
+    """`tasks: {base: humanoid, regularization: 1e-3, tasks: {head: {weight: 0.1}, right_hand: null}}`:
+    the shipped stack with those fields changed (the head keeps `converge: false`), one task
+    removed; a base that does not exist is one line naming tasks.base."""
+    from qpgait.scenario.build import _load_stack
+
+    sc = Scenario.model_validate({"robot": "talos", "tasks": {
+        "base": "humanoid", "regularization": 1e-3,
+        "tasks": {"head": {"weight": 0.1}, "right_hand": None},
+    }})  # fmt: skip
+    stack, where = _load_stack(sc, None)
+    assert where == "inline on humanoid" and stack.regularization == 1e-3
+    assert stack.tasks["head"].weight == 0.1 and stack.tasks["head"].converge is False
+    assert "right_hand" not in stack.tasks and stack.tasks["com"].weight == 1000.0
+    path = tmp_path / "s.yaml"
+    path.write_text("robot: talos\ntasks: {base: humanoids}\n")
+    with pytest.raises(InputError, match=r"tasks.base: got 'humanoids': no such task stack; did you mean"):
+        load_scenario(path)

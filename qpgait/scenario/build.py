@@ -29,7 +29,7 @@ from qpgait.gait import (
 from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver
 from qpgait.robot import Robot, builtin_robot_names, load_robot
 from qpgait.scenario.schema import AUTO_STACK, FROM_HOME, Scenario, auto_stack
-from qpgait.scenario.stacks import check_frames, check_stack_doc, stack_file
+from qpgait.scenario.stacks import check_frames, check_stack_doc, stack_file, with_base
 from qpgait.walk import KnotRecord, WalkResult, WalkSettings, home_com_offset, initial_footholds, walk
 
 log = logging.getLogger(__name__)
@@ -222,9 +222,11 @@ def _load_stack(
     if auto:
         tasks = auto_stack(scenario.robot.name)
     if isinstance(tasks, dict):
+        base = tasks.get("base")
+        tasks = with_base(tasks, scenario.base_dir, src)
         stack = check_stack_doc(tasks, src, prefix=("tasks",))
         stack = stack.model_copy(update={"name": stack.name or "inline"})
-        where = "inline"
+        where = f"inline on {base}" if isinstance(base, str) else "inline"
         if robot is not None:
             check_frames(stack, robot, src, prefix=("tasks",))
     else:

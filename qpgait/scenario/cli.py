@@ -185,11 +185,14 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
         worst = ", ".join(f"{name} {n}" for name, n in list(chatter.items())[:3])
         if "humanoid" in setup.tasks_source:  # already the light stack: what else to change
             advice = (
-                "raise tasks.regularization (1e-3; copy the stack inline) or lighten those joints' "
-                "tasks; if knots fail on a joint limit, that limit is the first cause"
+                "raise the regularization (`tasks: {base: humanoid, regularization: 1.0e-3}`) or "
+                "lighten those joints' tasks; if knots fail on a joint limit, that limit is the first cause"
             )
         else:
-            advice = "try `tasks: humanoid` or a larger tasks.regularization (1e-3)"
+            advice = (
+                "try `tasks: humanoid`, or a larger regularization (`tasks: {base: ..., "
+                "regularization: 1.0e-3}`)"
+            )
         figures += (
             f"; WARNING: {len(chatter)} joints chatter from knot to knot ({worst} knots; "
             "summary.json: chattering_joints): a task the robot can hardly move along (its weight "

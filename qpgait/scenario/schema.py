@@ -37,7 +37,7 @@ from pydantic import (
 from qpgait.errors import InputError
 from qpgait.limits import SIZES, check_range
 from qpgait.scenario.messages import format_validation_error
-from qpgait.scenario.stacks import check_stack_doc, shipped_stacks
+from qpgait.scenario.stacks import check_stack_doc, shipped_stacks, with_base
 
 log = logging.getLogger(__name__)
 
@@ -550,7 +550,7 @@ def parse_scenario(doc: Any, source: str = "<scenario>", path: Path | None = Non
         raise format_validation_error(exc, Scenario, source) from None
     _check_solver_options(scenario, source)
     if isinstance(scenario.tasks, dict):
-        check_stack_doc(scenario.tasks, source, prefix=("tasks",))
+        check_stack_doc(with_base(scenario.tasks, scenario.base_dir, source), source, prefix=("tasks",))
     g = scenario.gait
     if 2 * g.hold_knots >= g.knots_per_step:
         raise InputError(

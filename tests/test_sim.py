@@ -493,7 +493,7 @@ def test_a_fall_with_saturated_servos_names_the_joint():
     assert fall_head({"upright": True}) == "UPRIGHT"
     # saturated although the plan needs half the limits: the time step, not the plan
     sat = {**base, "torque_saturated_fraction": 0.36, "torque_limit_ratio_max_joint": "hip"}
-    step = fall_head(sat, 0.47)
+    step = fall_head({**sat, "planned_torque_limit_ratio_max": 0.47})
     assert "the plan needs at most 0.47x the limits: try a shorter --timestep" in step
-    plan = fall_head(sat, 2.9)
+    plan = fall_head({**sat, "planned_torque_limit_ratio_max": 2.9})
     assert "--timestep" not in plan

@@ -96,6 +96,8 @@ class IKProblem:
 
 
 _log3 = pin.log3
+#: the shape of a frame task's target, by the task's type
+_FRAME_TARGET_SHAPES = {"position": (3,), "orientation": (3, 3), "pose": (4, 4)}
 _dot = np.dot  # cheaper than the @ operator (np.matmul) for these small 2-D products
 
 
@@ -153,6 +155,7 @@ class ProblemBuilder:
             self.frame_tasks.append((name, spec, self.robot.model.getFrameId(spec.frame), rows))
             self._rows[name] = np.arange(len(rows))
         self._frame_err: dict[str, np.ndarray] = {}
+        self._frame_kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}
         self._E = np.zeros(3 * (k + 4))  # errors laid out like the stacked Jacobian rows
         self._row_keep = np.ones(3 * (k + 4))
         self._block_sum = np.kron(np.eye(k + 4), np.ones((3, 1)))
@@ -271,8 +274,7 @@ class ProblemBuilder:
         if q is not None and q.shape != (self.robot.nq,):
             raise ParameterError(f"got shape {q.shape}; must be ({self.robot.nq},)", field="q_posture")
         if targets.frames:
-            kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}
-            shapes = {"position": (3,), "orientation": (3, 3), "pose": (4, 4)}
+            kinds = self._frame_kinds
             for key, value in targets.frames.items():
                 if key not in kinds:
                     near = difflib.get_close_matches(key, list(kinds), n=1)
@@ -281,9 +283,10 @@ class ProblemBuilder:
                     raise UnknownNameError(
                         f"no frame task {key!r}{hint} (the stack's: {allowed})", field="frames"
                     )
-                if value.shape != shapes[kinds[key]]:
+                if value.shape != _FRAME_TARGET_SHAPES[kinds[key]]:
                     raise ParameterError(
-                        f"got shape {value.shape}; a {kinds[key]} task's target must be {shapes[kinds[key]]}",
+                        f"got shape {value.shape}; a {kinds[key]} task's target must be "
+                        f"{_FRAME_TARGET_SHAPES[kinds[key]]}",
                         field=f"frames.{key}",
                     )
 

@@ -14,6 +14,7 @@ import argparse
 from pathlib import Path
 
 from qpgait.errors import InputError
+from qpgait.sim.cli import fall_head
 
 EXIT_UPRIGHT, EXIT_FALLEN = 0, 1
 
@@ -88,8 +89,6 @@ def _settings(args: argparse.Namespace):
 def verdict_line(metrics: dict, out: Path) -> str:
     """One line: upright or fallen, distance and heading against the walker's footholds and the
     commands, slip, the per-tick cost."""
-    from qpgait.sim.cli import fall_head
-
     m, o = metrics, metrics["online"]
     head = fall_head(m)
     px, py = m["distance_planned_m"]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import re
 import sys
 import tempfile
 from collections.abc import Iterator
@@ -89,11 +90,6 @@ class NativeOutput:
 
     text: str = ""
 
-    @property
-    def first_line(self) -> str:
-        """Its first non-empty line, stripped (empty if nothing was written)."""
-        return next((line.strip() for line in self.text.splitlines() if line.strip()), "")
-
 
 @contextlib.contextmanager
 def native_stderr_captured() -> Iterator[NativeOutput]:
@@ -137,8 +133,6 @@ def urdf_model(path: str | Path, root_joint=None):
         ValueError, RuntimeError: as pinocchio does, the message on one line without the parser's
             source location.
     """
-    import re
-
     import pinocchio as pin
 
     args = (str(path),) if root_joint is None else (str(path), root_joint)

@@ -101,12 +101,12 @@ def _out_dir(args: argparse.Namespace) -> Path:
 SATURATION_NOTE = 0.05
 
 
-def fall_head(m: dict, planned_ratio: float | None = None) -> str:
+def fall_head(m: dict) -> str:
     """``UPRIGHT``, or ``FALLEN at t = … s (why)`` naming a servo that sat on its effort limit.
 
-    ``planned_ratio``: the run's largest planned torque over its effort limit (``summary.json``),
-    if known; a servo saturated although the plan needs well under its limit points at the
-    simulation's time step (the stiff servo loop is resolved too coarsely), and the line says so.
+    A servo saturated although the plan needs well under its limit
+    (``planned_torque_limit_ratio_max``, from the run's ``summary.json``) points at the
+    simulation's time step (the stiff servo loop resolved too coarsely), and the line says so.
     """
     if m["upright"]:
         return "UPRIGHT"
@@ -116,7 +116,8 @@ def fall_head(m: dict, planned_ratio: float | None = None) -> str:
             f"; a servo on its effort limit {100 * m['torque_saturated_fraction']:.0f} % of the time, "
             f"the worst {m.get('torque_limit_ratio_max_joint', '?')}"
         )
-        if planned_ratio is not None and planned_ratio < 0.9:
+        planned_ratio = m.get("planned_torque_limit_ratio_max")
+        if isinstance(planned_ratio, (int, float)) and planned_ratio < 0.9:
             head += (
                 f", where the plan needs at most {planned_ratio:.2f}x the limits: try a shorter "
                 "--timestep (0.0002)"
@@ -124,21 +125,10 @@ def fall_head(m: dict, planned_ratio: float | None = None) -> str:
     return head + ")"
 
 
-def planned_torque_ratio(run_dir: str | Path) -> float | None:
-    """The run's largest planned torque over its effort limit (its ``summary.json``), or None."""
-    import json
-
-    try:
-        value = json.loads((Path(run_dir) / "summary.json").read_text()).get("torque_limit_ratio_max")
-    except (OSError, ValueError, AttributeError):
-        return None
-    return float(value) if isinstance(value, (int, float)) else None
-
-
-def verdict_line(metrics: dict, out: Path, planned_ratio: float | None = None) -> str:
+def verdict_line(metrics: dict, out: Path) -> str:
     """One line: upright or fallen, distance walked against the plan, tilt, slip, where the files are."""
     m = metrics
-    head = fall_head(m, planned_ratio)
+    head = fall_head(m)
     ratio = m["distance_ratio"]
     px, py = m["distance_planned_m"]
     planned = (px * px + py * py) ** 0.5
@@ -172,7 +162,7 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     out = _out_dir(args)
     result = simulate_run(args.run_dir, settings)
     write_sim_outputs(result, out, figures=not args.no_figures, record_period=settings.record_period)
-    line = verdict_line(result.metrics, out, planned_torque_ratio(args.run_dir))
+    line = verdict_line(result.metrics, out)
     if not result.upright and not settings.stabilizer.enabled:
         line += (
             "; this was the plan replayed open loop: --stabilizer closes a balance loop (DCM feedback "

@@ -107,9 +107,9 @@ class ModelSettings:
             default): :data:`CONTACT_STEPS_DEFAULT` time steps, 7 ms at 0.5 ms. MuJoCo's own
             default, 20 ms, is a rubbery floor: under the G1 (33 kg on 6 cm wide soles) the stance
             foot rocks by 0.015 rad and the CoP strays 21 mm (rms, sideways) from the plan's ZMP;
-            at 7 ms the sole stays within 0.002 rad and the CoP within 5 mm. A contact stiffer
-            than about 10 steps makes the stance ankle's stiff servo saturate (at 1 ms: 7 ms
-            stiffens the stance ankle's servo loop, hence the scaling with the step.
+            at 7 ms the sole stays within 0.002 rad and the CoP within 5 mm. A stiffer contact
+            stiffens the stance ankle's servo loop too, which the time step must resolve: hence
+            the scaling with the step.
         sole_thickness_per_leg: sole box thickness per metre of leg [m/m] (only its bottom face
             touches the floor).
         gravity: gravity [m/s²] (along −z).

@@ -675,6 +675,8 @@ def replay_metrics(
         "torque_limit_ratio_max": float(ratio_tau.max()),
         "torque_limit_ratio_max_joint": robot.joint_names[j_tau],
         "torque_saturated_fraction": float(np.mean(saturated)),
+        # the plan's own largest torque over the limits (summary.json of the run, if it says)
+        "planned_torque_limit_ratio_max": run.summary.get("torque_limit_ratio_max"),
         "floor_z_m": floor_z,
         "knots": int(len(r.knot_times)),
         "t_first_knot_s": float(r.knot_times[0]),

@@ -250,7 +250,7 @@ def test_compile_failures_name_whose_fault(tmp_path, monkeypatch, capsys):
     ))  # fmt: skip
     assert build_sim_model(unbalanced).model.nbody > 1  # A + B < C: balanced, compiled
     # the mimic tags left in (the bug this guards): an equality constraint names a removed joint
-    monkeypatch.setattr("qpgait.sim.model._STRIPPED_JOINT_TAGS", ())
+    monkeypatch.setattr("qpgait.sim.urdf_import._STRIPPED_JOINT_TAGS", ())
     robot = hand_robot(tmp_path / "mimic")
     with pytest.raises(SimModelError, match=r"unknown element 'l_finger'.*qpgait bug") as exc:
         build_sim_model(robot)

@@ -20,17 +20,15 @@ Example::
 
 from __future__ import annotations
 
+from qpgait.sim.gains import ServoGains, joint_loads, servo_gains
 from qpgait.sim.model import (
     MUJOCO_HINT,
     ModelSettings,
     MujocoMissingError,
-    ServoGains,
     SimModel,
     SoleBox,
     build_sim_model,
-    joint_loads,
     require_mujoco,
-    servo_gains,
     sole_geometry,
 )
 from qpgait.sim.outputs import SIM_CSV, SIM_JSON, SIM_PNG, plot_sim, write_sim_outputs

@@ -23,15 +23,16 @@ from __future__ import annotations
 import logging
 import math
 import numbers
-import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
 import pinocchio as pin
 
-from qpgait.errors import InputError, ParameterError, QpgaitError
+from qpgait.errors import InputError, ParameterError
 from qpgait.robot import Robot
+from qpgait.sim.gains import ServoGains, servo_gains
+from qpgait.sim.urdf_import import SimModelError, compile_error, import_urdf, lock_joint, urdf_for_mujoco
 
 log = logging.getLogger(__name__)
 
@@ -39,10 +40,6 @@ SIDES = ("left", "right")
 MUJOCO_HINT = 'pip install "qpgait[sim]"'
 DEFAULT_SOLE_PER_LEG = (0.22 / 0.6, 0.10 / 0.6)
 """(length, width) of a sole per metre of leg when the robot says nothing of its soles."""
-
-_STRIPPED_LINK_TAGS = ("visual", "collision")
-_STRIPPED_ROBOT_TAGS = ("transmission", "gazebo", "mujoco", "material")
-_STRIPPED_JOINT_TAGS = ("mimic",)
 
 TIMESTEP_RANGE = (1e-4, 6e-4)
 """Allowed simulation steps [s]. The servo gains and the contacts are designed for 0.5 ms; from 0.1 to
@@ -63,11 +60,6 @@ contact time constants of 20–30 ms); each further second is 2000 steps simulat
 
 class MujocoMissingError(InputError):
     """MuJoCo (the ``mujoco`` package) is not installed."""
-
-
-class SimModelError(QpgaitError):
-    """MuJoCo rejects the model qpgait built of a robot whose URDF MuJoCo itself reads: a fault of
-    the conversion (a qpgait bug to report), not bad input; the message is one line."""
 
 
 def require_mujoco():
@@ -196,30 +188,6 @@ class SoleBox:
     source: str
 
 
-@dataclass(frozen=True)
-class ServoGains:
-    """Per-joint servo gains, in ``robot.joint_names`` order.
-
-    Attributes:
-        inertia: inertia the gains are computed for [kg·m²] (kg for prismatic joints).
-        inertia_min: lightest inertia the joint can see (swinging only its distal links) [kg·m²].
-        gravity_load: largest static gravity torque it holds [N·m] (:func:`joint_loads`).
-        kp: stiffness [N·m/rad]; kd: damping [N·m·s/rad].
-        armature: added joint armature [kg·m²] (numerical stability, see :func:`servo_gains`).
-        effort_limit: force range of the servo [N·m] (``inf``: none in the URDF).
-        omega: servo natural frequency at ``inertia`` [rad/s].
-    """
-
-    inertia: np.ndarray
-    inertia_min: np.ndarray
-    gravity_load: np.ndarray
-    kp: np.ndarray
-    kd: np.ndarray
-    armature: np.ndarray
-    effort_limit: np.ndarray
-    omega: float
-
-
 @dataclass
 class SimModel:
     """A compiled MuJoCo model of a qpgait robot and the maps between the two.
@@ -314,48 +282,6 @@ def _finite_or_none(x: float) -> float | None:
     return float(x) if np.isfinite(x) else None
 
 
-# ----------------------------------------------------------------------------------- URDF text
-def urdf_for_mujoco(path: str) -> str:
-    """The URDF at ``path`` as text for MuJoCo's importer: without visuals, collisions,
-    transmissions, gazebo/mujoco tags, and without the joints' ``<mimic>`` tags.
-
-    A mimic joint is an independent joint in the robot's pinocchio model (``buildModelFromUrdf``
-    without ``mimic=True``), which :func:`qpgait.robot.build_robot` locks at home (a mimic joint in
-    a limb is refused): the plan never moves one. MuJoCo must read it the same way, so
-    :func:`build_sim_model` holds it at home with the other joints outside the robot. Left in,
-    each ``<mimic>`` would become a joint equality constraint naming a joint the model no longer
-    has (the model does not compile), or coupling joints the plan moves on their own.
-
-    Raises:
-        InputError: the file cannot be read or parsed as XML.
-    """
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as exc:
-        raise InputError(f"cannot read the URDF: {exc}", source=str(path)) from None
-    for link in root.iter("link"):
-        for tag in _STRIPPED_LINK_TAGS:
-            for e in link.findall(tag):
-                link.remove(e)
-    stripped = 0
-    for joint in root.iter("joint"):
-        for tag in _STRIPPED_JOINT_TAGS:
-            for e in joint.findall(tag):
-                joint.remove(e)
-                stripped += 1
-    if stripped:
-        log.debug("%s: %d <mimic> tags removed (mimic joints are held at home)", path, stripped)
-    for e in list(root):
-        if e.tag in _STRIPPED_ROBOT_TAGS:
-            root.remove(e)
-    return ET.tostring(root, encoding="unicode")
-
-
-def _mujoco_message(exc: BaseException) -> str:
-    """MuJoCo's error message on one line (its lines joined by ``; ``)."""
-    return "; ".join(line.strip() for line in str(exc).splitlines() if line.strip())
-
-
 # ----------------------------------------------------------------------------------- soles
 def _se3_matrix(M: pin.SE3) -> np.ndarray:
     return np.array(M.homogeneous)
@@ -393,177 +319,7 @@ def sole_geometry(robot: Robot) -> dict[str, SoleBox]:
     return out
 
 
-# ----------------------------------------------------------------------------------- gains
-def joint_loads(robot: Robot, q: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Inertia and gravity load of the links on each joint's two sides, at posture ``q`` (home).
-
-    For joint i with unit twist m_i (world frame, at the world origin), the distal links' spatial
-    inertia Y_far and the other links' Y_near give ``I_far = m_iᵀ Y_far m_i`` (the fixed-base mass
-    matrix's diagonal) and ``I_near = m_iᵀ Y_near m_i``: what the joint swings when its distal end
-    (a stance foot) is held on the ground. The gravity load of a side is its largest static
-    gravity torque, ``m g ρ`` with ρ the distance of its centre of mass from the joint axis.
-
-    Returns:
-        ``(inertia, inertia_min, gravity_load)`` in robot joint order [kg·m², kg·m², N·m]: for joints
-        between the base and a foot (either side can be the moving one) the larger inertia, the
-        smaller one and the larger load; for the others those of the distal side.
-    """
-    model = robot.model
-    data = model.createData()
-    q = robot.q_home if q is None else q
-    g = 9.81
-    pin.forwardKinematics(model, data, q)
-    J = pin.computeJointJacobians(model, data, q)
-    Y = [np.array(data.oMi[i].act(model.inertias[i]).matrix()) for i in range(model.njoints)]
-    mass = np.array([model.inertias[i].mass for i in range(model.njoints)])
-    p_world_c = np.array([data.oMi[i].act(model.inertias[i].lever) for i in range(model.njoints)])
-    Y_total = sum(Y)
-    m_total = float(mass.sum())
-    mc_total = mass @ p_world_c
-    on_foot_chain = set()
-    for side in SIDES:
-        jf = model.frames[robot.frame_ids[f"{side}_foot"]].parentJoint
-        on_foot_chain.update(int(j) for j in model.supports[jf] if j > 0)
-
-    def load(m: float, mc: np.ndarray, axis: np.ndarray, p_axis: np.ndarray, revolute: bool) -> float:
-        if m <= 0:
-            return 0.0
-        if not revolute:
-            return m * g
-        r = mc / m - p_axis
-        return m * g * float(np.linalg.norm(r - (r @ axis) * axis))
-
-    inertia = np.empty(model.nv)
-    inertia_min = np.empty(model.nv)
-    gravity = np.empty(model.nv)
-    for i in range(1, model.njoints):
-        v = model.idx_vs[i]
-        m = J[:, v]
-        sub = list(model.subtrees[i])
-        Y_far = sum(Y[j] for j in sub)
-        I_far = float(m @ Y_far @ m)
-        I_near = float(m @ (Y_total - Y_far) @ m)
-        w = m[3:]
-        revolute = bool(np.linalg.norm(w) > 1e-9)
-        axis = w / np.linalg.norm(w) if revolute else m[:3] / np.linalg.norm(m[:3])
-        p_axis = data.oMi[i].translation
-        m_far = float(mass[sub].sum())
-        mc_far = mass[sub] @ p_world_c[sub]
-        G_far = load(m_far, mc_far, axis, p_axis, revolute)
-        G_near = load(m_total - m_far, mc_total - mc_far, axis, p_axis, revolute)
-        if i in on_foot_chain:
-            inertia[v], inertia_min[v] = max(I_far, I_near), min(I_far, I_near)
-            gravity[v] = max(G_far, G_near)
-        else:
-            inertia[v] = inertia_min[v] = I_far
-            gravity[v] = G_far
-    return inertia, inertia_min, gravity
-
-
-def servo_gains(robot: Robot, settings: ModelSettings) -> ServoGains:
-    """Servo gains from the robot's mass distribution and size.
-
-    ``ω = bandwidth_ratio · sqrt(g / leg_length)`` (a multiple of the robot's inverted-pendulum
-    frequency, so a bigger robot gets slower servos). Per joint, with ``I`` and the gravity load
-    ``G`` of :func:`joint_loads` and the URDF's Coulomb friction ``F``: ``kp = max(I ω², (G + F) /
-    gravity_deflection)`` (at least stiff enough that its largest static load deflects it by
-    ``gravity_deflection``; the two agree for a point mass at leg length when
-    ``gravity_deflection = 1 / bandwidth_ratio²``), ``kd = 2 ζ
-    sqrt(kp I)``. Force range: the URDF's effort limit. Under an integrator explicit in position
-    (all but ``discrete``) a servo is stable only while ``ω_n · timestep`` stays small on the
-    lightest inertia it drives (a swing foot on the ankle servo), so there joint armature
-    ``a = max(0, kp (timestep / stability)² − I_min)`` is added; ``discrete`` needs none.
-    """
-    inertia, inertia_min, gravity = joint_loads(robot)
-    friction = np.nan_to_num(np.abs(np.array(robot.model.friction, dtype=float)))
-    omega = settings.bandwidth_ratio * np.sqrt(settings.gravity / robot.leg_length)
-    kp = np.maximum(inertia * omega**2, (gravity + friction) / settings.gravity_deflection)
-    kd = 2.0 * settings.damping_ratio * np.sqrt(kp * inertia)
-    if settings.integrator == "discrete":  # implicit in position: stable at any stiffness
-        armature = np.zeros_like(kp)
-    else:
-        armature = np.maximum(0.0, kp * (settings.timestep / settings.stability) ** 2 - inertia_min)
-    effort = np.array(robot.model.effortLimit, dtype=float)
-    effort = np.where(np.isfinite(effort) & (effort > 0), effort, np.inf)
-    return ServoGains(inertia, inertia_min, gravity, kp, kd, armature, effort, float(omega))
-
-
 # ----------------------------------------------------------------------------------- the model
-def _quat_axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
-    axis = np.asarray(axis, dtype=float)
-    axis = axis / np.linalg.norm(axis)
-    return np.array([np.cos(angle / 2), *(np.sin(angle / 2) * axis)])
-
-
-def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b
-    return np.array(
-        [
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ]
-    )
-
-
-def _quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    return _quat_mul(_quat_mul(q, np.array([0.0, *v])), q * np.array([1, -1, -1, -1]))[1:]
-
-
-def _lock_joint(mujoco, joint, value: float) -> None:
-    """Fold a hinge or slide joint at ``value`` into its body's pose (the joint is then deleted)."""
-    body = joint.parent
-    quat = np.asarray(body.quat, dtype=float)
-    quat = quat / np.linalg.norm(quat)
-    pos = np.asarray(body.pos, dtype=float)
-    axis = np.asarray(joint.axis, dtype=float)
-    if joint.type == mujoco.mjtJoint.mjJNT_HINGE:
-        r = _quat_axis_angle(axis, value)
-        p = np.asarray(joint.pos, dtype=float)  # the rotation is about the joint's anchor
-        body.pos = pos + _quat_rotate(quat, p - _quat_rotate(r, p))
-        body.quat = _quat_mul(quat, r)
-    elif joint.type == mujoco.mjtJoint.mjJNT_SLIDE:
-        body.pos = pos + _quat_rotate(quat, value * axis / np.linalg.norm(axis))
-    else:
-        raise InputError(f"cannot lock joint {joint.name!r} of type {joint.type}")
-
-
-def _import_urdf(mujoco, text: str, source: str):
-    """MuJoCo's import of the URDF ``text`` as a :class:`mujoco.MjSpec`, with qpgait's compiler options.
-
-    Raises:
-        InputError: MuJoCo cannot import it.
-    """
-    try:
-        spec = mujoco.MjSpec.from_string(text)
-    except ValueError as exc:
-        raise InputError(f"MuJoCo cannot import the URDF: {_mujoco_message(exc)}", source=source) from None
-    spec.compiler.fusestatic = True
-    spec.compiler.discardvisual = True
-    spec.compiler.boundmass = 1e-6
-    spec.compiler.boundinertia = 1e-9
-    # an inertia that breaks the triangle inequality (A + B >= C: no rigid body has it, e.g.
-    # Romeo's shoulder links) is moved to the nearest one that does, as pinocchio takes it as given
-    spec.compiler.balanceinertia = True
-    return spec
-
-
-def _compile_error(mujoco, text: str, robot: Robot, exc: ValueError) -> QpgaitError:
-    """The error for a model that does not compile: the URDF's (:class:`InputError`) when MuJoCo's
-    import of it does not compile either, else qpgait's (:class:`SimModelError`)."""
-    source = str(robot.urdf_path)
-    try:
-        _import_urdf(mujoco, text, source).compile()
-    except ValueError as raw:
-        return InputError(f"MuJoCo cannot compile the URDF: {_mujoco_message(raw)}", source=source)
-    return SimModelError(
-        f"{robot.name}: MuJoCo {mujoco.__version__} cannot compile qpgait's model of the robot, though it "
-        f"compiles the URDF ({source}): {_mujoco_message(exc)} (a qpgait bug: please report it)"
-    )
-
-
 def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimModel:
     """Convert ``robot`` into a MuJoCo model (see the module docstring).
 
@@ -575,7 +331,7 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
     mujoco = require_mujoco()
     settings = settings or ModelSettings()
     text = urdf_for_mujoco(str(robot.urdf_path))
-    spec = _import_urdf(mujoco, text, str(robot.urdf_path))
+    spec = import_urdf(mujoco, text, str(robot.urdf_path))
     spec.modelname = robot.name
     spec.option.timestep = settings.timestep
     spec.option.gravity = [0.0, 0.0, -settings.gravity]
@@ -601,7 +357,7 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
         value = float(home.get(joint.name, 0.0))
         if joint.name not in robot.locked_joints:
             log.warning("%s: URDF joint %r is not a robot joint; held at %.3f", robot.name, joint.name, value)
-        _lock_joint(mujoco, joint, value)
+        lock_joint(mujoco, joint, value)
         spec.delete(joint)
         locked[joint.name] = value
     present = {j.name for j in spec.joints}
@@ -667,7 +423,7 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
     try:
         model = spec.compile()
     except ValueError as exc:
-        raise _compile_error(mujoco, text, robot, exc) from exc
+        raise compile_error(mujoco, text, robot, exc) from exc
 
     def oid(kind, name: str) -> int:
         i = mujoco.mj_name2id(model, kind, name)

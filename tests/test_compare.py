@@ -101,7 +101,7 @@ def test_json_has_every_row_and_the_sweep(report):
     for m in sweep["methods"]:
         assert len(m["iterations_total"]) == 2 and m["iterations_total"][0] <= m["iterations_total"][1]
     env = data["environment"]
-    assert {"python", "cpu", "cores", "date", "versions", "settings"} <= set(env)
+    assert {"python", "cpu", "cores", "date", "versions", "kernels", "settings"} <= set(env)
     assert {"qpgait", "pin", "placo", "qpsolvers", "daqp", "numpy", "scipy"} <= set(env["versions"])
     assert data["chapter"]["fjacobian"]["iterations_total"] == 232
     assert data["primary_solver"] == "qp"

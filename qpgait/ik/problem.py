@@ -24,7 +24,7 @@ from qpgait.errors import ParameterError, UnknownNameError
 from qpgait.ik.base import block_names
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
-from qpgait.kinematics import StanceKinematics
+from qpgait.kinematics import StanceKinematics, kernels
 
 
 @dataclass
@@ -171,6 +171,11 @@ class ProblemBuilder:
         self._task_names = [n for n, _ in self.tasks]
         self._P = np.zeros((k + 2, 3))  # position targets laid out like kin.W
         self._n_pos = 3 * (k + 2)
+        self._pos_keep = np.ones(self._n_pos)  # 0 on the position rows of tasks without a target
+        self._norms = np.zeros(k + 4)  # the compiled kernel's block norms
+        self._kernel = None  # the compiled fill_errors (qpgait.kinematics.kernels), bound on first use
+        self._kernel_bound = not kernels.enabled()  # (switched off or not built: nothing to bind)
+        self._layout_now = None
         self._bind_views()
         self._target_layouts: dict[tuple[bool, ...], tuple] = {}
         self._targets: Targets | None = None
@@ -206,6 +211,8 @@ class ProblemBuilder:
         state = self.__dict__.copy()
         for key in ("_E_pos", "_E_base", "_E_swing_rot"):
             state.pop(key, None)
+        if state["_kernel"] is not None:
+            state["_kernel"], state["_kernel_bound"] = None, False  # bound again to the copy's arrays
         return state
 
     def __setstate__(self, state: dict) -> None:
@@ -304,6 +311,9 @@ class ProblemBuilder:
             full = (T_sw is not None, p_com is not None, R_base is not None, targets.q_posture is not None)
             layout = self._target_layouts[signature] = self._layout_for((*full, *given))
         has, self._all_targets, self._pos_mask, self._points, given_rows = layout
+        if layout is not self._layout_now:
+            self._layout_now = layout
+            self._pos_keep[:] = 1.0 if self._pos_mask is None else self._pos_mask
         self._has = has
         P = self._P  # rows without a target are unused (masked)
         if T_sw is not None:
@@ -351,6 +361,10 @@ class ProblemBuilder:
         """
         if targets is not self._targets:
             self._cache_targets(targets)
+        kernel = self._kernel if self._kernel_bound else self._bind_kernel()
+        if kernel is not None:  # the lines below, and block_norms', in one C call
+            kernel.run(self._R_base if self._has_base else None, self._R_swing if self._has_swing else None)
+            return self._E
         kin = self.kin
         np.subtract(self._P, kin.W, out=self._E_pos)
         if not self._all_targets:
@@ -370,8 +384,21 @@ class ProblemBuilder:
         """Names of the 3-row blocks of :meth:`fill_errors` (``swing_foot_rot`` = its orientation)."""
         return self._block_names
 
+    def _bind_kernel(self):
+        """The compiled :meth:`fill_errors` bound to this builder's and its kinematics' arrays, or
+        None (not built or switched off: :mod:`qpgait.kinematics.kernels`)."""
+        kin = self.kin
+        self._kernel = kernels.error_kernel(
+            self._P, kin.W, kin._Rt, kin.R_world_swing, self._E, self._pos_keep, self._row_keep, self._norms
+        )
+        self._kernel_bound = True
+        return self._kernel
+
     def block_norms(self) -> np.ndarray:
-        """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]."""
+        """Euclidean norm of each block of the last :meth:`fill_errors`, masked rows only [m or rad]
+        (a fresh array)."""
+        if self._kernel is not None:
+            return self._norms.copy()  # (the kernel computed them with the errors)
         Em = self._E if self._keep_all else self._E * self._row_keep
         norms = _dot(np.square(Em), self._block_sum)  # sums each block's 3 squared rows
         return np.sqrt(norms, out=norms)

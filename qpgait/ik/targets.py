@@ -105,6 +105,11 @@ class Targets:
             }
             object.__setattr__(self, name, MappingProxyType(copied))
 
+    def __reduce__(self):
+        # (a mapping proxy cannot be pickled or deep-copied: rebuild from plain dictionaries)
+        fields = (self.R_world_base, self.T_world_swing, self.p_world_com, dict(self.points), self.q_posture)
+        return (Targets, (*fields, dict(self.frames)))
+
     @classmethod
     def _owned(
         cls,

@@ -37,6 +37,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import UnknownNameError
+from qpgait.kinematics import kernels
 from qpgait.robot import Robot
 
 BLOCK_ROWS: dict[str, int] = {
@@ -51,6 +52,7 @@ BLOCK_ROWS: dict[str, int] = {
 
 KINDS = ("fjacobian", "conventional")
 _SIDES = ("left", "right")
+_SIDE_INDEX = {"left": 0, "right": 1}  # the compiled kernel's side argument
 _OTHER = {"left": "right", "right": "left"}
 _EYE4 = np.eye(4)
 # Levi-Civita tensor as a (3, 9) matrix: (x @ _LEVI).reshape(3, 3) is the skew matrix [x]×
@@ -130,8 +132,8 @@ class StanceKinematics:
     After :meth:`update`: ``W`` (world) and ``X`` (base coordinates) hold the task points — swing
     foot origin, hands/head (``point_keys``), then the CoM — as rows [m]; ``R_world_base`` (3×3),
     ``p_world_base`` [m] and ``R_world_swing`` (3×3) the base pose and the swing foot's orientation.
-    ``W``, ``X``, ``R_world_base`` and ``p_world_base`` are views into the object's own buffers,
-    rewritten by the next update (copy them to keep them); ``R_world_swing`` is a fresh array.
+    ``W``, ``X``, ``R_world_base``, ``p_world_base`` and ``R_world_swing`` are views into the
+    object's own buffers, rewritten by the next update (copy them to keep them).
 
     Example::
 
@@ -183,6 +185,7 @@ class StanceKinematics:
         self._M = np.zeros((4, 3))
         self._M[:3] = np.eye(3)
         self.W = np.zeros((npos, 3))  # the task points in the world [m]
+        self._Rsw = np.eye(3)  # R_world_swing
         self._coef = {st: {kd: self._coefficients(st, kd) for kd in KINDS} for st in _SIDES}
         # per 3-row block of stacked(): the operator mapping a joint twist [v at the base origin;
         # ω] (base axes) to the block's quantity, before rotation to the world — [I | −[x]×] for
@@ -202,9 +205,11 @@ class StanceKinematics:
         self._views = self._fetch_views()
         self._live = self._views_are_live(robot.q_home)
         self._one_call = self._com_jacobian_fills_J(robot.q_home)
+        self._kernel = self._make_kernel()
 
     _BOUND = ("_views", "X", "_Xh_read", "_Xh_pts", "_Xh_com", "R_world_base", "p_world_base",
-              "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com", "_T_parts")  # fmt: skip
+              "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com", "_T_parts", "R_world_swing",
+              "_kernel")  # fmt: skip
 
     def _bind_views(self) -> None:
         """Views into this object's own buffers (a copy must bind its own: see __setstate__)."""
@@ -221,7 +226,8 @@ class StanceKinematics:
         self._Op_rows = self._Op[: npos + 2].reshape(-1, 6)
         self._sR = self._Op[npos + 2, :, :3]
         self._S_com = self._S[3 * npos - 3 : 3 * npos]
-        self._T_parts = None  # (T_world_stance, its R_WSᵀ and p_WS views) of the last update
+        self._T_parts = None  # (T_world_stance, its R_WSᵀ and p_WS views, it as float64) of the last update
+        self.R_world_swing = self._Rsw
 
     def __getstate__(self) -> dict:
         # views into this object's buffers and pinocchio.Data are not copied: a copy binds its own
@@ -235,6 +241,7 @@ class StanceKinematics:
         self._bind_views()
         self._views = self._fetch_views()
         self._live = self._views_are_live(self.robot.q_home)
+        self._kernel = self._make_kernel()
         if self._valid:  # the liveness check ran the algorithms: recompute the copied posture
             self.update(self.q, self.stance, self.T_world_stance)
 
@@ -261,6 +268,18 @@ class StanceKinematics:
                 oMf[self._foot_id[_OTHER[s]]].rotation,
             )
         return views
+
+    def _make_kernel(self):
+        """The compiled :meth:`update` glue bound to pinocchio's arrays and this object's buffers
+        (:mod:`qpgait.kinematics.kernels`), or None: not built, switched off, or the views are not
+        live (then there is nothing fixed to bind)."""
+        if not self._live:
+            return None
+        sides = []
+        for s in _SIDES:
+            homogeneous, R_bs, p_bs, R_bsw = self._views[s]
+            sides.append((homogeneous[0], list(homogeneous[2::2]), R_bs, p_bs, R_bsw))
+        return kernels.pose_kernel(*sides, self._com_affine, self._Xh, self._M, self.W, self._Rsw)
 
     def _views_are_live(self, q: np.ndarray) -> bool:
         """Whether the fetched arrays are views that pinocchio's algorithms rewrite in place.
@@ -323,7 +342,9 @@ class StanceKinematics:
             T_world_stance = _EYE4
         parts = self._T_parts
         if parts is None or parts[0] is not T_world_stance:  # (views: the same array, read anew)
-            parts = self._T_parts = (T_world_stance, T_world_stance[:3, :3].T, T_world_stance[:3, 3])
+            T = T_world_stance
+            T64 = T if isinstance(T, np.ndarray) and T.dtype == np.float64 else np.asarray(T, dtype=float)
+            parts = self._T_parts = (T, T[:3, :3].T, T[:3, 3], T64)
         self.T_world_stance = T_world_stance
         if self._one_call:  # forward kinematics (oMi), data.J, data.com[0] and data.Jcom: one pass
             pin.jacobianCenterOfMass(model, data, q, False)
@@ -331,6 +352,10 @@ class StanceKinematics:
             pin.computeJointJacobians(model, data, q)  # forward kinematics (oMi) + data.J
             pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         pin.updateFramePlacements(model, data)
+        if self._kernel is not None:  # the lines below in one C call, same arrays
+            self._kernel.run(_SIDE_INDEX[stance], parts[3])
+            self._valid = True
+            return
         views = self._views if self._live else self._fetch_views()
         homogeneous, R_base_stance, p_base_stance, R_base_swing = views[stance]
         # base pose from the stance leg: T_WB = T_WS T_BS⁻¹, kept as _M = [R_WBᵀ; p_WB]
@@ -342,7 +367,7 @@ class StanceKinematics:
         np.concatenate(homogeneous, out=self._Xh_read)
         np.dot(self._Xh[0], self._com_affine, out=self._Xh_com)  # whole-robot CoM, root link in
         np.dot(self._Xh_pts, self._M, out=self.W)
-        self.R_world_swing = np.dot(Rt.T, R_base_swing)
+        np.dot(Rt.T, R_base_swing, out=self._Rsw)
         self._valid = True
 
     @property

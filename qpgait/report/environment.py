@@ -123,8 +123,11 @@ def collect_environment(settings: dict[str, Any] | None = None) -> dict[str, Any
 
     Returns:
         ``python``, ``implementation``, ``platform``, ``cpu``, ``cores``, ``date`` (ISO 8601, UTC),
-        ``command`` (argv of this process), ``versions`` and ``settings``.
+        ``command`` (argv of this process), ``versions``, ``kernels`` (qpgait's compiled knot-check
+        kernels in use, or why not: :mod:`qpgait.kinematics.kernels`) and ``settings``.
     """
+    from qpgait.kinematics import kernels
+
     env = {
         "python": platform.python_version(),
         "implementation": platform.python_implementation(),
@@ -134,6 +137,7 @@ def collect_environment(settings: dict[str, Any] | None = None) -> dict[str, Any
         "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
         "command": " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]) if sys.argv else "?",
         "versions": package_versions(),
+        "kernels": kernels.status(),
         "settings": dict(settings or {}),
     }
     log.debug("environment: %s", env)
@@ -150,6 +154,7 @@ def environment_rows(env: dict[str, Any]) -> list[tuple[str, str]]:
         ("platform", str(env.get("platform", "?"))),
         ("cpu", f"{env.get('cpu', '?')}, {env.get('cores', '?')} cores"),
         ("versions", ", ".join(f"{k} {v}" for k, v in versions.items())),
+        ("qpgait kernels", str(env.get("kernels", "?"))),
     ]
     for key, value in env.get("settings", {}).items():
         rows.append((f"setting: {key}", _fmt_setting(value)))

@@ -1,0 +1,60 @@
+"""qpgait's optional compiled kernels for the knot check, and whether they are in use.
+
+A knot check (forward kinematics, task errors, their norms) is, after pinocchio's pass over the
+tree, some twenty small NumPy operations on 3-vectors and 3×3 matrices, each costing about a
+microsecond of call overhead for a few dozen flops. ``qpgait/kinematics/_kernels.c`` does the
+same arithmetic in one C call per step, on the same arrays:
+
+* ``PoseKernel``: the base pose from the stance foot, the task points in base and world
+  coordinates, the swing foot's rotation (:meth:`StanceKinematics.update`);
+* ``ErrorKernel``: the stacked task errors (positions, two matrix logarithms) and their block
+  norms (:meth:`qpgait.ik.problem.ProblemBuilder.fill_errors`).
+
+They are built with the package when a C compiler is present (``pip install`` compiles them; a
+failure to compile is not an error). Without them, or with the environment variable
+``QPGAIT_NO_KERNELS=1`` set when a solver is made, qpgait computes the same with NumPy; the tests
+check that both give the same numbers.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+
+log = logging.getLogger(__name__)
+
+try:
+    from qpgait.kinematics import _kernels
+except ImportError:  # built without a C compiler: the NumPy path
+    _kernels = None
+
+#: set (to anything but "" or "0") to use the NumPy path even where the kernels are built
+DISABLE_VARIABLE = "QPGAIT_NO_KERNELS"
+
+
+def available() -> bool:
+    """Whether the compiled kernels were built with this installation."""
+    return _kernels is not None
+
+
+def enabled() -> bool:
+    """Whether new kinematics and problem builders use the compiled kernels: built, and not
+    switched off by :data:`DISABLE_VARIABLE`."""
+    return _kernels is not None and os.environ.get(DISABLE_VARIABLE, "") in ("", "0")
+
+
+def status() -> str:
+    """One line for reports: ``compiled``, ``numpy (not built)`` or ``numpy (QPGAIT_NO_KERNELS)``."""
+    if _kernels is None:
+        return "numpy (not built: no C compiler at install)"
+    return "compiled" if enabled() else f"numpy ({DISABLE_VARIABLE} set)"
+
+
+def pose_kernel(*args):
+    """A ``PoseKernel`` bound to the given arrays (see ``_kernels.c``), or None if not enabled."""
+    return _kernels.PoseKernel(*args) if enabled() else None
+
+
+def error_kernel(*args):
+    """An ``ErrorKernel`` bound to the given arrays (see ``_kernels.c``), or None if not enabled."""
+    return _kernels.ErrorKernel(*args) if enabled() else None

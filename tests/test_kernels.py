@@ -1,0 +1,203 @@
+"""The compiled knot-check kernels give what the NumPy path gives (qpgait.kinematics.kernels)."""
+
+from __future__ import annotations
+
+import copy
+import pickle
+import shutil
+import sysconfig
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from qpgait.ik import load_task_stack, parse_task_stack
+from qpgait.ik.problem import ProblemBuilder
+from qpgait.ik.targets import Targets
+from qpgait.kinematics import StanceKinematics, kernels
+from tests.conftest import robot_by_name
+from tests.test_kinematics import random_posture
+
+needs_kernels = pytest.mark.skipif(not kernels.available(), reason="compiled kernels not built here")
+
+
+def test_kernels_are_built_where_a_compiler_is():
+    """An installation on a machine with a C compiler has them (CI would otherwise lose them
+    silently: the build treats a failed compile as optional)."""
+    compiler = sysconfig.get_config_var("CC") or "cc"
+    if shutil.which(compiler.split()[0]) is None:
+        pytest.skip(f"no C compiler ({compiler}) here")
+    assert kernels.available(), "qpgait/kinematics/_kernels.c was not compiled: pip install -e . again"
+
+
+def test_environment_variable_switches_to_numpy(monkeypatch):
+    monkeypatch.setenv(kernels.DISABLE_VARIABLE, "1")
+    assert not kernels.enabled()
+    assert StanceKinematics(robot_by_name("paper24"))._kernel is None
+    assert "numpy" in kernels.status()
+    monkeypatch.setenv(kernels.DISABLE_VARIABLE, "0")
+    assert kernels.enabled() == kernels.available()
+
+
+def _pair(robot, monkeypatch):
+    """(kinematics with the kernel, kinematics on the NumPy path)."""
+    compiled = StanceKinematics(robot)
+    monkeypatch.setenv(kernels.DISABLE_VARIABLE, "1")
+    plain = StanceKinematics(robot)
+    monkeypatch.delenv(kernels.DISABLE_VARIABLE)
+    assert compiled._kernel is not None and plain._kernel is None
+    return compiled, plain
+
+
+@needs_kernels
+def test_log3_equals_pinocchio_from_zero_to_pi():
+    from qpgait.kinematics._kernels import log3
+
+    rng = np.random.default_rng(0)
+    angles = [0.0, 1e-12, 1e-9, 1e-6, 1e-3, 0.5, 2.0, 2.9, 3.0, 3.1, np.pi - 1e-4, np.pi - 1e-7]
+    for angle in angles + list(rng.uniform(0.0, np.pi, 200)):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        R = pin.exp3(angle * axis)
+        for layout in (R, np.asfortranarray(R), R.T.copy().T):  # C order, Fortran order (pinocchio's)
+            w = np.array(log3(layout))
+            expected = pin.log3(R)
+            tol = 1e-12 if angle < 3.0 else 1e-9  # near π the rotation vector is ill-conditioned
+            np.testing.assert_allclose(w, expected, atol=tol, err_msg=f"angle {angle}")
+    # exactly π: the axis up to its sign
+    R = pin.exp3(np.pi * np.array([0.0, 0.6, 0.8]))
+    w = np.array(log3(R))
+    assert np.isclose(np.linalg.norm(w), np.pi) and abs(abs(w @ [0.0, 0.6, 0.8]) - np.pi) < 1e-9
+
+
+@needs_kernels
+@pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
+def test_pose_kernel_equals_numpy_path(name, monkeypatch):
+    robot = robot_by_name(name)
+    compiled, plain = _pair(robot, monkeypatch)
+    rng = np.random.default_rng(7)
+    for i in range(20):
+        q = random_posture(robot, rng)
+        stance = ("left", "right")[i % 2]
+        T = pin.SE3(pin.rpy.rpyToMatrix(*rng.uniform(-0.3, 0.3, 3)), rng.uniform(-1, 1, 3)).homogeneous
+        T = (T, np.asfortranarray(T), None, np.eye(4, dtype=int))[i % 4]  # any layout and dtype
+        for kin in (compiled, plain):
+            kin.update(q, stance, T)
+        for attr in ("W", "X", "R_world_base", "p_world_base", "R_world_swing", "T_world_base", "p_base_com"):
+            a, b = getattr(compiled, attr), getattr(plain, attr)
+            np.testing.assert_allclose(a, b, atol=1e-13, err_msg=attr)
+        for kind in ("fjacobian", "conventional"):
+            np.testing.assert_allclose(compiled.stacked(kind), plain.stacked(kind), atol=1e-13)
+
+
+def _targets_around(kin, rng, *, swing=True, base=True, com=True, points=("left_hand",)):
+    ws = kin.world_state()
+    T_sw = ws.T_world_swing.copy()
+    T_sw[:3, :3] = pin.exp3(rng.normal(scale=0.2, size=3)) @ T_sw[:3, :3]
+    T_sw[:3, 3] += rng.normal(scale=0.02, size=3)
+    return Targets(
+        R_world_base=pin.exp3(rng.normal(scale=0.1, size=3)) @ ws.R_world_base if base else None,
+        T_world_swing=T_sw if swing else None,
+        p_world_com=ws.p_world_com + rng.normal(scale=0.01, size=3) if com else None,
+        points={k: ws.points[k] + rng.normal(scale=0.01, size=3) for k in points if k in ws.points},
+    )
+
+
+@needs_kernels
+@pytest.mark.parametrize("stack_name", ["fjacobian", "humanoid", "masked"])
+def test_error_kernel_equals_numpy_path(stack_name, monkeypatch):
+    """Errors and block norms, with every combination of given targets and masked task rows."""
+    robot = robot_by_name("talos")
+    if stack_name == "masked":
+        stack = parse_task_stack({
+            "jacobian": "fjacobian",
+            "tasks": {
+                "base_orientation": {"weight": 1000.0},
+                "com": {"weight": 1000.0, "mask": [0, 1]},
+                "swing_foot": {"weight": 100.0, "mask": [0, 1, 2, 5]},
+                "left_hand": {"weight": 1.0, "mask": [2]},
+            },
+        })  # fmt: skip
+    else:
+        stack = load_task_stack(stack_name)
+    compiled, plain = _pair(robot, monkeypatch)
+    b_compiled = ProblemBuilder(compiled, stack)
+    monkeypatch.setenv(kernels.DISABLE_VARIABLE, "1")
+    b_plain = ProblemBuilder(plain, stack)
+    monkeypatch.delenv(kernels.DISABLE_VARIABLE)
+    rng = np.random.default_rng(3)
+    combos = [dict(), dict(swing=False), dict(base=False), dict(com=False), dict(points=()),
+              dict(points=("left_hand", "right_hand", "head")), dict(swing=False, base=False)]  # fmt: skip
+    for i, combo in enumerate(combos * 3):
+        q = random_posture(robot, rng)
+        stance = ("left", "right")[i % 2]
+        for kin in (compiled, plain):
+            kin.update(q, stance)
+        targets = _targets_around(compiled, rng, **combo)
+        E_c = b_compiled.fill_errors(targets).copy()
+        E_p = b_plain.fill_errors(targets).copy()
+        np.testing.assert_allclose(E_c, E_p, atol=1e-12, err_msg=str(combo))
+        np.testing.assert_allclose(b_compiled.block_norms(), b_plain.block_norms(), atol=1e-12)
+        assert b_compiled._kernel is not None and b_plain._kernel is None
+    # the norms returned are the caller's: the next fill does not rewrite them
+    kept = b_compiled.block_norms()
+    before = kept.copy()
+    b_compiled.fill_errors(_targets_around(compiled, rng))
+    np.testing.assert_array_equal(kept, before)
+
+
+@needs_kernels
+def test_copies_bind_their_own_kernels():
+    """A deep copy or pickle of the kinematics and its builder computes into its own arrays."""
+    robot = robot_by_name("talos")
+    kin = StanceKinematics(robot)
+    builder = ProblemBuilder(kin, load_task_stack("fjacobian"))
+    rng = np.random.default_rng(2)
+    kin.update(random_posture(robot, rng), "left")
+    targets = _targets_around(kin, rng)
+    E = builder.fill_errors(targets).copy()
+    W = kin.W.copy()
+    for twin in (copy.deepcopy(builder), pickle.loads(pickle.dumps(builder))):
+        assert twin.kin is not kin
+        twin.kin.update(random_posture(robot, rng), "right")  # moves the copy only
+        np.testing.assert_array_equal(kin.W, W)
+        twin.kin.update(kin.q, "left")
+        np.testing.assert_allclose(twin.fill_errors(targets), E, atol=1e-15)
+        assert twin._E is not builder._E
+        np.testing.assert_array_equal(builder._E, E)
+
+
+@needs_kernels
+def test_kernel_refuses_arrays_of_the_wrong_shape():
+    from qpgait.kinematics._kernels import ErrorKernel, PoseKernel
+
+    z = np.zeros
+    with pytest.raises(ValueError, match="float64"):
+        ErrorKernel(z((3, 3)), z((3, 3)), z((3, 3)), z((3, 3)), z(15), z(9), z(15), z(4))  # norms: 5
+    with pytest.raises(ValueError, match="float64"):
+        ErrorKernel(z((3, 3), dtype=np.float32), z((3, 3)), z((3, 3)), z((3, 3)), z(15), z(9), z(15), z(5))
+    side = (z(3), [z(3)], z((3, 3)), z(3), z((3, 3)))
+    with pytest.raises(ValueError, match="same number of points"):
+        PoseKernel(side, (z(3), [], z((3, 3)), z(3), z((3, 3))), z((4, 3)), z((3, 4)), z((4, 3)), z((2, 3)),
+                   z((3, 3)))  # fmt: skip
+    kernel = PoseKernel(side, side, z((4, 3)), z((3, 4)), z((4, 3)), z((2, 3)), z((3, 3)))
+    with pytest.raises(ValueError, match="side"):
+        kernel.run(2, np.eye(4))
+    with pytest.raises(ValueError, match="shape"):
+        kernel.run(0, np.eye(3))
+
+
+@needs_kernels
+def test_walk_with_kernels_equals_walk_without(monkeypatch):
+    """The same knots, update counts and postures (to round-off) either way."""
+    from qpgait.report.bench import Method, run_method
+    from qpgait.report.cli import load_setup
+
+    setup = load_setup("scenarios/talos_walk.yaml", max_steps=2)
+    runs = []
+    for off in ("0", "1"):
+        monkeypatch.setenv(kernels.DISABLE_VARIABLE, off)
+        runs.append(run_method(setup, Method("qp", "fjacobian"), tolerance_m=2e-4).result)
+    a, b = runs
+    assert [k.updates for k in a.knots] == [k.updates for k in b.knots]
+    np.testing.assert_allclose(np.array([k.q for k in a.knots]), np.array([k.q for k in b.knots]), atol=1e-9)

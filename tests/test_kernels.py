@@ -169,7 +169,7 @@ def test_copies_bind_their_own_kernels():
 
 @needs_kernels
 def test_kernel_refuses_arrays_of_the_wrong_shape():
-    from qpgait.kinematics._kernels import ErrorKernel, PoseKernel
+    from qpgait.kinematics._kernels import ErrorKernel, PoseKernel, StackKernel
 
     z = np.zeros
     with pytest.raises(ValueError, match="float64"):
@@ -185,6 +185,14 @@ def test_kernel_refuses_arrays_of_the_wrong_shape():
         kernel.run(2, np.eye(4))
     with pytest.raises(ValueError, match="shape"):
         kernel.run(0, np.eye(3))
+    coef = (z((12, 5)),) * 4  # npos 2: 3 · (2 + 2) rows, 5 joints
+    with pytest.raises(ValueError, match="4 arrays"):
+        StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 5)), coef[:3], 1.0)
+    with pytest.raises(ValueError, match="shape"):
+        StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 4)), coef, 1.0)
+    stack = StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 5)), coef, 1.0)
+    with pytest.raises(ValueError, match="0..3"):
+        stack.run(4)
 
 
 @needs_kernels

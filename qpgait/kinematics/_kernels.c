@@ -1,17 +1,19 @@
-/* qpgait's compiled kernels: the small-matrix glue of one knot check, in one call each.
+/* qpgait's compiled kernels: the small-matrix glue of a knot check and update, in one call each.
  *
  * After pinocchio's pass over the tree, a check of the task errors takes some twenty NumPy calls
  * on 3-vectors and 3x3 matrices (the base pose from the stance foot, the task points in the world,
  * the errors, two matrix logarithms, the block norms). Each call costs about a microsecond of
- * interpreter and dispatch overhead for a few dozen flops. These two objects do the same
+ * interpreter and dispatch overhead for a few dozen flops. These objects do the same
  * arithmetic in C on the same arrays, bound once by the buffer protocol (no NumPy headers needed):
  *
- *   PoseKernel.run(side)  -> base pose [R_WB^T; p_WB], task points in base and world coordinates,
+ *   PoseKernel.run(side, T) -> base pose [R_WB^T; p_WB], task points in base and world coordinates,
  *                            R_world_swing  (qpgait.kinematics.StanceKinematics.update)
- *   ErrorKernel.run(flags) -> the stacked task errors and each 3-row block's norm
+ *   ErrorKernel.run(R*, R*) -> the stacked task errors and each 3-row block's norm
  *                            (qpgait.ik.problem.ProblemBuilder.fill_errors + block_norms)
+ *   StackKernel.run(which) -> the stacked F-Jacobian / conventional row blocks
+ *                            (qpgait.kinematics.StanceKinematics.stacked)
  *
- * Python keeps a NumPy implementation of both (the reference, and the path without a compiler);
+ * Python keeps a NumPy implementation of each (the reference, and the path without a compiler);
  * the tests compare the two.
  */
 #define PY_SSIZE_T_CLEAN
@@ -385,6 +387,155 @@ static PyTypeObject ErrorKernelType = {
     .tp_new = PyType_GenericNew,
 };
 
+/* ------------------------------------------------------------------------------ StackKernel */
+
+typedef struct {
+    PyObject_HEAD
+    Mat Xh, M, J, Jcom, S, coef[4];
+    Py_buffer b_Xh, b_M, b_J, b_Jcom, b_S, b_coef[4];
+    double com_scale;
+    Py_ssize_t nv;
+    int npos, bound;
+} StackKernel;
+
+static void stack_dealloc(StackKernel *self) {
+    if (self->bound) {
+        PyBuffer_Release(&self->b_Xh);
+        PyBuffer_Release(&self->b_M);
+        PyBuffer_Release(&self->b_J);
+        PyBuffer_Release(&self->b_Jcom);
+        PyBuffer_Release(&self->b_S);
+        for (int i = 0; i < 4; i++) PyBuffer_Release(&self->b_coef[i]);
+    }
+    Py_TYPE(self)->tp_free((PyObject *)self);
+}
+
+static int stack_init(StackKernel *self, PyObject *args, PyObject *kw) {
+    PyObject *Xh, *M, *J, *Jcom, *S, *coef;
+    double com_scale;
+    if (self->bound) {
+        PyErr_SetString(PyExc_RuntimeError, "kernel: already bound");
+        return -1;
+    }
+    if (!PyArg_ParseTuple(args, "OOOOOOd", &Xh, &M, &J, &Jcom, &S, &coef, &com_scale)) return -1;
+    if (!PyTuple_Check(coef) || PyTuple_GET_SIZE(coef) != 4) {
+        PyErr_SetString(PyExc_ValueError, "kernel: coef must be a tuple of 4 arrays");
+        return -1;
+    }
+    Py_buffer probe;
+    if (PyObject_GetBuffer(Xh, &probe, PyBUF_STRIDES) < 0) return -1;
+    Py_ssize_t npos = probe.ndim == 2 ? probe.shape[0] - 1 : -1;
+    PyBuffer_Release(&probe);
+    if (PyObject_GetBuffer(J, &probe, PyBUF_STRIDES) < 0) return -1;
+    Py_ssize_t nv = probe.ndim == 2 ? probe.shape[1] : -1;
+    PyBuffer_Release(&probe);
+    if (npos < 1 || nv < 1) {
+        PyErr_SetString(PyExc_ValueError, "kernel: Xh must be (npos + 1, 4) and J (6, nv)");
+        return -1;
+    }
+    Py_ssize_t rows = 3 * (npos + 2);
+    struct {
+        PyObject *o;
+        Mat *m;
+        Py_buffer *b;
+        Py_ssize_t r, c;
+        int w;
+    } spec[] = {
+        {Xh, &self->Xh, &self->b_Xh, npos + 1, 4, 0},
+        {M, &self->M, &self->b_M, 4, 3, 0},
+        {J, &self->J, &self->b_J, 6, nv, 0},
+        {Jcom, &self->Jcom, &self->b_Jcom, 3, nv, 0},
+        {S, &self->S, &self->b_S, rows, nv, 1},
+        {PyTuple_GET_ITEM(coef, 0), &self->coef[0], &self->b_coef[0], rows, nv, 0},
+        {PyTuple_GET_ITEM(coef, 1), &self->coef[1], &self->b_coef[1], rows, nv, 0},
+        {PyTuple_GET_ITEM(coef, 2), &self->coef[2], &self->b_coef[2], rows, nv, 0},
+        {PyTuple_GET_ITEM(coef, 3), &self->coef[3], &self->b_coef[3], rows, nv, 0},
+    };
+    int nspec = (int)(sizeof(spec) / sizeof(spec[0]));
+    for (int i = 0; i < nspec; i++) {
+        if (bind(spec[i].o, spec[i].m, spec[i].b, 2, spec[i].r, spec[i].c, spec[i].w) < 0) {
+            for (int j = 0; j < i; j++) PyBuffer_Release(spec[j].b);
+            return -1;
+        }
+    }
+    self->npos = (int)npos;
+    self->nv = nv;
+    self->com_scale = com_scale;
+    self->bound = 1;
+    return 0;
+}
+
+/* run(which): the stacked row blocks for coefficient set `which` (0..3). Per 3-row block, the
+ * operator on a joint twist [v at the base origin; w] (base axes) rotated to the world: R_WB [I | -[x]x]
+ * for the task points and the CoM (x in base coordinates), R_WB [0 | I] for the two orientations;
+ * S = (Op J) * coef, then the CoM rows += s R_WB Jcom. */
+static PyObject *stack_run(StackKernel *self, PyObject *arg) {
+    long which = PyLong_AsLong(arg);
+    if (which == -1 && PyErr_Occurred()) return NULL;
+    if (!self->bound || which < 0 || which > 3) {
+        PyErr_SetString(PyExc_ValueError, "kernel: run(which) takes 0..3");
+        return NULL;
+    }
+    int npos = self->npos, nb = npos + 2;
+    double R[3][3], Op[(MAXPTS + 4) * 3][6];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) R[i][j] = AT(self->M, j, i); /* M holds R_WB^T */
+    for (int b = 0; b < nb; b++) {
+        for (int i = 0; i < 3; i++) {
+            double *row = Op[3 * b + i];
+            if (b < npos) {
+                double x0 = AT(self->Xh, 1 + b, 0), x1 = AT(self->Xh, 1 + b, 1), x2 = AT(self->Xh, 1 + b, 2);
+                row[0] = R[i][0];
+                row[1] = R[i][1];
+                row[2] = R[i][2];
+                row[3] = -(R[i][1] * x2 - R[i][2] * x1); /* -(R [x]x) */
+                row[4] = -(R[i][2] * x0 - R[i][0] * x2);
+                row[5] = -(R[i][0] * x1 - R[i][1] * x0);
+            } else {
+                row[0] = row[1] = row[2] = 0.0;
+                row[3] = R[i][0];
+                row[4] = R[i][1];
+                row[5] = R[i][2];
+            }
+        }
+    }
+    const Mat *C = &self->coef[which];
+    int com0 = 3 * (npos - 1);
+    double s = self->com_scale;
+    for (Py_ssize_t c = 0; c < self->nv; c++) {
+        double j[6], jc[3];
+        for (int k = 0; k < 6; k++) j[k] = AT(self->J, k, c);
+        for (int k = 0; k < 3; k++) jc[k] = AT(self->Jcom, k, c);
+        for (int r = 0; r < 3 * nb; r++) {
+            const double *o = Op[r];
+            double v = o[0] * j[0] + o[1] * j[1] + o[2] * j[2] + o[3] * j[3] + o[4] * j[4] + o[5] * j[5];
+            v *= AT(*C, r, c);
+            if (r >= com0 && r < com0 + 3) {
+                int i = r - com0;
+                v += s * (R[i][0] * jc[0] + R[i][1] * jc[1] + R[i][2] * jc[2]);
+            }
+            AT(self->S, r, c) = v;
+        }
+    }
+    Py_RETURN_NONE;
+}
+
+static PyMethodDef stack_methods[] = {
+    {"run", (PyCFunction)stack_run, METH_O, "run(which): the stacked Jacobian for coefficient set which (0..3)."},
+    {NULL, NULL, 0, NULL},
+};
+
+static PyTypeObject StackKernelType = {
+    PyVarObject_HEAD_INIT(NULL, 0).tp_name = "qpgait.kinematics._kernels.StackKernel",
+    .tp_basicsize = sizeof(StackKernel),
+    .tp_dealloc = (destructor)stack_dealloc,
+    .tp_flags = Py_TPFLAGS_DEFAULT,
+    .tp_doc = "StackKernel(Xh, M, J, Jcom, S, (coef x 4), com_scale)",
+    .tp_methods = stack_methods,
+    .tp_init = (initproc)stack_init,
+    .tp_new = PyType_GenericNew,
+};
+
 static PyObject *py_log3(PyObject *mod, PyObject *arg) {
     Mat m;
     Py_buffer b;
@@ -408,13 +559,17 @@ static struct PyModuleDef moduledef = {
 };
 
 PyMODINIT_FUNC PyInit__kernels(void) {
-    if (PyType_Ready(&PoseKernelType) < 0 || PyType_Ready(&ErrorKernelType) < 0) return NULL;
+    if (PyType_Ready(&PoseKernelType) < 0 || PyType_Ready(&ErrorKernelType) < 0 ||
+        PyType_Ready(&StackKernelType) < 0)
+        return NULL;
     PyObject *m = PyModule_Create(&moduledef);
     if (m == NULL) return NULL;
     Py_INCREF(&PoseKernelType);
     Py_INCREF(&ErrorKernelType);
+    Py_INCREF(&StackKernelType);
     if (PyModule_AddObject(m, "PoseKernel", (PyObject *)&PoseKernelType) < 0 ||
-        PyModule_AddObject(m, "ErrorKernel", (PyObject *)&ErrorKernelType) < 0) {
+        PyModule_AddObject(m, "ErrorKernel", (PyObject *)&ErrorKernelType) < 0 ||
+        PyModule_AddObject(m, "StackKernel", (PyObject *)&StackKernelType) < 0) {
         Py_DECREF(m);
         return NULL;
     }

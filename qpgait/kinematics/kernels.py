@@ -1,4 +1,4 @@
-"""qpgait's optional compiled kernels for the knot check, and whether they are in use.
+"""qpgait's optional compiled kernels for the knot check and update, and whether they are in use.
 
 A knot check (forward kinematics, task errors, their norms) is, after pinocchio's pass over the
 tree, some twenty small NumPy operations on 3-vectors and 3×3 matrices, each costing about a
@@ -8,7 +8,9 @@ same arithmetic in one C call per step, on the same arrays:
 * ``PoseKernel``: the base pose from the stance foot, the task points in base and world
   coordinates, the swing foot's rotation (:meth:`StanceKinematics.update`);
 * ``ErrorKernel``: the stacked task errors (positions, two matrix logarithms) and their block
-  norms (:meth:`qpgait.ik.problem.ProblemBuilder.fill_errors`).
+  norms (:meth:`qpgait.ik.problem.ProblemBuilder.fill_errors`);
+* ``StackKernel``: the stacked F-Jacobian or conventional row blocks of an update
+  (:meth:`StanceKinematics.stacked`).
 
 They are built with the package when a C compiler is present (``pip install`` compiles them; a
 failure to compile is not an error). Without them, or with the environment variable
@@ -53,6 +55,11 @@ def status() -> str:
 def pose_kernel(*args):
     """A ``PoseKernel`` bound to the given arrays (see ``_kernels.c``), or None if not enabled."""
     return _kernels.PoseKernel(*args) if enabled() else None
+
+
+def stack_kernel(*args):
+    """A ``StackKernel`` bound to the given arrays (see ``_kernels.c``), or None if not enabled."""
+    return _kernels.StackKernel(*args) if enabled() else None
 
 
 def error_kernel(*args):

@@ -52,7 +52,9 @@ BLOCK_ROWS: dict[str, int] = {
 
 KINDS = ("fjacobian", "conventional")
 _SIDES = ("left", "right")
-_SIDE_INDEX = {"left": 0, "right": 1}  # the compiled kernel's side argument
+_SIDE_INDEX = {"left": 0, "right": 1}  # the compiled kernels' side argument
+_STACK_INDEX = {("left", "fjacobian"): 0, ("left", "conventional"): 1,
+                ("right", "fjacobian"): 2, ("right", "conventional"): 3}  # fmt: skip
 _OTHER = {"left": "right", "right": "left"}
 _EYE4 = np.eye(4)
 # Levi-Civita tensor as a (3, 9) matrix: (x @ _LEVI).reshape(3, 3) is the skew matrix [x]×
@@ -205,11 +207,11 @@ class StanceKinematics:
         self._views = self._fetch_views()
         self._live = self._views_are_live(robot.q_home)
         self._one_call = self._com_jacobian_fills_J(robot.q_home)
-        self._kernel = self._make_kernel()
+        self._kernel, self._stack_kernel = self._make_kernels()
 
     _BOUND = ("_views", "X", "_Xh_read", "_Xh_pts", "_Xh_com", "R_world_base", "p_world_base",
               "_Rt", "_A_pts", "_Op_rows", "_sR", "_S_com", "_T_parts", "R_world_swing",
-              "_kernel")  # fmt: skip
+              "_kernel", "_stack_kernel")  # fmt: skip
 
     def _bind_views(self) -> None:
         """Views into this object's own buffers (a copy must bind its own: see __setstate__)."""
@@ -241,7 +243,7 @@ class StanceKinematics:
         self._bind_views()
         self._views = self._fetch_views()
         self._live = self._views_are_live(self.robot.q_home)
-        self._kernel = self._make_kernel()
+        self._kernel, self._stack_kernel = self._make_kernels()
         if self._valid:  # the liveness check ran the algorithms: recompute the copied posture
             self.update(self.q, self.stance, self.T_world_stance)
 
@@ -269,17 +271,21 @@ class StanceKinematics:
             )
         return views
 
-    def _make_kernel(self):
-        """The compiled :meth:`update` glue bound to pinocchio's arrays and this object's buffers
-        (:mod:`qpgait.kinematics.kernels`), or None: not built, switched off, or the views are not
-        live (then there is nothing fixed to bind)."""
-        if not self._live:
-            return None
+    def _make_kernels(self) -> tuple:
+        """The compiled :meth:`update` glue and :meth:`stacked`, bound to pinocchio's arrays and this
+        object's buffers (:mod:`qpgait.kinematics.kernels`), or (None, None): not built, switched
+        off, or the views are not live (then there is nothing fixed to bind)."""
+        if not self._live or not kernels.enabled():
+            return None, None
         sides = []
         for s in _SIDES:
             homogeneous, R_bs, p_bs, R_bsw = self._views[s]
             sides.append((homogeneous[0], list(homogeneous[2::2]), R_bs, p_bs, R_bsw))
-        return kernels.pose_kernel(*sides, self._com_affine, self._Xh, self._M, self.W, self._Rsw)
+        pose = kernels.pose_kernel(*sides, self._com_affine, self._Xh, self._M, self.W, self._Rsw)
+        coef = tuple(self._coef[side][kind] for side, kind in sorted(_STACK_INDEX, key=_STACK_INDEX.get))
+        J, Jcom = self._views["J"], self._views["Jcom"]
+        stack = kernels.stack_kernel(self._Xh, self._M, J, Jcom, self._S, coef, self._com_scale)
+        return pose, stack
 
     def _views_are_live(self, q: np.ndarray) -> bool:
         """Whether the fetched arrays are views that pinocchio's algorithms rewrite in place.
@@ -460,6 +466,9 @@ class StanceKinematics:
         # [I | −[x]×] J; in the world R_WB [I | −[x]×] J, the orientations R_WB [0 | I] J. One
         # product for all the blocks, then own-chain columns count +1, stance columns −1:
         # −ω_j × (x − p_j) (eq. 24, lever arm included)
+        if self._stack_kernel is not None:  # the lines below in one C call, same arrays
+            self._stack_kernel.run(_STACK_INDEX[self.stance, kind])
+            return self._S
         views = self._views if self._live else self._fetch_views()
         np.dot(self._Xh_pts, _POINT_OP, out=self._A_pts)  # [I | −[x]×] per point (base axes)
         np.matmul(self.R_world_base, self._A, out=self._Op)

@@ -209,3 +209,25 @@ def test_walk_with_kernels_equals_walk_without(monkeypatch):
     a, b = runs
     assert [k.updates for k in a.knots] == [k.updates for k in b.knots]
     np.testing.assert_allclose(np.array([k.q for k in a.knots]), np.array([k.q for k in b.knots]), atol=1e-9)
+
+
+@pytest.mark.parametrize("solver", ["qp", "qp:daqp", "qp:quadprog", "qp:proxsuite", "rdls"])
+def test_solvers_copy_and_pickle_after_a_walk(solver):
+    """A solver that has walked (its kernels bound, its backend's module and LAPACK routines held)
+    deep-copies and pickles; the copy walks on as the original does (proxsuite's copy starts cold:
+    the same knots to within the tolerance)."""
+    from qpgait.report.bench import make_ik
+    from qpgait.report.cli import load_setup
+    from qpgait.walk import walk
+
+    setup = load_setup("scenarios/paper24.yaml", max_steps=2)  # (the pinv family is not for Talos)
+    ik = make_ik(solver, setup.robot, setup.stack, {})
+    walk(setup.plan, ik, setup.robot, stack=setup.stack, settings=setup.settings)
+    copies = [copy.deepcopy(ik), pickle.loads(pickle.dumps(ik))]
+    again = walk(setup.plan, ik, setup.robot, stack=setup.stack, settings=setup.settings)
+    q = np.array([k.q for k in again.knots])
+    for twin in copies:
+        res = walk(setup.plan, twin, setup.robot, stack=setup.stack, settings=setup.settings)
+        assert not res.failed_knots
+        tol = 2e-3 if solver == "qp:proxsuite" else 1e-12
+        np.testing.assert_allclose(np.array([k.q for k in res.knots]), q, atol=tol)

@@ -44,6 +44,22 @@ class QPBackend(ABC):
     """Solves an :class:`IKProblem` for Δq."""
 
     name: str = "?"
+    #: attributes a copy or pickle does not carry (modules, LAPACK routines, solver objects);
+    #: :meth:`_bind` sets them again
+    _TRANSIENT: tuple[str, ...] = ()
+
+    def _bind(self) -> None:  # noqa: B027 (a hook: most backends hold nothing transient)
+        """Set the :attr:`_TRANSIENT` attributes (after a copy or unpickling)."""
+
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        for key in self._TRANSIENT:
+            state.pop(key, None)
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._bind()
 
     @abstractmethod
     def solve(self, problem: IKProblem) -> np.ndarray:
@@ -79,12 +95,17 @@ class DaqpBackend(QPBackend):
 
     name = "daqp"
 
+    _TRANSIENT = ("_daqp",)
+
     def __init__(self, **settings):
+        self._bind()
+        self.settings = {"primal_tol": 1e-10, "dual_tol": 1e-12, **settings}
+        self._sense: np.ndarray | None = None
+
+    def _bind(self) -> None:
         import daqp
 
         self._daqp = daqp
-        self.settings = {"primal_tol": 1e-10, "dual_tol": 1e-12, **settings}
-        self._sense: np.ndarray | None = None
 
     def version(self) -> str:
         from importlib.metadata import version
@@ -119,14 +140,19 @@ class ProxsuiteBackend(QPBackend):
 
     name = "proxsuite"
 
+    _TRANSIENT = ("_px", "_qp")  # (a copy starts cold)
+
     def __init__(self, eps_abs: float = 1e-8, eps_rel: float = 0.0, max_iter: int = 10_000):
+        self._bind()
+        self.eps_abs, self.eps_rel, self.max_iter = eps_abs, eps_rel, max_iter
+        self._shape: tuple[int, int] | None = None
+        self._warm = False
+
+    def _bind(self) -> None:
         import proxsuite
 
         self._px = proxsuite
-        self.eps_abs, self.eps_rel, self.max_iter = eps_abs, eps_rel, max_iter
         self._qp = None
-        self._shape: tuple[int, int] | None = None
-        self._warm = False
 
     def version(self) -> str:
         from importlib.metadata import version
@@ -170,13 +196,18 @@ class ProxsuiteBackend(QPBackend):
 class QpsolversBackend(QPBackend):
     """Any backend of ``qpsolvers.solve_qp`` (one-shot; breadth rather than speed)."""
 
-    def __init__(self, solver: str, **options):
-        import qpsolvers
+    _TRANSIENT = ("_qps",)
 
-        self._qps = qpsolvers
+    def __init__(self, solver: str, **options):
+        self._bind()
         self.solver = _QPSOLVERS_ALIASES.get(solver, solver)
         self.name = solver
         self.options = {**_TIGHT_OPTIONS.get(self.solver, {}), **options}
+
+    def _bind(self) -> None:
+        import qpsolvers
+
+        self._qps = qpsolvers
 
     def version(self) -> str:
         from importlib.metadata import PackageNotFoundError, version
@@ -224,17 +255,22 @@ class BoxFirstBackend(QPBackend):
     ``qp`` name.
     """
 
-    def __init__(self, fallback: QPBackend):
-        from scipy.linalg.lapack import dposv
+    _TRANSIENT = ("_posv",)
 
+    def __init__(self, fallback: QPBackend):
         self.fallback = fallback
         self.name = fallback.name
-        self._posv = dposv  # Cholesky factor + solve in one LAPACK call
+        self._bind()
         self.fast_solves = 0
         self.fallback_solves = 0
         self.active_set_solves = 0
         self._bound_active = False
         self._active: tuple | None = None  # the last QP solution's active bounds (see _remember_active)
+
+    def _bind(self) -> None:
+        from scipy.linalg.lapack import dposv
+
+        self._posv = dposv  # Cholesky factor + solve in one LAPACK call
 
     def version(self) -> str:
         return self.fallback.version()

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from scipy.linalg.lapack import dposv as _posv
 from scipy.linalg.lapack import dpotrs as _potrs
 
 from qpgait.errors import ParameterError
@@ -111,10 +112,8 @@ class StanceIK(WalkingIK):
             and not self.extra_tasks
             and not self.constraints
         ):
-            from scipy.linalg.lapack import dposv
-
             w = self.builder._w_full[:, None]
-            self._fast = (w, stack.regularization * np.eye(robot.nv), dposv, step)
+            self._fast = (w, stack.regularization * np.eye(robot.nv), step)
             m, nv = w.shape[0], robot.nv
             # the fused step's arrays, rewritten by every full step: W S, Jᵀ W J + μ I, Jᵀ W e
             self._Sw, self._H, self._g = np.zeros((m, nv)), np.zeros((nv, nv)), np.zeros(nv)
@@ -466,7 +465,7 @@ class StanceIK(WalkingIK):
                         self.reused_updates += 1
                         return self._accept(q_new, t0, t1, "reused")
         S = kin.stacked(self.jacobian)
-        w, mu_diag, posv, backend = self._fast
+        w, mu_diag, backend = self._fast
         Sw, H, g = self._Sw, self._H, self._g
         np.multiply(S, w, out=Sw)
         Jw_t = Sw.T
@@ -481,7 +480,7 @@ class StanceIK(WalkingIK):
         q = self._q
         dq_free = None
         if not backend._bound_active:
-            factor, dq, info = posv(H, g)
+            factor, dq, info = _posv(H, g)
             q_new = q + dq
             if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                 backend.fast_solves += 1

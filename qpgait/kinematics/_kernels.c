@@ -429,8 +429,8 @@ static int stack_init(StackKernel *self, PyObject *args, PyObject *kw) {
     if (PyObject_GetBuffer(J, &probe, PyBUF_STRIDES) < 0) return -1;
     Py_ssize_t nv = probe.ndim == 2 ? probe.shape[1] : -1;
     PyBuffer_Release(&probe);
-    if (npos < 1 || nv < 1) {
-        PyErr_SetString(PyExc_ValueError, "kernel: Xh must be (npos + 1, 4) and J (6, nv)");
+    if (npos < 1 || npos > MAXPTS + 1 || nv < 1) {
+        PyErr_SetString(PyExc_ValueError, "kernel: Xh must be (npos + 1, 4), 1 <= npos <= 33, and J (6, nv)");
         return -1;
     }
     Py_ssize_t rows = 3 * (npos + 2);

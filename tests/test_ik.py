@@ -381,8 +381,15 @@ def test_frame_task_validation():
         make_solver("qp", robot, stack)
     with pytest.raises(InputError, match="mask"):
         parse_task_stack({"frames": {"x": {"frame": "l_hand", "type": "position", "mask": [4]}}})
-    with pytest.raises(InputError, match="clashes"):
+    with pytest.raises(InputError, match="frames.com: frame task name 'com' is the name of a block task"):
         parse_task_stack({"frames": {"com": {"frame": "l_hand"}}})
+    # the library's messages are the scenario's: the field, what was given, what is allowed
+    with pytest.raises(InputError, match=r"tasks\.com\.mask: got \[0, 5\]; must be a non-empty list"):
+        parse_task_stack({"tasks": {"com": {"mask": [0, 5]}}})
+    with pytest.raises(UnknownNameError, match="did you mean 'com'"):
+        parse_task_stack({"tasks": {"cmo": {}}})
+    with pytest.raises(InputError, match=r"tasks\.com\.weight: got 0; must be a number from 1e-12 to 1e12"):
+        parse_task_stack({"tasks": {"com": {"weight": 0}}})
 
 
 def march_with_daqp(robot, stack, targets, updates: int):

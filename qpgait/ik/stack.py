@@ -21,12 +21,14 @@ Weights multiply squared errors in SI units (m for positions, rad for angles).
 
 from __future__ import annotations
 
+import difflib
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from qpgait.errors import InputError, UnknownNameError
+from qpgait.messages import _fmt_loc, _given, format_validation_error
 
 TASK_NAMES = ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head", "posture")
 TASK_ROWS = {
@@ -56,7 +58,11 @@ class TaskSpec(BaseModel):
 
     model_config = ConfigDict(extra="forbid", frozen=True)
 
-    weight: float = Field(1.0, ge=1e-12, le=1e12, allow_inf_nan=False)  # beyond: a singular Hessian
+    # (beyond these: a singular Hessian)
+    weight: float = Field(
+        1.0, ge=1e-12, le=1e12, allow_inf_nan=False,
+        json_schema_extra={"accepts": "a number from 1e-12 to 1e12"},
+    )  # fmt: skip
     priority: Literal["soft", "hard"] = "soft"
     mask: tuple[int, ...] | None = None
     converge: bool = True
@@ -125,25 +131,83 @@ class TaskStack(BaseModel):
         return self.model_copy(update={"jacobian": kind})
 
 
-def _fmt(err: ValidationError, source: str) -> InputError:
-    first = err.errors()[0]
-    loc = ".".join(str(p) for p in first["loc"]) or "<document>"
-    msg = "unknown field" if first["type"] == "extra_forbidden" else first["msg"]
-    if first["type"] == "value_error":  # our own validators' text, without pydantic's prefix
-        msg = msg.removeprefix("Value error, ")
-    given = first.get("input")
-    given_txt = "" if isinstance(given, dict) else f" (given: {given!r})"
-    return InputError(f"{msg}{given_txt}", source=source, field=loc)
+def _rows_text(rows: int) -> str:
+    return f"a non-empty list of distinct row indices from 0 to {rows - 1}"
 
 
-def parse_task_stack(doc: object, source: str = "<tasks>") -> TaskStack:
-    """Validate a task-stack mapping (already parsed from YAML)."""
+def _locate(doc: dict, section: str, source: str, prefix: tuple) -> InputError | None:
+    """The error of the one entry of ``doc[section]`` that the whole-mapping validator refused."""
+    entries = doc.get(section)
+    if not isinstance(entries, dict):
+        return None
+    for name, spec in entries.items():
+        where = (*prefix, section, name)
+        if section == "tasks" and name not in TASK_NAMES:
+            near = difflib.get_close_matches(str(name), TASK_NAMES, n=1, cutoff=0.5)
+            hint = f"; did you mean {near[0]!r}?" if near else ""
+            return UnknownNameError(
+                f"unknown task {name!r}{hint} (allowed: {', '.join(TASK_NAMES)}; tasks on other frames "
+                "go under frames:)",
+                source=source,
+                field=_fmt_loc(where),
+            )
+        if section == "frames" and name in TASK_NAMES:
+            return InputError(
+                f"frame task name {name!r} is the name of a block task ({', '.join(TASK_NAMES)}); "
+                "pick another name",
+                source=source,
+                field=_fmt_loc(where),
+            )
+        try:
+            TaskStack.model_validate({section: {name: spec}})
+        except ValidationError:
+            pass
+        else:
+            continue
+        mask = spec.get("mask") if isinstance(spec, dict) else None
+        if section == "tasks":
+            rows, what = TASK_ROWS[name], f"the {name} task has {TASK_ROWS[name]} rows"
+        else:
+            kind = spec.get("type", "position") if isinstance(spec, dict) else "position"
+            rows = FRAME_TASK_ROWS.get(kind, 3)
+            what = f"a {kind} task has {rows} rows"
+        return InputError(
+            f"got {_given(mask)}; must be {_rows_text(rows)} ({what})",
+            source=source,
+            field=_fmt_loc((*where, "mask")),
+        )
+    return None
+
+
+def check_stack_doc(doc: Any, source: str, prefix: tuple = ()) -> TaskStack:
+    """Validate a task-stack mapping; every problem one :class:`InputError` naming its field.
+
+    Args:
+        doc: the mapping (inline under ``tasks:`` or read from a stack file).
+        source: the file named in messages.
+        prefix: location of the stack in that file (``("tasks",)`` for an inline stack).
+    """
     if not isinstance(doc, dict):
-        raise InputError(f"a task stack must be a mapping, got {type(doc).__name__}", source=source)
+        raise InputError(
+            f"got {_given(doc)}; a task stack must be a mapping with the fields jacobian, "
+            "regularization, tasks, frames", source=source, field=_fmt_loc(prefix) if prefix else None,
+        )
     try:
         return TaskStack.model_validate(doc)
     except ValidationError as exc:
-        raise _fmt(exc, source) from None
+        first = exc.errors()[0]
+        loc = tuple(first["loc"])
+        if first["type"] == "value_error" and loc in (("tasks",), ("frames",)):
+            located = _locate(doc, loc[0], source, prefix)
+            if located is not None:
+                raise located from None
+        raise format_validation_error(exc, TaskStack, source, prefix=prefix) from None
+
+
+def parse_task_stack(doc: object, source: str = "<tasks>") -> TaskStack:
+    """Validate a task-stack mapping (already parsed from YAML); a problem is one
+    :class:`~qpgait.errors.InputError` naming its field (:func:`check_stack_doc`)."""
+    return check_stack_doc(doc, source)
 
 
 def load_task_stack(name_or_path: str | Path) -> TaskStack:

@@ -127,7 +127,7 @@ class RobotSpec(_Strict):
 def _format_validation_error(err: ValidationError, source: str) -> RobotSpecError:
     """One line as for scenario files: the field, the given value, what is allowed (an unknown
     field with the nearest valid name and the section's fields)."""
-    from qpgait.scenario.messages import format_validation_error
+    from qpgait.messages import format_validation_error
 
     return format_validation_error(err, RobotSpec, source, error_class=RobotSpecError)
 

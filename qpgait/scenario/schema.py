@@ -36,7 +36,7 @@ from pydantic import (
 
 from qpgait.errors import InputError
 from qpgait.limits import SIZES, check_range
-from qpgait.scenario.messages import format_validation_error
+from qpgait.messages import format_validation_error
 from qpgait.scenario.stacks import check_stack_doc, shipped_stacks, with_base
 
 log = logging.getLogger(__name__)

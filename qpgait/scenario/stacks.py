@@ -1,10 +1,10 @@
 """Task stacks as the scenario sees them: one-line messages naming the task's own field.
 
-The stack model (:class:`qpgait.ik.stack.TaskStack`) checks task names and masks in validators of
-the whole ``tasks`` / ``frames`` mapping, so pydantic reports them at that mapping. Here the entry
-at fault is found and reported at its own field (``tasks.tasks.left_hand.mask``,
-``tasks.tasks.<name>``, ``tasks.frames.<name>.mask``), with what is allowed; and after the robot
-is loaded, :func:`check_frames` names ``tasks.frames.<name>.frame`` for a frame the robot lacks.
+:func:`qpgait.ik.stack.check_stack_doc` validates a stack's mapping with one line per problem,
+at the entry's own field (``tasks.tasks.left_hand.mask``, ``tasks.tasks.<name>``,
+``tasks.frames.<name>.mask``) and with what is allowed; here, after the robot is loaded,
+:func:`check_frames` names ``tasks.frames.<name>.frame`` for a frame the robot lacks, and
+:func:`with_base` lays an inline stack over a shipped one.
 """
 
 from __future__ import annotations
@@ -13,11 +13,9 @@ import difflib
 from pathlib import Path
 from typing import Any
 
-from pydantic import ValidationError
-
 from qpgait.errors import InputError, UnknownNameError
-from qpgait.ik.stack import FRAME_TASK_ROWS, TASK_NAMES, TASK_ROWS, TASKS_DIR, TaskStack
-from qpgait.scenario.messages import _fmt_loc, _given, format_validation_error
+from qpgait.ik.stack import TASKS_DIR, TaskStack, check_stack_doc
+from qpgait.messages import _fmt_loc, _given
 
 __all__ = ["check_frames", "check_stack_doc", "shipped_stacks", "stack_file", "with_base"]
 
@@ -25,79 +23,6 @@ __all__ = ["check_frames", "check_stack_doc", "shipped_stacks", "stack_file", "w
 def shipped_stacks() -> list[str]:
     """Names of the task stacks shipped in the package (``qpgait/data/tasks/``)."""
     return sorted(p.stem for p in TASKS_DIR.glob("*.yaml"))
-
-
-def _rows_text(rows: int) -> str:
-    return f"a non-empty list of distinct row indices from 0 to {rows - 1}"
-
-
-def _locate(doc: dict, section: str, source: str, prefix: tuple) -> InputError | None:
-    """The error of the one entry of ``doc[section]`` that the whole-mapping validator refused."""
-    entries = doc.get(section)
-    if not isinstance(entries, dict):
-        return None
-    for name, spec in entries.items():
-        where = (*prefix, section, name)
-        if section == "tasks" and name not in TASK_NAMES:
-            near = difflib.get_close_matches(str(name), TASK_NAMES, n=1, cutoff=0.5)
-            hint = f"; did you mean {near[0]!r}?" if near else ""
-            return UnknownNameError(
-                f"unknown task {name!r}{hint} (allowed: {', '.join(TASK_NAMES)}; tasks on other frames "
-                "go under frames:)",
-                source=source,
-                field=_fmt_loc(where),
-            )
-        if section == "frames" and name in TASK_NAMES:
-            return InputError(
-                f"frame task name {name!r} is the name of a block task ({', '.join(TASK_NAMES)}); "
-                "pick another name",
-                source=source,
-                field=_fmt_loc(where),
-            )
-        try:
-            TaskStack.model_validate({section: {name: spec}})
-        except ValidationError:
-            pass
-        else:
-            continue
-        mask = spec.get("mask") if isinstance(spec, dict) else None
-        if section == "tasks":
-            rows, what = TASK_ROWS[name], f"the {name} task has {TASK_ROWS[name]} rows"
-        else:
-            kind = spec.get("type", "position") if isinstance(spec, dict) else "position"
-            rows = FRAME_TASK_ROWS.get(kind, 3)
-            what = f"a {kind} task has {rows} rows"
-        return InputError(
-            f"got {_given(mask)}; must be {_rows_text(rows)} ({what})",
-            source=source,
-            field=_fmt_loc((*where, "mask")),
-        )
-    return None
-
-
-def check_stack_doc(doc: Any, source: str, prefix: tuple = ()) -> TaskStack:
-    """Validate a task-stack mapping; every problem one :class:`InputError` naming its field.
-
-    Args:
-        doc: the mapping (inline under ``tasks:`` or read from a stack file).
-        source: the file named in messages.
-        prefix: location of the stack in that file (``("tasks",)`` for an inline stack).
-    """
-    if not isinstance(doc, dict):
-        raise InputError(
-            f"got {_given(doc)}; a task stack must be a mapping with the fields jacobian, "
-            "regularization, tasks, frames", source=source, field=_fmt_loc(prefix) if prefix else None,
-        )
-    try:
-        return TaskStack.model_validate(doc)
-    except ValidationError as exc:
-        first = exc.errors()[0]
-        loc = tuple(first["loc"])
-        if first["type"] == "value_error" and loc in (("tasks",), ("frames",)):
-            located = _locate(doc, loc[0], source, prefix)
-            if located is not None:
-                raise located from None
-        raise format_validation_error(exc, TaskStack, source, prefix=prefix) from None
 
 
 def check_frames(stack: TaskStack, robot: Any, source: str, prefix: tuple = ()) -> None:

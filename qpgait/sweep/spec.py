@@ -85,7 +85,7 @@ class SweepSpec:
 
 
 def _format(exc: ValidationError, source: str) -> InputError:
-    from qpgait.scenario.messages import format_validation_error
+    from qpgait.messages import format_validation_error
 
     class _Ordered:  # an unknown field (a typo) explains more than the "missing" it causes
         def errors(self) -> list:

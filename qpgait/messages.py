@@ -98,6 +98,9 @@ def _section_fields(model: type[BaseModel], loc: tuple) -> list[str]:
 
 
 #: pydantic's wording -> the user's (YAML: mappings and lists, not dictionaries and tuples)
+#: pydantic's error kinds of a value of the right type outside its range
+_RANGE_KINDS = {"greater_than", "greater_than_equal", "less_than", "less_than_equal", "finite_number"}
+
 _WORDS = (
     ("Input should be ", "must be "),
     ("a valid dictionary", "a mapping"),
@@ -152,6 +155,10 @@ def format_validation_error(
     if kind == "missing":
         return error_class("required field is missing", source=source, field=field)
     given = _given(first.get("input"))
+    if kind in _RANGE_KINDS:  # a field that says what it accepts says so here too (1e-12, not 0.000000000001)
+        accepts = _accepts(model, loc)
+        if accepts:
+            return error_class(f"got {given}; must be {accepts}", source=source, field=field)
     if kind.endswith("_type") or kind == "none_required":
         accepts = _accepts(model, loc)
         if accepts:

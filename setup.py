@@ -8,7 +8,6 @@ setup(
         Extension(
             "qpgait.kinematics._kernels",
             sources=["qpgait/kinematics/_kernels.c"],
-            extra_compile_args=["-O2"],
             optional=True,
         )
     ]

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import copy
+import os
 import pickle
-import shutil
-import sysconfig
 
 import numpy as np
 import pinocchio as pin
@@ -21,13 +20,14 @@ from tests.test_kinematics import random_posture
 needs_kernels = pytest.mark.skipif(not kernels.available(), reason="compiled kernels not built here")
 
 
-def test_kernels_are_built_where_a_compiler_is():
-    """An installation on a machine with a C compiler has them (CI would otherwise lose them
-    silently: the build treats a failed compile as optional)."""
-    compiler = sysconfig.get_config_var("CC") or "cc"
-    if shutil.which(compiler.split()[0]) is None:
-        pytest.skip(f"no C compiler ({compiler}) here")
-    assert kernels.available(), "qpgait/kinematics/_kernels.c was not compiled: pip install -e . again"
+def test_kernels_are_built_where_expected():
+    """CI (QPGAIT_EXPECT_KERNELS=1, set by .ci/run) has a compiler, so the kernels must be built
+    there: the build treats a failed compile as optional, and CI would otherwise lose them silently.
+    Elsewhere the status must say why they are not in use."""
+    if os.environ.get("QPGAIT_EXPECT_KERNELS", "") not in ("", "0"):
+        assert kernels.available(), f"qpgait/kinematics/_kernels.c is not in use: {kernels.status()}"
+    elif not kernels.available():
+        assert kernels.status().startswith("numpy (") and kernels.status() != "numpy ()"
 
 
 def test_environment_variable_switches_to_numpy(monkeypatch):
@@ -59,7 +59,9 @@ def test_log3_equals_pinocchio_from_zero_to_pi():
         axis = rng.normal(size=3)
         axis /= np.linalg.norm(axis)
         R = pin.exp3(angle * axis)
-        for layout in (R, np.asfortranarray(R), R.T.copy().T):  # C order, Fortran order (pinocchio's)
+        strided = np.zeros((6, 6))
+        strided[::2, ::2] = R
+        for layout in (R, np.asfortranarray(R), strided[::2, ::2]):  # C order, Fortran (pinocchio's), strided
             w = np.array(log3(layout))
             expected = pin.log3(R)
             tol = 1e-12 if angle < 3.0 else 1e-9  # near π the rotation vector is ill-conditioned
@@ -148,7 +150,8 @@ def test_error_kernel_equals_numpy_path(stack_name, monkeypatch):
 
 @needs_kernels
 def test_copies_bind_their_own_kernels():
-    """A deep copy or pickle of the kinematics and its builder computes into its own arrays."""
+    """A deep copy or pickle of the kinematics and its builder computes into its own arrays; so
+    does a copy of a knot's targets (unchecked knot-loop targets included)."""
     robot = robot_by_name("talos")
     kin = StanceKinematics(robot)
     builder = ProblemBuilder(kin, load_task_stack("fjacobian"))
@@ -159,12 +162,15 @@ def test_copies_bind_their_own_kernels():
     W = kin.W.copy()
     for twin in (copy.deepcopy(builder), pickle.loads(pickle.dumps(builder))):
         assert twin.kin is not kin
+        assert twin.kin._kernel is not None and twin.kin._stack_kernel is not None
+        twin._E[:] = np.nan  # a copy that does not write its own _E fails below
         twin.kin.update(random_posture(robot, rng), "right")  # moves the copy only
         np.testing.assert_array_equal(kin.W, W)
+        twin.fill_errors(targets)  # at another posture: an aliased kernel would change builder._E
+        assert twin._kernel is not None
+        np.testing.assert_array_equal(builder._E, E)
         twin.kin.update(kin.q, "left")
         np.testing.assert_allclose(twin.fill_errors(targets), E, atol=1e-15)
-        assert twin._E is not builder._E
-        np.testing.assert_array_equal(builder._E, E)
 
 
 @needs_kernels
@@ -190,6 +196,11 @@ def test_kernel_refuses_arrays_of_the_wrong_shape():
         StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 5)), coef[:3], 1.0)
     with pytest.raises(ValueError, match="shape"):
         StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 4)), coef, 1.0)
+    many = (z((3 * 36, 5)),) * 4  # 34 rows of points: more than the kernel holds
+    with pytest.raises(ValueError, match="npos <= 33"):
+        StackKernel(z((35, 4)), z((4, 3)), z((6, 5)), z((3, 5)), many[0], many, 1.0)
+    with pytest.raises(TypeError, match="keyword"):
+        StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 5)), coef, com_scale=1.0)
     stack = StackKernel(z((3, 4)), z((4, 3)), z((6, 5)), z((3, 5)), z((12, 5)), coef, 1.0)
     with pytest.raises(ValueError, match="0..3"):
         stack.run(4)
@@ -205,6 +216,7 @@ def test_walk_with_kernels_equals_walk_without(monkeypatch):
     runs = []
     for off in ("0", "1"):
         monkeypatch.setenv(kernels.DISABLE_VARIABLE, off)
+        assert (StanceKinematics(setup.robot)._kernel is None) == (off == "1")  # the path each walk takes
         runs.append(run_method(setup, Method("qp", "fjacobian"), tolerance_m=2e-4).result)
     a, b = runs
     assert [k.updates for k in a.knots] == [k.updates for k in b.knots]
@@ -231,3 +243,44 @@ def test_solvers_copy_and_pickle_after_a_walk(solver):
         assert not res.failed_knots
         tol = 2e-3 if solver == "qp:proxsuite" else 1e-12
         np.testing.assert_allclose(np.array([k.q for k in res.knots]), q, atol=tol)
+
+
+@needs_kernels
+def test_kernels_propagate_non_finite_values(monkeypatch):
+    """The walk loop stops on a NaN error norm: the kernels must not turn NaN or inf into numbers."""
+    from qpgait.kinematics._kernels import log3
+
+    for bad in (np.nan, np.inf, -np.inf):
+        for i in range(9):
+            R = np.eye(3)
+            R.flat[i] = bad
+            assert np.isnan(log3(R)).any(), (bad, i)
+    robot = robot_by_name("talos")
+    compiled, plain = _pair(robot, monkeypatch)
+    stack = load_task_stack("fjacobian")
+    b_c = ProblemBuilder(compiled, stack)
+    monkeypatch.setenv(kernels.DISABLE_VARIABLE, "1")
+    b_p = ProblemBuilder(plain, stack)
+    monkeypatch.delenv(kernels.DISABLE_VARIABLE)
+    rng = np.random.default_rng(4)
+    q = random_posture(robot, rng)
+    compiled.update(q, "left")
+    targets = _targets_around(compiled, rng)
+    q[3] = np.nan
+    for kin, b in ((compiled, b_c), (plain, b_p)):
+        kin.update(q, "left")
+        b.fill_errors(targets)
+        assert np.isnan(b.block_norms()).any()
+
+
+def test_targets_copy_without_checking_again():
+    """The knot loop's targets skip the checks (Targets._owned); a copy of them must not refuse a
+    rotation a hair off orthonormal that the loop produced (round-off of its products)."""
+    R = pin.exp3(np.array([0.1, -0.2, 0.3]))
+    R_off = R * (1 + 2e-6)  # beyond ROTATION_TOLERANCE: Targets() would refuse it
+    T = np.eye(4)
+    t = Targets._owned(R_off.copy(), T.copy(), np.zeros(3), {"head": np.ones(3)})
+    for twin in (copy.deepcopy(t), pickle.loads(pickle.dumps(t))):
+        assert type(twin) is Targets
+        np.testing.assert_array_equal(twin.R_world_base, R_off)
+        assert not twin.R_world_base.flags.writeable and dict(twin.points).keys() == {"head"}

@@ -268,7 +268,8 @@ def test_pinocchio_arrays_read_in_place_equal_fresh_reads(name):
     live, fetched = StanceKinematics(robot), StanceKinematics(robot)
     assert live._live
     fetched._live = False
-    live._kernel = fetched._kernel = None  # the NumPy path (tests/test_kernels.py: the compiled one)
+    for kin in (live, fetched):  # the NumPy path (tests/test_kernels.py: the compiled one)
+        kin._kernel = kin._stack_kernel = None
     rng = np.random.default_rng(3)
     T_ws = pin.SE3(pin.rpy.rpyToMatrix(0.0, 0.0, 0.4), np.array([0.3, -0.1, 0.0])).homogeneous
     for _ in range(20):

@@ -106,9 +106,10 @@ class Targets:
             object.__setattr__(self, name, MappingProxyType(copied))
 
     def __reduce__(self):
-        # (a mapping proxy cannot be pickled or deep-copied: rebuild from plain dictionaries)
+        # (a mapping proxy cannot be pickled or deep-copied: rebuild from plain dictionaries,
+        # without checking again what was checked, or made by the knot loop, already)
         fields = (self.R_world_base, self.T_world_swing, self.p_world_com, dict(self.points), self.q_posture)
-        return (Targets, (*fields, dict(self.frames)))
+        return (_rebuild, (type(self), *fields, dict(self.frames)))
 
     @classmethod
     def _owned(
@@ -140,3 +141,20 @@ class Targets:
     def replace(self, **changes) -> Targets:
         """A copy with some targets changed (the others shared: they are read-only)."""
         return dataclasses.replace(self, **changes)
+
+
+def _rebuild(cls, R_world_base, T_world_swing, p_world_com, points, q_posture, frames) -> Targets:
+    """A copy of a :class:`Targets` (of class ``cls``) from its fields, as unpickling gives them:
+    read-only arrays, mapping proxies, no checks."""
+    obj = object.__new__(cls)
+    for name, value in (("R_world_base", R_world_base), ("T_world_swing", T_world_swing),
+                        ("p_world_com", p_world_com), ("q_posture", q_posture)):  # fmt: skip
+        if value is not None:
+            value.flags.writeable = False
+        object.__setattr__(obj, name, value)
+    for table in (points, frames):
+        for v in table.values():
+            v.flags.writeable = False
+    object.__setattr__(obj, "points", MappingProxyType(points))
+    object.__setattr__(obj, "frames", MappingProxyType(frames) if frames else _NO_FRAMES)
+    return obj

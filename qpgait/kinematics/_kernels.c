@@ -51,6 +51,10 @@ static void log3(const double R[9], double w[3]) {
     double v0 = 0.5 * (R[7] - R[5]), v1 = 0.5 * (R[2] - R[6]), v2 = 0.5 * (R[3] - R[1]); /* sin(t) a */
     double c = 0.5 * (R[0] + R[4] + R[8] - 1.0);
     double s = sqrt(v0 * v0 + v1 * v1 + v2 * v2);
+    if (!isfinite(c) || !isfinite(s)) { /* diverged: NaN out, as pin.log3 (the walk loop checks it) */
+        w[0] = w[1] = w[2] = NAN;
+        return;
+    }
     if (c > 1.0) c = 1.0;
     if (c < -1.0) c = -1.0;
     if (c > -0.99) {
@@ -114,21 +118,31 @@ static void pose_dealloc(PoseKernel *self) {
 
 static int side_bind(Side *s, PyObject *tup) {
     /* (com (3,), [points (3,)...], R_base_stance (3,3), p_base_stance (3,), R_base_swing (3,3)) */
-    PyObject *com, *pts, *R_bs, *p_bs, *R_bsw;
-    if (!PyArg_ParseTuple(tup, "OOOOO", &com, &pts, &R_bs, &p_bs, &R_bsw)) return -1;
-    if (!PyList_Check(pts) || PyList_GET_SIZE(pts) > MAXPTS) {
+    PyObject *com, *pts_in, *R_bs, *p_bs, *R_bsw, *pts;
+    if (!PyArg_ParseTuple(tup, "OOOOO", &com, &pts_in, &R_bs, &p_bs, &R_bsw)) return -1;
+    if (!PyList_Check(pts_in)) {
+        PyErr_SetString(PyExc_ValueError, "kernel: points must be a list of at most 32 arrays");
+        return -1;
+    }
+    /* a snapshot holding strong references: an exporter's __buffer__ (PEP 688) may mutate the list */
+    pts = PyList_AsTuple(pts_in);
+    if (pts == NULL) return -1;
+    Py_ssize_t n = PyTuple_GET_SIZE(pts);
+    if (n > MAXPTS) {
+        Py_DECREF(pts);
         PyErr_SetString(PyExc_ValueError, "kernel: points must be a list of at most 32 arrays");
         return -1;
     }
     s->npts = 0;
-    if (bind(com, &s->com, &s->b_com, 1, 3, 0, 0) < 0) return -1;
-    for (Py_ssize_t i = 0; i < PyList_GET_SIZE(pts); i++) {
-        if (bind(PyList_GET_ITEM(pts, i), &s->pts[i], &s->b_pts[i], 1, 3, 0, 0) < 0) goto fail;
+    if (bind(com, &s->com, &s->b_com, 1, 3, 0, 0) < 0) goto fail_tuple;
+    for (Py_ssize_t i = 0; i < n; i++) {
+        if (bind(PyTuple_GET_ITEM(pts, i), &s->pts[i], &s->b_pts[i], 1, 3, 0, 0) < 0) goto fail;
         s->npts++;
     }
     if (bind(R_bs, &s->R_bs, &s->b_R_bs, 2, 3, 3, 0) < 0) goto fail;
     if (bind(p_bs, &s->p_bs, &s->b_p_bs, 1, 3, 0, 0) < 0) goto fail_R;
     if (bind(R_bsw, &s->R_bsw, &s->b_R_bsw, 2, 3, 3, 0) < 0) goto fail_p;
+    Py_DECREF(pts); /* the buffers hold their exporters */
     return 0;
 fail_p:
     PyBuffer_Release(&s->b_p_bs);
@@ -137,10 +151,16 @@ fail_R:
 fail:
     PyBuffer_Release(&s->b_com);
     for (int i = 0; i < s->npts; i++) PyBuffer_Release(&s->b_pts[i]);
+fail_tuple:
+    Py_DECREF(pts);
     return -1;
 }
 
 static int pose_init(PoseKernel *self, PyObject *args, PyObject *kw) {
+    if (kw != NULL && PyDict_GET_SIZE(kw) != 0) {
+        PyErr_SetString(PyExc_TypeError, "kernel: no keyword arguments");
+        return -1;
+    }
     PyObject *left, *right, *affine, *Xh, *M, *W, *Rsw;
     if (self->bound) {
         PyErr_SetString(PyExc_RuntimeError, "kernel: already bound");
@@ -273,6 +293,10 @@ static void error_dealloc(ErrorKernel *self) {
 }
 
 static int error_init(ErrorKernel *self, PyObject *args, PyObject *kw) {
+    if (kw != NULL && PyDict_GET_SIZE(kw) != 0) {
+        PyErr_SetString(PyExc_TypeError, "kernel: no keyword arguments");
+        return -1;
+    }
     PyObject *P, *W, *Rt, *Rsw, *E, *pos_keep, *keep, *norms;
     if (self->bound) {
         PyErr_SetString(PyExc_RuntimeError, "kernel: already bound");
@@ -411,6 +435,10 @@ static void stack_dealloc(StackKernel *self) {
 }
 
 static int stack_init(StackKernel *self, PyObject *args, PyObject *kw) {
+    if (kw != NULL && PyDict_GET_SIZE(kw) != 0) {
+        PyErr_SetString(PyExc_TypeError, "kernel: no keyword arguments");
+        return -1;
+    }
     PyObject *Xh, *M, *J, *Jcom, *S, *coef;
     double com_scale;
     if (self->bound) {
@@ -564,6 +592,10 @@ PyMODINIT_FUNC PyInit__kernels(void) {
         return NULL;
     PyObject *m = PyModule_Create(&moduledef);
     if (m == NULL) return NULL;
+    if (PyModule_AddIntConstant(m, "ABI", 2) < 0) {
+        Py_DECREF(m);
+        return NULL;
+    }
     Py_INCREF(&PoseKernelType);
     Py_INCREF(&ErrorKernelType);
     Py_INCREF(&StackKernelType);

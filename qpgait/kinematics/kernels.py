@@ -25,10 +25,22 @@ import os
 
 log = logging.getLogger(__name__)
 
+#: the interface of _kernels.c this module calls (its ABI constant); bump both together
+_ABI = 2
+
+_NOT_BUILT = "not built: no C compiler at install"
 try:
     from qpgait.kinematics import _kernels
-except ImportError:  # built without a C compiler: the NumPy path
+except ImportError as exc:  # built without a C compiler (or a build that does not load): NumPy
     _kernels = None
+    absent = getattr(exc, "name", None) == "qpgait.kinematics._kernels"
+    _missing = _NOT_BUILT if absent else f"not loaded: {exc}"
+else:
+    _missing = None
+    if getattr(_kernels, "ABI", None) != _ABI:  # an older in-place build (pip install -e . not rerun)
+        _missing = f"stale build (ABI {getattr(_kernels, 'ABI', None)}, need {_ABI}): pip install -e . again"
+        log.warning("qpgait/kinematics/_kernels: %s; using NumPy", _missing)
+        _kernels = None
 
 #: set (to anything but "" or "0") to use the NumPy path even where the kernels are built
 DISABLE_VARIABLE = "QPGAIT_NO_KERNELS"
@@ -46,9 +58,10 @@ def enabled() -> bool:
 
 
 def status() -> str:
-    """One line for reports: ``compiled``, ``numpy (not built)`` or ``numpy (QPGAIT_NO_KERNELS)``."""
+    """One line for reports: ``compiled``, or ``numpy (<why>)`` — not built (no C compiler at
+    install), a build that does not load, a stale build, or ``QPGAIT_NO_KERNELS set``."""
     if _kernels is None:
-        return "numpy (not built: no C compiler at install)"
+        return f"numpy ({_missing})"
     return "compiled" if enabled() else f"numpy ({DISABLE_VARIABLE} set)"
 
 

@@ -349,7 +349,7 @@ class StanceKinematics:
         parts = self._T_parts
         if parts is None or parts[0] is not T_world_stance:  # (views: the same array, read anew)
             T = T_world_stance
-            T64 = T if isinstance(T, np.ndarray) and T.dtype == np.float64 else np.asarray(T, dtype=float)
+            T64 = T if isinstance(T, np.ndarray) and T.dtype == np.float64 else None  # (else: below)
             parts = self._T_parts = (T, T[:3, :3].T, T[:3, 3], T64)
         self.T_world_stance = T_world_stance
         if self._one_call:  # forward kinematics (oMi), data.J, data.com[0] and data.Jcom: one pass
@@ -359,7 +359,8 @@ class StanceKinematics:
             pin.jacobianCenterOfMass(model, data, False)  # data.com[0] and data.Jcom from the above
         pin.updateFramePlacements(model, data)
         if self._kernel is not None:  # the lines below in one C call, same arrays
-            self._kernel.run(_SIDE_INDEX[stance], parts[3])
+            T64 = parts[3] if parts[3] is not None else np.asarray(T_world_stance, dtype=float)
+            self._kernel.run(_SIDE_INDEX[stance], T64)
             self._valid = True
             return
         views = self._views if self._live else self._fetch_views()

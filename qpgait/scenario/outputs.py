@@ -64,9 +64,13 @@ def _backend(solver: str) -> dict[str, str | None]:
 
 
 def versions(solver: str) -> dict[str, Any]:
-    """Versions of qpgait, pinocchio (``pin``), placo, qpsolvers, the solver backend, numpy, python."""
+    """Versions of qpgait, pinocchio (``pin``), placo, qpsolvers, the solver backend, numpy, python,
+    and whether qpgait's compiled kernels were used (:func:`qpgait.kinematics.kernels.status`)."""
+    from qpgait.kinematics import kernels
+
     return {
         "qpgait": __version__,
+        "kernels": kernels.status(),
         "pin": _package_version("pin"),
         "placo": _package_version("placo"),
         "qpsolvers": _package_version("qpsolvers"),

@@ -310,3 +310,37 @@ def test_init_names_knee_limits_that_are_not_mirrored(tmp_path, capsys):
     assert main(["robot", "init", str(urdf), "--out", str(tmp_path / "s.yaml")]) == 2
     err = capsys.readouterr().err
     assert "bend the two legs in opposite directions" in err and "LLEG_KNEE [" in err
+
+
+def test_frame_lookup_prefers_the_link_where_a_joint_shares_its_name():
+    """ANYmal's URDF names joints and links alike (LF_HAA): pinocchio's getFrameId(name) refuses
+    such a name; qpgait means the link."""
+    from qpgait.robot.frames import frame_id
+
+    model = pin.buildModelFromUrdf(str(ERD / "anymal_c_simple_description/urdf/anymal.urdf"))
+    with pytest.raises(ValueError, match="Several frames"):
+        model.getFrameId("LF_HAA")
+    fid = frame_id(model, "LF_HAA")
+    assert model.frames[fid].type == pin.FrameType.BODY and model.frames[fid].name == "LF_HAA"
+    with pytest.raises(ValueError):
+        frame_id(model, "no_such_frame")
+
+
+@pytest.mark.parametrize(
+    "urdf, expected",
+    [
+        # pinocchio cannot lock joints of a model whose joint and link frames share names
+        ("anymal_c_simple_description/urdf/anymal.urdf", "pinocchio cannot lock joints"),
+        # a leg joint with an empty range (wheels): the draft's home search must not crash on it
+        ("centauro_description/urdf/centauro.urdf", None),
+    ],
+)
+def test_cli_init_of_urdfs_that_broke_the_draft_is_one_line(urdf, expected, tmp_path, capsys):
+    code = main(["robot", "init", str(ERD / urdf), "--out", str(tmp_path / "spec.yaml")])
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    if expected is not None:
+        assert code == 2 and expected in err and len(err.strip().splitlines()) == 1
+    else:
+        assert code in (0, 1, 2)
+        assert "lower bound must be strictly less" not in err

@@ -32,6 +32,7 @@ import pinocchio as pin
 
 from qpgait.dynamics.trajectory import WholeBodyMotion
 from qpgait.robot import Robot
+from qpgait.robot.frames import frame_id
 
 log = logging.getLogger(__name__)
 
@@ -214,7 +215,7 @@ def analyse_balance(
     data = model.createData()
     mass = float(sum(I.mass for I in model.inertias))
     g = -model.gravity.linear  # (0, 0, 9.81)
-    sole_ids = {s: model.getFrameId(robot.frames[f"{s}_foot"]) for s in ("left", "right")}
+    sole_ids = {s: frame_id(model, robot.frames[f"{s}_foot"]) for s in ("left", "right")}
     corners = {s: robot.soles[s].corners() for s in ("left", "right")} if robot.soles else None
     v_lim = np.asarray(model.velocityLimit[6:], dtype=float)
     tau_lim = np.asarray(model.effortLimit[6:], dtype=float)

@@ -31,6 +31,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from qpgait.errors import ParameterError, check_finite
+from qpgait.robot.frames import frame_id
 
 __all__ = [
     "CoMSupportConstraint",
@@ -68,7 +69,7 @@ class Configuration:
             return self.robot.frame_ids[frame]
         if not model.existFrame(frame):
             raise ParameterError(f"got {frame!r}; not a frame of {self.robot.name}", field="frame")
-        return model.getFrameId(frame)
+        return frame_id(model, frame)
 
     def frame_pose(self, frame: str | int) -> np.ndarray:
         """World pose (4×4) of a frame (a model frame name, a layout key such as ``left_hand``, or an id)."""

@@ -25,6 +25,7 @@ from qpgait.ik.base import block_names
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, kernels
+from qpgait.robot.frames import frame_id
 
 
 @dataclass
@@ -152,7 +153,7 @@ class ProblemBuilder:
                 spec.type
             ]
             rows = base_rows if spec.mask is None else base_rows[np.asarray(spec.mask, dtype=int)]
-            self.frame_tasks.append((name, spec, self.robot.model.getFrameId(spec.frame), rows))
+            self.frame_tasks.append((name, spec, frame_id(self.robot.model, spec.frame), rows))
             self._rows[name] = np.arange(len(rows))
         self._frame_err: dict[str, np.ndarray] = {}
         self._frame_kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}

@@ -39,6 +39,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import RobotSpecError
+from qpgait.robot.frames import frame_id, reduced_model
 from qpgait.robot.home_search import HomeSearch, inner_limits
 from qpgait.robot.limbs import (
     JointTree,
@@ -198,27 +199,137 @@ def draft_spec(
         RobotSpecError: a missing file, not a URDF, or a tree without two legs.
     """
     path = Path(urdf)
-    src = str(path)
     if not 0.0 < crouch < 0.3:
-        raise RobotSpecError(f"crouch must be in (0, 0.3), got {crouch}", source=src, field="crouch")
-    full, mimic = _read_urdf(path)
-    path = path.resolve()
-    model = full
-    lo_all = np.array(full.lowerPositionLimit, dtype=float)
-    hi_all = np.array(full.upperPositionLimit, dtype=float)
-    finite = np.isfinite(lo_all) & np.isfinite(hi_all) & (lo_all < hi_all)
-    # q0: every joint at zero, or just inside its nearest limit when zero is outside them
-    q0 = pin.neutral(full)
-    for j in range(1, full.njoints):
-        i = full.idx_qs[j]
-        if full.nqs[j] == 1 and finite[i] and not lo_all[i] < 0.0 < hi_all[i]:
-            q0[i] = float(np.clip(0.0, *inner_limits(lo_all[i], hi_all[i])))
-    tree = JointTree(full, pin.neutral(full))  # the URDF's zero: straight legs, feet flat (assumed)
-    out: list[str] = []
-    comments: dict[str, str] = {}
-    robot_name = name or _urdf_robot_name(path) or path.stem
+        raise RobotSpecError(f"crouch must be in (0, 0.3), got {crouch}", source=str(path), field="crouch")
+    state = _DraftState.read(path, name=name, urdf_ref=urdf_ref, crouch=crouch)
+    _find_legs(state)
+    _find_knees(state)
+    _find_upper_body(state)
+    _lock_other_joints(state)
+    _add_frames(state)
+    _assemble_doc(state)
+    _find_soles(state)
+    _home_posture(state)
+    return Draft(
+        doc=state.doc,
+        decisions=state.decisions,
+        comments=state.comments,
+        urdf_path=state.path,
+        leg_length=state.info["leg"],
+        crouch_m=state.info["crouch"],
+        com_offset=state.info["com"],
+        residual=state.info["residual"],
+    )
 
-    # ---- legs: the two root branches that reach farthest from the root
+
+@dataclass(eq=False, repr=False)
+class _DraftState:
+    """What the steps of :func:`draft_spec` share: the URDF read, what each step found, and the spec
+    being built.
+
+    The fields under a step's name are set by that step (``init=False``: unset until it has run);
+    ``decisions``, ``comments`` and ``locked`` grow through the steps. Joints are ids in :attr:`full`
+    (as in :attr:`tree`); directions are unit vectors in the root frame; positions are at the URDF's
+    zero, in m; joint values in rad.
+    """
+
+    full: pin.Model  # the URDF's model: fixed base, mimic joints as independent joints
+    mimic: dict[str, str]  # mimic joint → the joint it follows
+    path: Path  # the URDF file, resolved
+    src: str  # the URDF as given, the source of error messages
+    tree: JointTree  # the URDF's zero: straight legs, feet flat (assumed)
+    lo_all: np.ndarray  # the model's lower position limits, in q order
+    hi_all: np.ndarray  # the model's upper position limits, in q order
+    q0: np.ndarray  # every joint at zero, or just inside its nearest limit when zero is outside them
+    robot_name: str
+    urdf_ref: str | None  # the spec's urdf field (None: the absolute path)
+    crouch: float  # how much shorter each leg is at home [fraction of its length]
+    decisions: list[str] = field(default_factory=list)  # one line per guess, with the reason, in order
+    comments: dict[str, str] = field(default_factory=dict)  # field → a comment for the YAML
+    locked: set[str] = field(default_factory=set)  # names of the joints locked so far
+    # _find_legs
+    leg_chains: list[list[int]] = field(init=False)  # the two legs, hip to ankle (in branch order)
+    hips: list[np.ndarray] = field(init=False)  # each leg's hip position [m]
+    ankles: list[np.ndarray] = field(init=False)  # each leg's last joint's position [m]
+    up: np.ndarray = field(init=False)
+    side_vec: np.ndarray = field(init=False)  # from the second leg to the first, perpendicular to up
+    # _find_knees
+    fwd: np.ndarray = field(init=False)
+    left: np.ndarray = field(init=False)  # up × forward
+    hip_mid: np.ndarray = field(init=False)  # the hips' midpoint [m]
+    leg: dict[str, list[int]] = field(init=False)  # "left"/"right" → that leg's joints
+    knee: dict[str, int] = field(init=False)  # "left"/"right" → that leg's knee
+    frame_of_world: np.ndarray = field(init=False)  # columns: forward, left, up in the root frame
+    # _find_upper_body
+    torso: list[int] = field(init=False)
+    arms: dict[str, list[int]] = field(init=False)  # "left"/"right" → shoulder to wrist (maybe empty)
+    head: list[int] = field(init=False)
+    # _add_frames
+    frames: dict[str, str | None] = field(init=False)  # the spec's frames
+    extra: dict[str, dict[str, Any]] = field(init=False)  # the spec's extra_frames
+    collision: pin.GeometryModel | None = field(init=False)
+    visual: pin.GeometryModel | None = field(init=False)
+    # _assemble_doc
+    doc: dict[str, Any] = field(init=False)  # the spec (without home until _home_posture)
+    # _find_soles
+    reduced: pin.Model = field(init=False)  # the model without the locked joints, with the extra frames
+    rframes: dict[str, int] = field(init=False)  # the spec's frames' ids in reduced
+    red_q0: np.ndarray = field(init=False)  # q0 in reduced's order
+    # _home_posture
+    info: dict[str, Any] = field(init=False)  # the home search's findings (leg, crouch, com, residual)
+
+    @classmethod
+    def read(cls, path: Path, *, name: str | None, urdf_ref: str | None, crouch: float) -> _DraftState:
+        """The state before the steps: the URDF's model and mimic joints (bad input raises
+        :class:`RobotSpecError`), its limits, q0 (zero, or just inside the nearest limit where zero
+        is outside them, rad) and the joint tree at zero; the robot's name is ``name``, else the
+        URDF's ``<robot name>``, else the file name."""
+        src = str(path)
+        full, mimic = _read_urdf(path)
+        path = path.resolve()
+        lo_all = np.array(full.lowerPositionLimit, dtype=float)
+        hi_all = np.array(full.upperPositionLimit, dtype=float)
+        finite = np.isfinite(lo_all) & np.isfinite(hi_all) & (lo_all < hi_all)
+        # q0: every joint at zero, or just inside its nearest limit when zero is outside them
+        q0 = pin.neutral(full)
+        for j in range(1, full.njoints):
+            i = full.idx_qs[j]
+            if full.nqs[j] == 1 and finite[i] and not lo_all[i] < 0.0 < hi_all[i]:
+                q0[i] = float(np.clip(0.0, *inner_limits(lo_all[i], hi_all[i])))
+        tree = JointTree(full, pin.neutral(full))  # the URDF's zero: straight legs, feet flat (assumed)
+        robot_name = name or _urdf_robot_name(path) or path.stem
+        return cls(
+            full=full,
+            mimic=mimic,
+            path=path,
+            src=src,
+            tree=tree,
+            lo_all=lo_all,
+            hi_all=hi_all,
+            q0=q0,
+            robot_name=robot_name,
+            urdf_ref=urdf_ref,
+            crouch=crouch,
+        )
+
+
+def _find_legs(state: _DraftState) -> None:
+    """The legs, up and sideways.
+
+    The legs are the two root branches whose farthest links reach farthest from the root at q = 0
+    (of similar reach: the nearer more than 0.75 of the farther, in m), each from its top down to
+    its deepest joint (the lowest link breaking ties), one-DOF joints only: the first
+    :data:`_LEG_MAX` of them (hip to ankle; the rest, and the other joints of the branch, are
+    locked), at least 3. *Up* runs from the ankles to the hips (snapped to a root axis within
+    :data:`_SNAP_ANGLE`); the sideways vector from the second leg's hip and ankle to the first's,
+    perpendicular to up.
+
+    Raises:
+        RobotSpecError: no two branches of similar reach, a leg of fewer than 3 joints, or hips and
+            ankles that are not side by side (less than 1 mm apart across up, summed).
+    """
+    tree, model, src = state.tree, state.full, state.src
+    out, locked = state.decisions, state.locked
     branches = []
     for c in tree.children[0]:
         joints = tree.subtree(c)
@@ -241,7 +352,6 @@ def draft_spec(
             f"the pelvis? root branches: {', '.join(tree.name(b[1]) for b in branches) or 'none'}",
             source=src,
         )
-    locked: set[str] = set()
     leg_chains = []
     for _reach, _top, joints, _fid in legs:
         # down to the deepest joint (ankle roll below ankle pitch), the lowest link breaking ties
@@ -275,8 +385,27 @@ def draft_spec(
     if np.linalg.norm(side_vec) < 1e-3:
         raise RobotSpecError("the two legs are not side by side (hips and ankles coincide)", source=src)
     side_vec /= np.linalg.norm(side_vec)
+    state.leg_chains, state.hips, state.ankles = leg_chains, hips, ankles
+    state.up, state.side_vec = up, side_vec
 
-    # ---- knees and forward: a knee bends (inside its limits) with the ankle moving backwards
+
+def _find_knees(state: _DraftState) -> None:
+    """The knees, forward, and which leg is the left one.
+
+    Each leg's knee (:func:`~qpgait.robot.limbs.find_knee`) is bent alone by 0.5 rad towards its
+    wider limit (clipped to its limits); *forward* is opposite to the ankles' horizontal motion
+    then, summed over the legs and made perpendicular to up and sideways (snapped to a root axis
+    within :data:`_SNAP_ANGLE`). *Left* is up × forward; the left leg is the one whose ankle lies
+    farther along it from the hips' midpoint [m].
+
+    Raises:
+        RobotSpecError: the knees bend the legs in opposite directions (limits not mirrored), or
+            do not move the ankles horizontally (less than 0.1 mm, summed).
+    """
+    tree, full, src = state.tree, state.full, state.src
+    lo_all, hi_all, out = state.lo_all, state.hi_all, state.decisions
+    leg_chains, hips, ankles = state.leg_chains, state.hips, state.ankles
+    up, side_vec = state.up, state.side_vec
     knees, fwd_votes = [], []
     for chain in leg_chains:
         knee = find_knee(tree, chain, up)
@@ -328,10 +457,25 @@ def draft_spec(
         f"its ankle at {max(ys):+.3f} m along up × forward), right leg = {tree.name(leg['right'][0])} … "
         f"{tree.name(leg['right'][-1])} ({len(leg['right'])} joints)"
     )
-    frame_of_world = np.c_[fwd, left, up]  # columns: the robot's forward, left, up in the root frame
+    state.fwd, state.left, state.hip_mid, state.leg, state.knee = fwd, left, hip_mid, leg, knee
+    state.frame_of_world = np.c_[fwd, left, up]  # columns: the robot's forward, left, up in the root frame
 
-    # ---- upper body: torso to the branching point, then arms and head
-    leg_tops = {c[0] for c in leg_chains}
+
+def _find_upper_body(state: _DraftState) -> None:
+    """The torso, the arms and the head.
+
+    The upper body is the largest root branch that is not a leg (the other such branches, sensors
+    or props, are locked). The torso is its one-DOF joints from the root down to where it branches.
+    Of the branches there, the arms are the two whose farthest links reach farthest to the left and
+    to the right of the torso's top joint (the hips' midpoint without a torso), more than 0.02 m
+    either way, shoulder to wrist (:func:`~qpgait.robot.limbs.arm_chain`; the rest of each branch
+    is locked); the head is the simple chain of the other branch reaching highest along up (the
+    rest locked).
+    """
+    tree, model, mimic = state.tree, state.full, state.mimic
+    out, locked = state.decisions, state.locked
+    up, left, hip_mid = state.up, state.left, state.hip_mid
+    leg_tops = {c[0] for c in state.leg_chains}
     upper_roots = [c for c in tree.children[0] if c not in leg_tops]
     upper_roots.sort(key=lambda c: -len(tree.subtree(c)))
     for c in upper_roots[1:]:  # a second upper branch: sensors, props
@@ -396,8 +540,16 @@ def draft_spec(
             )
         else:
             out.append(f"{side} arm: none found (no upper branch reaching to the {side})")
+    state.torso, state.arms, state.head = torso, arms, head
 
-    # ---- mimic and other joints outside the limbs are locked
+
+def _lock_other_joints(state: _DraftState) -> None:
+    """The locked joints: mimic joints are taken out of their limbs; every joint outside the limbs
+    (fingers, grippers, mimic joints, sensors) is locked, and so is every limb joint with more than
+    one configuration variable (taken out of its limb). The limbs' joint lists are edited in place."""
+    tree, full, mimic = state.tree, state.full, state.mimic
+    out, locked = state.decisions, state.locked
+    leg, arms, torso, head = state.leg, state.arms, state.torso, state.head
     in_limbs = {tree.name(k) for ch in (*leg.values(), *arms.values(), torso, head) for k in ch}
     for jname, leader in mimic.items():
         if jname in in_limbs and full.existJointName(jname):
@@ -422,12 +574,26 @@ def draft_spec(
     if others:
         out.append(f"locked {len(others)} joints outside the limbs: {_short_list(others)}")
 
-    # ---- frames
+
+def _add_frames(state: _DraftState) -> None:
+    """The spec's frames and extra frames.
+
+    The base is the root link. Each foot is the lowest link below its leg's last joint
+    (:func:`~qpgait.robot.limbs.foot_frame`), or an extra frame on it (rpy in rad) whose x is
+    forward and z up where the link's axes are not. Each hand is the link at the end of its arm
+    (None without an arm). The head is an extra frame at the front of the geometry of the link
+    reaching highest (xyz in m; :func:`~qpgait.robot.limbs.head_point`), on the head's joints, else
+    on the torso's top joint, where it is an extra frame only (no head task). Reads the collision
+    and visual geometry (kept for the soles).
+    """
+    tree, full, path = state.tree, state.full, state.path
+    out, leg, arms, torso, head = state.decisions, state.leg, state.arms, state.torso, state.head
+    up, fwd = state.up, state.fwd
     extra: dict[str, dict[str, Any]] = {}
-    frames: dict[str, str | None] = {"base": model.frames[_root_body(full)].name}
+    frames: dict[str, str | None] = {"base": full.frames[_root_body(full)].name}
     out.append(f"base = {frames['base']}: the URDF's root link")
     for side in ("left", "right"):
-        fname, flat = foot_frame(tree, leg[side][-1], up, frame_of_world)
+        fname, flat = foot_frame(tree, leg[side][-1], up, state.frame_of_world)
         if flat is not None:
             new = _unique_name(full, f"{fname}_flat", extra)
             extra[new] = {"parent": fname, "xyz": [0.0, 0.0, 0.0], "rpy": [round(v, 6) for v in flat]}
@@ -471,37 +637,57 @@ def draft_spec(
     else:
         frames["head"] = head_frame
         out.append(f"head = {head_frame}: {why}")
+    state.frames, state.extra, state.collision, state.visual = frames, extra, collision, visual
 
+
+def _assemble_doc(state: _DraftState) -> None:
+    """The spec as a mapping, from the steps' findings: name, description, urdf, limbs (joint
+    names), frames, locked (in the model's joint order) and extra frames; home is empty until
+    :func:`_home_posture`."""
+    tree, full, leg, arms = state.tree, state.full, state.leg, state.arms
     limbs = {
         "left_leg": [tree.name(k) for k in leg["left"]],
         "right_leg": [tree.name(k) for k in leg["right"]],
         "left_arm": [tree.name(k) for k in arms["left"]],
         "right_arm": [tree.name(k) for k in arms["right"]],
-        "torso": [tree.name(k) for k in torso],
-        "head": [tree.name(k) for k in head],
+        "torso": [tree.name(k) for k in state.torso],
+        "head": [tree.name(k) for k in state.head],
     }
-    doc: dict[str, Any] = {
-        "name": robot_name,
-        "description": f"drafted by qpgait robot init from {path.name}",
-        "urdf": urdf_ref or path.as_posix(),
+    state.doc = {
+        "name": state.robot_name,
+        "description": f"drafted by qpgait robot init from {state.path.name}",
+        "urdf": state.urdf_ref or state.path.as_posix(),
         "limbs": limbs,
-        "frames": frames,
+        "frames": state.frames,
         "home": {},
-        "locked": sorted(locked, key=lambda n: full.getJointId(n)),
-        "extra_frames": extra,
+        "locked": sorted(state.locked, key=lambda n: full.getJointId(n)),
+        "extra_frames": state.extra,
     }
 
-    # ---- soles (qpgait's own search, from collision geometry), else visual geometry, else default
-    reduced, rframes, red_q0 = _reduced(full, doc, q0)
-    feet = _feet(full, reduced, rframes, path, collision, visual, out, doc)
+
+def _find_soles(state: _DraftState) -> None:
+    """The soles: qpgait's own search in the feet's collision geometry needs no ``feet:`` section;
+    else one from the visual geometry, else none (a rectangle scaled from the leg); see
+    :func:`_feet`. Sets the reduced model the home search works on (rebuilt with ``feet:``)."""
+    full, doc, q0 = state.full, state.doc, state.q0
+    reduced, rframes, red_q0 = _reduced(full, doc, q0, str(state.path))
+    feet = _feet(full, reduced, rframes, state.path, state.collision, state.visual, state.decisions, doc)
     if feet is not None:
         doc["feet"] = feet
-        reduced, rframes, red_q0 = _reduced(full, doc, q0)
+        reduced, rframes, red_q0 = _reduced(full, doc, q0, str(state.path))
+    state.reduced, state.rframes, state.red_q0 = reduced, rframes, red_q0
 
-    # ---- home: bent knees, flat soles, CoM over the soles' midpoint
+
+def _home_posture(state: _DraftState) -> None:
+    """The home posture (:class:`~qpgait.robot.home_search.HomeSearch`): bent knees inside the
+    joint limits, each leg shorter by ``crouch`` × its length, soles flat and level, the CoM over
+    the soles' midpoint. The spec's home lists the joints away from zero (by more than 5e-4 rad)
+    or whose limits exclude zero, and the locked joints held off zero (rad, 4 decimals)."""
+    full, tree, doc, q0, crouch = state.full, state.tree, state.doc, state.q0, state.crouch
+    reduced, rframes, red_q0, knee = state.reduced, state.rframes, state.red_q0, state.knee
     zero = np.zeros(reduced.nq)
     knee_names = {s: tree.name(knee[s]) for s in ("left", "right")}
-    home = HomeSearch(reduced, rframes, doc, red_q0, zero, crouch, frame_of_world, knee_names)
+    home = HomeSearch(reduced, rframes, doc, red_q0, zero, crouch, state.frame_of_world, knee_names)
     q_home, info = home.solve()
     names = [reduced.names[j] for j in range(1, reduced.njoints)]
     home_doc = {}
@@ -519,25 +705,16 @@ def draft_spec(
         f"{tree.name(knee[s])}={q_home[reduced.idx_qs[reduced.getJointId(tree.name(knee[s]))]]:+.3f}"
         for s in ("left", "right")
     )
-    out.append(
+    state.decisions.append(
         f"home: knees {knees_txt} rad, "
         f"legs {info['crouch'] * 1000:.1f} mm ({crouch * 100:.0f} %) shorter, soles level within "
         f"{info['tilt']:.1e} rad, CoM {info['com'][0] * 1000:+.1f} / {info['com'][1] * 1000:+.1f} mm "
         "(forward / left) from the soles' midpoint, every joint inside its limits"
     )
-    comments["home"] = (
+    state.comments["home"] = (
         "rad; found by qpgait robot init: bent knees, soles flat and level, CoM over the soles' midpoint"
     )
-    return Draft(
-        doc=doc,
-        decisions=out,
-        comments=comments,
-        urdf_path=path,
-        leg_length=info["leg"],
-        crouch_m=info["crouch"],
-        com_offset=info["com"],
-        residual=info["residual"],
-    )
+    state.info = info
 
 
 def _urdf_robot_name(path: Path) -> str | None:
@@ -570,20 +747,20 @@ def _unique_name(model: pin.Model, name: str, taken: dict[str, Any]) -> str:
 
 
 def _reduced(
-    full: pin.Model, doc: dict[str, Any], q0: np.ndarray
+    full: pin.Model, doc: dict[str, Any], q0: np.ndarray, source: str = "the URDF"
 ) -> tuple[pin.Model, dict[str, int], np.ndarray]:
     """The model with ``doc``'s locked joints removed and its extra frames added, the ids of the
     spec's frames in it, and q0 in its order."""
     locked = [full.getJointId(n) for n in doc["locked"]]
-    model = pin.buildReducedModel(full, locked, q0) if locked else full.copy()
+    model = reduced_model(full, locked, q0, source) if locked else full.copy()
     for name, e in doc["extra_frames"].items():
-        pid = model.getFrameId(e["parent"])
+        pid = frame_id(model, e["parent"])
         parent = model.frames[pid]
         placement = parent.placement * pin.SE3(
             pin.rpy.rpyToMatrix(*e["rpy"]), np.array(e["xyz"], dtype=float)
         )
         model.addFrame(pin.Frame(name, parent.parentJoint, pid, placement, pin.FrameType.OP_FRAME))
-    ids = {k: model.getFrameId(v) for k, v in doc["frames"].items() if v}
+    ids = {k: frame_id(model, v) for k, v in doc["frames"].items() if v}
     q = np.zeros(model.nq)
     for j in range(1, model.njoints):
         q[model.idx_qs[j]] = q0[full.idx_qs[full.getJointId(model.names[j])]]

@@ -117,6 +117,7 @@ class HomeSearch:
         L = float(np.mean(legs))
         drop = self.crouch * L
         cols = np.concatenate([self.legs["left"], self.legs["right"]])
+        cols = cols[inner_hi[cols] - inner_lo[cols] > 1e-9]  # a leg joint with no range stays where it is
         # knees: start bent so that the two-segment leg is shorter by `drop`
         theta = 2.0 * math.acos(max(0.0, 1.0 - self.crouch))
         x_start = q.copy()

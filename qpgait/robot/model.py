@@ -13,6 +13,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import RobotSpecError, UnknownNameError
+from qpgait.robot.frames import frame_id, reduced_model
 from qpgait.robot.resources import DATA_DIR, package_dirs_for, resolve_urdf, urdf_model
 from qpgait.robot.soles import DEFAULT_SOLE_PER_LEG, Sole, sole_from_collision
 from qpgait.robot.spec import FRAME_KEYS, LIMB_KEYS, ExtraFrame, RobotSpec, load_spec
@@ -112,7 +113,8 @@ class Robot:
         full = urdf_model(self.urdf_path, pin.JointModelFreeFlyer())
         if self.locked_joints:
             q_ref = _full_reference(full, self.spec)
-            full = pin.buildReducedModel(full, [full.getJointId(j) for j in self.locked_joints], q_ref)
+            ids = [full.getJointId(j) for j in self.locked_joints]
+            full = reduced_model(full, ids, q_ref, str(self.urdf_path))
         _add_frames(full, self.added_frames)
         return full
 
@@ -166,7 +168,7 @@ def _full_reference(full: pin.Model, spec: RobotSpec) -> np.ndarray:
 def _add_frames(model: pin.Model, frames: Mapping[str, ExtraFrame]) -> None:
     """Add operational frames, each rigidly attached to an existing (or earlier added) frame."""
     for name, extra in frames.items():
-        parent_id = model.getFrameId(extra.parent)
+        parent_id = frame_id(model, extra.parent)
         parent = model.frames[parent_id]
         placement = parent.placement * pin.SE3(pin.rpy.rpyToMatrix(*extra.rpy), np.array(extra.xyz))
         model.addFrame(pin.Frame(name, parent.parentJoint, parent_id, placement, pin.FrameType.OP_FRAME))
@@ -293,7 +295,7 @@ def build_robot(
         locked += auto
 
     q_ref = _full_reference(full, spec)
-    model = pin.buildReducedModel(full, [full.getJointId(j) for j in locked], q_ref) if locked else full
+    model = reduced_model(full, [full.getJointId(j) for j in locked], q_ref, src) if locked else full
 
     for i in range(1, model.njoints):
         if model.nqs[i] != 1 or model.nvs[i] != 1:
@@ -311,13 +313,13 @@ def build_robot(
                 source=src,
                 field=f"extra_frames.{name}.parent",
             )
-        parent = model.frames[model.getFrameId(extra.parent)]
+        parent = model.frames[frame_id(model, extra.parent)]
         placement = parent.placement * pin.SE3(pin.rpy.rpyToMatrix(*extra.rpy), np.array(extra.xyz))
         model.addFrame(
             pin.Frame(
                 name,
                 parent.parentJoint,
-                model.getFrameId(extra.parent),
+                frame_id(model, extra.parent),
                 placement,
                 pin.FrameType.OP_FRAME,
             )
@@ -335,7 +337,7 @@ def build_robot(
             raise RobotSpecError(
                 f"frame {fname!r} is not in {urdf_path.name}", source=src, field=f"frames.{key}"
             )
-        frame_ids[key] = model.getFrameId(fname)
+        frame_ids[key] = frame_id(model, fname)
     soles = _find_soles(spec, full, model, frame_ids, urdf_path, src)
     for side, sole in soles.items():
         if sole.offset_is_zero:

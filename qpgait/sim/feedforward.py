@@ -20,6 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.dynamics.balance import CONTACT_HEIGHT, load_shares
+from qpgait.robot.frames import frame_id
 from qpgait.sim.model import SIDES
 from qpgait.sim.stabilizer import BalanceReference, Contact
 
@@ -67,7 +68,7 @@ class TickFeedforward:
         self.data = self.model.createData()
         self.mass = float(sum(I.mass for I in self.model.inertias))
         self.g = -np.asarray(self.model.gravity.linear)  # (0, 0, 9.81)
-        self.foot = {s: self.model.getFrameId(robot.frames[f"{s}_foot"]) for s in SIDES}
+        self.foot = {s: frame_id(self.model, robot.frames[f"{s}_foot"]) for s in SIDES}
         self._T_stance = np.asarray(T_world_stance0, dtype=float).copy()
         self._stance: str | None = None
         self._window: list[tuple[np.ndarray, np.ndarray]] = []  # (free-flyer q, T_world_base)

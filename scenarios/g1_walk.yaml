@@ -35,8 +35,10 @@ com:
   weights: {zmp: 1.0, jerk: 1.0e-6}
 
 # tasks/fjacobian.yaml except the head: the G1 has no neck, its "head" point rides on the 3-DOF
-# waist and cannot hold its home offset from the CoM; as a weight-1 task that must converge it
-# drags the whole solution (hands off by decimetres). Tiny weight, not required to converge.
+# waist and cannot hold its home offset from the CoM. In the chapter's mode (--chapter: no
+# posture pull) a weight-1 head task that must converge drags the whole solution (524 of 540
+# knots fail, the CoM 1.2 mm off); the default mode's posture pull copes with it. Tiny weight,
+# not required to converge.
 tasks:
   jacobian: fjacobian
   regularization: 1.0e-6

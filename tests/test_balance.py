@@ -227,3 +227,24 @@ def test_an_interrupt_during_the_second_stage_keeps_the_best_complete_pass(monke
     assert len(result.knots) == result.n_planned and result.failed_knots == []  # pass 0, whole
     assert setup.plan.com_correction is None  # the plan of that pass
     assert "second preview stage" in result.second_stage_note
+
+
+def test_a_motion_that_would_leave_the_floor_says_so_instead_of_a_zmp():
+    """Where the ground's vertical reaction drops under a tenth of the weight the ZMP means nothing
+    (a review got 'ZMP within 172776 mm'): the summary counts those samples and says when."""
+    import numpy as np
+
+    from qpgait.dynamics.balance import UNSUPPORTED_RATIO, BalanceReport
+
+    n = 5
+    z = np.zeros((n, 2))
+    rep = BalanceReport(
+        t=np.arange(n) * 0.1, zmp=z, zmp_point_mass=z, zmp_ref=z, com=np.zeros((n, 3)),
+        com_velocity=np.zeros((n, 3)), margin=np.ones(n), contacts=np.full(n, 2), polygons=[],
+        friction=np.zeros(n), velocity_ratio=np.zeros(n), torque_ratio=np.zeros(n), acceleration_max=0.0,
+        worst_velocity_joint="a", worst_torque_joint="b", step_of_sample=np.zeros(n, dtype=int),
+        support_ratio=np.array([1.0, 1.0, 0.5 * UNSUPPORTED_RATIO, -2.0, 1.0]),
+    )  # fmt: skip
+    s = rep.summary()
+    assert s["unsupported_samples"] == 2 and s["unsupported_first_time_s"] == pytest.approx(0.2)
+    assert s["support_ratio_min"] == -2.0

@@ -328,3 +328,36 @@ def test_the_learned_zmp_correction_covers_the_closing_step():
     inside = (times > closing.t_start) & (times < closing.t_end)
     assert inside.any()
     assert np.abs(walker._ref - walker._ref_raw)[inside].max() > 1e-4
+
+
+def test_default_command_limits_scale_with_the_leg():
+    """A command beyond the robot (0.3 m steps on paper24's 0.28 m leg) is clamped to a quarter of
+    its leg per step by default, so the walker's IK keeps up (a review found 31 mm IK errors and a
+    fall on paper24 with the former fixed 0.3 m)."""
+    from qpgait.online import CommandLimits
+    from qpgait.online.sim_cli import ik_miss
+
+    for name in ("scenarios/paper24.yaml", "scenarios/g1_walk.yaml"):
+        walker, setup = Walker.from_scenario(name)
+        limits = walker.plan.limits
+        assert limits.step_length == pytest.approx(0.25 * setup.robot.leg_length)
+        assert limits == CommandLimits.for_robot(setup.robot.leg_length, walker.params.step_width)
+    walker, setup = Walker.from_scenario("scenarios/paper24.yaml")
+    script = parse_commands({"events": [{"t": 0.0, "start": True, "vx": 0.4}, {"t": 3.0, "stop": True}]}, "c")
+    outputs = play(walker, script)
+    worst = max(o.error_m for o in outputs if math.isfinite(o.error_m))
+    assert worst < 5 * walker.settings.tolerance_m
+    assert ik_miss({"ik_error_max_m": worst, "ik_tolerance_m": walker.settings.tolerance_m}) == ""
+    assert "missed its targets by up to 31.0 mm" in ik_miss({"ik_error_max_m": 0.031, "ik_tolerance_m": 2e-4})
+
+
+def test_commanded_heading_stops_at_a_stop():
+    """The commands' integral (what a simulated walk is compared with) ends at a stop, whatever yaw
+    rate was commanded before it."""
+    from qpgait.online.sim import _command_displacement
+
+    walker, _ = Walker.from_scenario(SCENARIO)
+    script = parse_commands({"events": [{"t": 0.0, "start": True, "vx": 0.1, "yaw_rate": 0.2},
+                                        {"t": 2.0, "stop": True}]}, "c")  # fmt: skip
+    _, yaw = _command_displacement(script, walker, 0.0, 5.0)
+    assert yaw == pytest.approx(0.4, abs=1e-9)

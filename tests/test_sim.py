@@ -406,7 +406,7 @@ def test_cli_writes_everything_and_exits_0_upright(tmp_path, capsys):
     assert doc["versions"]["mujoco"] == mujoco.__version__
     settings = doc["settings"]
     assert settings["settle_s"] == 0.2 and settings["hold_s"] == 0.3
-    assert settings["model"]["timestep"] == 5e-4 and "kp = max(I w^2" in settings["model"]["servo"]["rule"]
+    assert settings["model"]["timestep"] == 2.5e-4 and "kp = max(I w^2" in settings["model"]["servo"]["rule"]
     assert (out / SIM_PNG).stat().st_size > 10_000
     with (out / SIM_CSV).open() as f:
         rows = list(csv.reader(f))
@@ -464,17 +464,18 @@ def test_without_mujoco_one_line_naming_the_extra(tmp_path, capsys, monkeypatch)
 
 
 def test_contacts_are_as_stiff_as_the_time_step_resolves(models):
-    """The soles' and the floor's contact time constant is 14 time steps by default (7 ms at
-    0.5 ms: MuJoCo's own 20 ms lets a narrow-soled robot rock on its stance foot), scales with
-    the step, and a value under 4 steps is refused."""
+    """The soles' and the floor's contact time constant is 7 ms by default at every allowed step
+    (MuJoCo's own 20 ms lets a narrow-soled robot rock on its stance foot), and a value under 4
+    steps is refused."""
     import mujoco
 
     settings = ModelSettings()
-    assert settings.contact_time() == pytest.approx(14 * settings.timestep)
-    assert ModelSettings(timestep=2.5e-4).contact_time() == pytest.approx(3.5e-3)
+    assert settings.contact_time() == pytest.approx(7e-3)
+    assert ModelSettings(timestep=6e-4).contact_time() == pytest.approx(7e-3)
+    assert ModelSettings(timestep=1e-4).contact_time() == pytest.approx(7e-3)
     assert ModelSettings(contact_timeconst=0.02).contact_time() == 0.02
-    with pytest.raises(ParameterError, match=r"contact_timeconst: got 0.001"):
-        ModelSettings(contact_timeconst=0.001)
+    with pytest.raises(ParameterError, match=r"contact_timeconst: got 0.0009"):
+        ModelSettings(contact_timeconst=0.0009)  # under 4 steps of 0.25 ms
     model = models["paper24"].model
     for name in ("floor", "left_sole", "right_sole"):
         gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
@@ -497,3 +498,30 @@ def test_a_fall_with_saturated_servos_names_the_joint():
     assert "the plan needs at most 0.47x the limits: try a shorter --timestep" in step
     plan = fall_head({**sat, "planned_torque_limit_ratio_max": 2.9})
     assert "--timestep" not in plan
+
+
+def test_verdict_says_marginal_partial_and_whether_a_shorter_step_can_help():
+    """From a physics review: an upright replay with servos on their limits says 'marginal'; the
+    time-step advice is not given at a step already short; a run that stopped early says that only
+    its solved knots were replayed."""
+    from pathlib import Path
+
+    from qpgait.sim.cli import fall_head, verdict_line
+
+    sat = {"torque_saturated_fraction": 0.05, "torque_limit_ratio_max_joint": "left_ankle_pitch_joint",
+           "torque_saturated_joint_fraction": 0.04, "joint_tracking_error_max_rad": 0.121,
+           "planned_torque_limit_ratio_max": 0.5}  # fmt: skip
+    marginal = fall_head({"upright": True, **sat, "timestep_s": 5e-4})
+    assert marginal.startswith("UPRIGHT, marginal (a servo on its effort limit 5 % of the time")
+    assert "left_ankle_pitch_joint (4 % for it)" in marginal and "121 mrad" in marginal
+    assert "try a shorter --timestep" in marginal
+    fallen_short = {"upright": False, "fall_time_s": 2.88, "fall_reason": "tilt", **sat,
+                    "torque_saturated_fraction": 0.3, "timestep_s": 2e-4}  # fmt: skip
+    assert "--timestep" not in fall_head(fallen_short)  # already short: the plan or the servos, not the step
+    assert fall_head({"upright": True, "torque_saturated_fraction": 0.001}) == "UPRIGHT"
+    m = {"upright": True, "robot": "paper24", "versions": {"mujoco": "x"}, "distance_ratio": 1.0,
+         "distance_planned_m": [0.097, 0.0], "lateral_drift_m": 0.0, "tilt_max_rad": 0.01,
+         "foot_slip_max_m": 0.0, "run_knots_solved": 96, "run_knots_planned": 506,
+         "run_stopped": "strict: knot 95 failed"}  # fmt: skip
+    line = verdict_line(m, Path("out"))
+    assert "the run stopped after 96 of 506 knots (strict: knot 95 failed): only those were replayed" in line

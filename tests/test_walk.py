@@ -313,3 +313,6 @@ def test_a_knot_stalled_above_the_tolerance_stops_updating():
     stalled = [k for k in res.knots if (k.failure or "").startswith("stalled")]
     assert stalled and all(k.updates <= 2 * STALL_UPDATES + 3 for k in stalled)
     assert "mm after" in stalled[0].failure and max(k.updates for k in res.knots) < 50
+    # the default mode pulls every joint towards home: the reason names that pull as a suspect
+    # (a review's Talos at a lower CoM stalled on every knot at posture_weight 1e-4, not at 1e-6)
+    assert sc.posture_weight > 0 and f"posture_weight {sc.posture_weight:g}: try 1.0e-6" in stalled[0].failure

@@ -115,6 +115,10 @@ def polygon_margin(polygon: np.ndarray, p: np.ndarray) -> float:
     return _margin(polygon, _edges(polygon), np.asarray(p, dtype=float))
 
 
+#: a ground reaction under this fraction of the weight: the motion would leave the floor
+UNSUPPORTED_RATIO = 0.1
+
+
 @dataclass
 class BalanceReport:
     """Whole-body balance of a walk, per sample and in summary.
@@ -133,6 +137,9 @@ class BalanceReport:
         worst_velocity_joint, worst_torque_joint: joint names of the largest ratios.
         step_of_sample: step index per sample (-1 before the first step), (N,).
         tau: joint torques of the inverse dynamics [N·m or N], (N, nq), or None (not computed).
+        support_ratio: the ground's vertical reaction over the robot's weight, (N,); under
+            :data:`UNSUPPORTED_RATIO` the floor would have to pull (the motion leaves it) and the
+            ZMP there means nothing.
     """
 
     t: np.ndarray
@@ -152,6 +159,7 @@ class BalanceReport:
     worst_torque_joint: str
     step_of_sample: np.ndarray
     tau: np.ndarray | None = None
+    support_ratio: np.ndarray | None = None
     extra: dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -164,6 +172,17 @@ class BalanceReport:
         standing phases (before the first and after the last step)."""
         bad = self.margin < margin_m
         return sorted({int(s) for s in self.step_of_sample[bad]})
+
+    def _support_summary(self) -> dict[str, Any]:
+        r = self.support_ratio
+        if r is None or not len(r):
+            return {}
+        low = np.flatnonzero(r < UNSUPPORTED_RATIO)
+        return {
+            "support_ratio_min": float(np.min(r)),
+            "unsupported_samples": int(low.size),
+            "unsupported_first_time_s": float(self.t[low[0]]) if low.size else None,
+        }
 
     def summary(self) -> dict[str, Any]:
         """The balance figures of ``summary.json`` (SI units)."""
@@ -188,6 +207,7 @@ class BalanceReport:
             "com_speed_first_m_s": float(np.linalg.norm(self.com_velocity[0])),
             "com_speed_last_m_s": float(np.linalg.norm(self.com_velocity[-1])),
             "airborne_samples": int(np.sum(self.contacts == 0)),
+            **self._support_summary(),
             **self.extra,
         }
 
@@ -229,6 +249,7 @@ def analyse_balance(
     margin = np.empty(N)
     contacts = np.zeros(N, dtype=int)
     friction = np.zeros(N)
+    support = np.ones(N)  # the ground's vertical force / the weight
     tau_ratio = np.zeros(N)
     polygons: list[np.ndarray] = []
     worst_tau = np.zeros(robot.nq)
@@ -243,6 +264,7 @@ def analyse_balance(
         f = dh.linear + mass * g
         dk = dh.angular
         fz = f[2] if abs(f[2]) > 1e-9 else 1e-9
+        support[i] = f[2] / (mass * g[2]) if g[2] else 1.0
         zmp_pm[i] = c[0] - c[2] * f[0] / fz, c[1] - c[2] * f[1] / fz
         zmp[i] = c[0] - (c[2] * f[0] + dk[1]) / fz, c[1] - (c[2] * f[1] - dk[0]) / fz
         com[i] = c
@@ -318,6 +340,7 @@ def analyse_balance(
         worst_torque_joint=names[int(np.argmax(worst_tau))],
         step_of_sample=step_of,
         tau=tau_all,
+        support_ratio=support,
     )
     log.info(
         "balance: ZMP error max %.1f mm, margin min %.1f mm, velocity ratio %.2f, torque ratio %.2f",

@@ -2,8 +2,9 @@
 
 Writes ``stream.csv`` (one row per control tick: time, phase, step, stance, IK error, updates,
 tick time, the CoM and swing targets, q), ``latency.json`` (per-tick and per-replan wall times:
-p50/p99/max) and ``stream.png``. Exit status 0; 2 on bad input (one line on stderr, by
-:func:`qpgait.cli.main`).
+p50/p99/max) and ``stream.png``. Exit status 0; 1 when the walker's IK missed its targets by
+more than five times the tolerance (commands the robot cannot follow: a WARNING line says so); 2
+on bad input (one line on stderr, by :func:`qpgait.cli.main`).
 """
 
 from __future__ import annotations
@@ -27,7 +28,9 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="run the online walker on a command file (velocity commands, start/stop)",
         description="Drive qpgait's online walker (qpgait.online.Walker) with the robot, task stack, "
         "gait timing and preview control of SCENARIO, following the velocity commands and start/stop "
-        "events of FILE (YAML or CSV, docs/online.md). Writes stream.csv, latency.json and stream.png.",
+        "events of FILE (YAML or CSV, docs/online.md). Writes stream.csv, latency.json and stream.png. "
+        "Exit status 0; 1 when the walker's IK missed its targets by more than 5x the tolerance; 2 on "
+        "bad input.",
     )
     p.add_argument("scenario", metavar="SCENARIO", help="scenario YAML")
     p.add_argument("--commands", metavar="FILE", required=True, help="command file (.yaml, .yml or .csv)")
@@ -87,6 +90,12 @@ def cmd_stream(args: argparse.Namespace) -> int:
         f"max {1e6 * t['max_s']:.0f} us; replan p50 {1e6 * (r['p50_s'] or 0.0):.0f} us "
         f"({r['count']}); worst IK error {1e3 * worst:.3f} mm; results in {out_path}"
     )
+    from qpgait.online.sim_cli import ik_miss
+
+    miss = ik_miss({"ik_error_max_m": worst, "ik_tolerance_m": walker.settings.tolerance_m})
+    if miss:
+        print(f"WARNING: {miss}")
+        return 1
     return 0
 
 

@@ -59,9 +59,17 @@ class Command:
             object.__setattr__(self, name, float(value))
 
 
+#: the default largest advance per step, as a fraction of the leg length (hip to sole, legs
+#: straight): a quarter of the leg, the longest steps the shipped robots' plans keep balanced
+STEP_LENGTH_PER_LEG = 0.25
+
+
 @dataclass(frozen=True)
 class CommandLimits:
     """Per-step bounds a command is clamped to (so that feet never cross nor over-reach).
+
+    The walker's default (:meth:`for_robot`) scales them to the robot: ``step_length`` a quarter
+    of its leg, ``lateral`` 0.3 of its step width.
 
     Attributes:
         step_length: largest |v_x T| [m] (midline advance per step).
@@ -81,6 +89,11 @@ class CommandLimits:
                 raise ParameterError(f"got {value!r}; must be >= 0", field=name)
         if self.yaw >= math.pi / 2:
             raise ParameterError(f"got {self.yaw!r} rad; must be < pi/2", field="yaw")
+
+    @classmethod
+    def for_robot(cls, leg_length: float, step_width: float) -> CommandLimits:
+        """The default limits of a robot with this leg length and step width [m]."""
+        return cls(step_length=STEP_LENGTH_PER_LEG * leg_length, lateral=0.3 * step_width)
 
 
 @dataclass

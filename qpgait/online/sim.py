@@ -7,7 +7,7 @@ of :func:`qpgait.sim.build_sim_model` with the walker's joint targets:
 * **Clock.** Walker time is simulation time. The robot starts at rest in the walker's standing
   posture, its base placed by forward kinematics from the walker's stance foot, the floor at the
   soles, ``settle`` seconds before the walker's ``t = 0``. Each control period ``dt`` (5 ms) is
-  ``dt / timestep`` physics steps (10 at 0.5 ms).
+  ``dt / timestep`` physics steps (20 at 0.25 ms).
 * **Pipeline.** The walker runs two ticks (10 ms at 5 ms) ahead of the physics: the
   servo targets of the period ``[t_k, t_k+1]`` are interpolated linearly between the tick targets
   at ``t_k`` and ``t_k+1``, and a tick's velocity and acceleration references are central
@@ -426,7 +426,8 @@ def _result(sim, settings, walker, setup, script, phys: _Physics, refs, outputs,
 def _command_displacement(script, walker, t_from: float, t_to: float) -> tuple[np.ndarray, float]:
     """Midline displacement [m] (2,) and heading change [rad] the velocity commands ask for
     between walker times ``t_from`` and ``t_to`` [s], in the standing feet's walking frame: the
-    commands integrated every control period, each clamped to the walker's per-step limits."""
+    commands integrated every control period, each clamped to the walker's per-step limits, none
+    after a stop."""
     lim, T, dt = walker.plan.limits, walker.params.step_period, walker.dt
     theta, p, vel = 0.0, np.zeros(2), (0.0, 0.0, 0.0)
     events = list(script.events)
@@ -436,6 +437,8 @@ def _command_displacement(script, walker, t_from: float, t_to: float) -> tuple[n
             e = events.pop(0)
             if e.velocity is not None:
                 vel = e.velocity
+            if e.stop:  # a stop asks for no more motion, whatever velocity was last commanded
+                vel = (0.0, 0.0, 0.0)
         vx = float(np.clip(vel[0], -lim.step_length / T, lim.step_length / T))
         vy = float(np.clip(vel[1], -lim.lateral / T, lim.lateral / T))
         w = float(np.clip(vel[2], -lim.yaw / T, lim.yaw / T))
@@ -459,6 +462,7 @@ def _online_metrics(
         "at_rest_at_end": bool(outputs and not walker.walking),
         "stopped_by_fall": fallen,
         "ik_error_max_m": max(errors, default=None),
+        "ik_tolerance_m": float(walker.settings.tolerance_m),
         "ik_updates_per_tick": float(np.mean([o.updates for o in outputs])) if outputs else None,
         "replans": len(walker.replan_times_s),
         "reference_jumps": ff.jumps,

@@ -86,6 +86,22 @@ def _settings(args: argparse.Namespace):
     return replace(settings, **changes) if changes else settings
 
 
+#: the walker's IK error over this many times its tolerance means its targets were out of reach
+IK_MISS_FACTOR = 5.0
+
+
+def ik_miss(online: dict) -> str:
+    """``the walker's IK missed its targets by up to X mm ...`` when its largest error is over
+    :data:`IK_MISS_FACTOR` times the tolerance (commands the robot cannot follow), else ``""``."""
+    err, tol = online.get("ik_error_max_m"), online.get("ik_tolerance_m")
+    if not isinstance(err, (int, float)) or not isinstance(tol, (int, float)) or err <= IK_MISS_FACTOR * tol:
+        return ""
+    return (
+        f"the walker's IK missed its targets by up to {1e3 * err:.1f} mm (tolerance {1e3 * tol:.1f} mm): "
+        "commands beyond what the robot can follow, or tighter CommandLimits needed"
+    )
+
+
 def verdict_line(metrics: dict, out: Path) -> str:
     """One line: upright or fallen, distance and heading against the walker's footholds and the
     commands, slip, the per-tick cost."""
@@ -109,7 +125,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
         else ""
     )
     parts = [f"{o['steps']} steps", walk, f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm", turn,
-             f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm"]  # fmt: skip
+             f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm", ik_miss(o)]  # fmt: skip
     return (
         f"{head}: {m['robot']} online in MuJoCo {m['versions']['mujoco']}: "
         f"{', '.join(p for p in parts if p)}; {cost + '; ' if cost else ''}results in {out}"

@@ -84,7 +84,8 @@ class WalkerSettings:
         tolerance_m: acceptable position error [m]; angles: this / leg length [rad].
         max_updates: IK updates at most per tick (``tick``) or per knot (``knots``), >= 1.
         velocity_limits: per-joint speed bounds [rad/s] (shape (nq,)), or None.
-        limits: per-step clamps of the command.
+        limits: per-step clamps of the command; default :meth:`CommandLimits.for_robot` (a quarter
+            of the leg per step, 0.3 step widths sideways).
         zmp_learning: ``knots`` mode with qpgait's solvers: the online second preview stage —
             the multibody ZMP error of the solved knots, learned per swing side over the step's
             phase, corrects the ZMP reference of the steps to come
@@ -226,7 +227,8 @@ class Walker:
         self.q0 = robot.q_home.copy() if q0 is None else np.asarray(q0, dtype=float).copy()
         left0, right0 = initial_footholds(robot, self.q0)
         offset = np.asarray(com_offset, dtype=float).reshape(2)
-        self.plan = RollingPlan(params, left0, right0, offset, settings.limits)
+        limits = settings.limits or CommandLimits.for_robot(robot.leg_length, params.step_width)
+        self.plan = RollingPlan(params, left0, right0, offset, limits)
         self.home = HomeReference(robot, self.q0)
         self._home_keys = tuple(self.home.offsets)
         self._home_offsets = (

@@ -168,9 +168,18 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
         err = bal.get("zmp_error_max_m")
         passes = max(0, len(result.second_stage) - 1)
         stage = f" after {passes} second-stage passes" if passes else ""
-        figures += (
-            f", multibody ZMP within {1e3 * err:.1f} mm of the reference{stage}" if err is not None else ""
-        ) + f", margin {1e3 * bal['zmp_margin_min_m']:.1f} mm"
+        lifted = bal.get("unsupported_samples") or 0
+        if lifted:  # the ZMP of a motion the floor cannot hold up means nothing: say that instead
+            t_lift = bal["unsupported_first_time_s"]
+            figures += (
+                f", but the planned motion would leave the floor: from t = {t_lift:.2f} s the ground "
+                f"would have to pull ({lifted} samples; vertical reaction down to "
+                f"{100 * bal['support_ratio_min']:.0f} % of the weight): no ZMP there"
+            )
+        else:
+            if err is not None:
+                figures += f", multibody ZMP within {1e3 * err:.1f} mm of the reference{stage}"
+            figures += f", margin {1e3 * bal['zmp_margin_min_m']:.1f} mm"
         word = balance_verdict(bal, bal.get("thin_margin_m", 0.0))
         if word:
             figures += f" ({word})"

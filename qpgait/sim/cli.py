@@ -1,6 +1,10 @@
 """``qpgait simulate RUN``: replay a solved run in MuJoCo, print a verdict, write sim.json/csv/png.
 
-Exit status: 0 the robot stayed upright; 1 it fell (everything is still written); 2 bad input
+The verdict is ``UPRIGHT``, ``UPRIGHT, marginal (...)`` (servos sat on their effort limits: the
+replay stood, with little to spare) or ``FALLEN at t = ... (...)``, then the distance, tilt and slip.
+
+Exit status: 0 the robot stayed upright (marginal included); 1 it fell (everything is still
+written); 2 bad input
 (including ``--timestep`` outside 0.1 to 0.6 ms, ``--settle`` / ``--hold`` outside 0 to 60 s: the
 settings' own checks, :mod:`qpgait.sim.model`) or MuJoCo not installed (handled by
 :func:`qpgait.cli.main`: one line on stderr); 3 an internal failure, such as MuJoCo rejecting the
@@ -51,7 +55,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         type=float,
         metavar="S",
         default=None,
-        help=f"simulation step [s] (0.0005; {TIMESTEP_RANGE[0]:g} to {TIMESTEP_RANGE[1]:g})",
+        help=f"simulation step [s] (0.00025; {TIMESTEP_RANGE[0]:g} to {TIMESTEP_RANGE[1]:g})",
     )
     p.add_argument("--no-figures", action="store_true", help="do not draw sim.png")
     p.add_argument(
@@ -99,29 +103,54 @@ def _out_dir(args: argparse.Namespace) -> Path:
 
 #: a replay whose servos sit on their effort limit longer than this fraction of the time says so
 SATURATION_NOTE = 0.05
+#: ... and an upright one is called marginal from this fraction on
+SATURATION_MARGINAL = 0.01
+#: time steps above this [s] are the ones a saturated servo loop may be an artefact of
+SHORT_TIMESTEP = 2.5e-4
+
+
+def _shorter_step_advice(m: dict) -> str:
+    """``: try a shorter --timestep (0.0002)`` where that can help: a servo saturated although the
+    plan needs well under its limits, at a time step above :data:`SHORT_TIMESTEP`."""
+    planned_ratio = m.get("planned_torque_limit_ratio_max")
+    step = m.get("timestep_s")
+    if not (isinstance(planned_ratio, (int, float)) and planned_ratio < 0.9):
+        return ""
+    needs = f", where the plan needs at most {planned_ratio:.2f}x the limits"
+    if isinstance(step, (int, float)) and step <= SHORT_TIMESTEP:
+        return needs
+    return needs + ": try a shorter --timestep (0.0002)"
+
+
+def _saturation(m: dict) -> str:
+    joint = m.get("torque_limit_ratio_max_joint", "?")
+    own = m.get("torque_saturated_joint_fraction")
+    own_txt = f" ({100 * own:.0f} % for it)" if isinstance(own, (int, float)) and own > 0 else ""
+    return (
+        f"a servo on its effort limit {100 * m['torque_saturated_fraction']:.0f} % of the time, the worst "
+        f"{joint}{own_txt}"
+    )
 
 
 def fall_head(m: dict) -> str:
-    """``UPRIGHT``, or ``FALLEN at t = … s (why)`` naming a servo that sat on its effort limit.
+    """``UPRIGHT`` (``UPRIGHT, marginal (...)`` when servos saturated), or ``FALLEN at t = … s
+    (why)`` naming the servo longest on its effort limit.
 
     A servo saturated although the plan needs well under its limit
     (``planned_torque_limit_ratio_max``, from the run's ``summary.json``) points at the
-    simulation's time step (the stiff servo loop resolved too coarsely), and the line says so.
+    simulation's time step (the stiff servo loop resolved too coarsely), and the line says so
+    when the step is above :data:`SHORT_TIMESTEP`.
     """
+    saturated = m.get("torque_saturated_fraction") or 0.0
     if m["upright"]:
-        return "UPRIGHT"
+        if saturated < SATURATION_MARGINAL:
+            return "UPRIGHT"
+        track = m.get("joint_tracking_error_max_rad")
+        track_txt = f", joint tracking error up to {1e3 * track:.0f} mrad" if track else ""
+        return f"UPRIGHT, marginal ({_saturation(m)}{track_txt}{_shorter_step_advice(m)})"
     head = f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']}"
-    if (m.get("torque_saturated_fraction") or 0.0) > SATURATION_NOTE:
-        head += (
-            f"; a servo on its effort limit {100 * m['torque_saturated_fraction']:.0f} % of the time, "
-            f"the worst {m.get('torque_limit_ratio_max_joint', '?')}"
-        )
-        planned_ratio = m.get("planned_torque_limit_ratio_max")
-        if isinstance(planned_ratio, (int, float)) and planned_ratio < 0.9:
-            head += (
-                f", where the plan needs at most {planned_ratio:.2f}x the limits: try a shorter "
-                "--timestep (0.0002)"
-            )
+    if saturated > SATURATION_NOTE:
+        head += f"; {_saturation(m)}{_shorter_step_advice(m)}"
     return head + ")"
 
 
@@ -145,9 +174,16 @@ def verdict_line(metrics: dict, out: Path) -> str:
         tilt = f"max trunk tilt off the plan {m['tilt_error_max_rad']:.3f} rad"
     else:
         tilt = f"max trunk tilt {m['tilt_max_rad']:.3f} rad"
+    partial = ""
+    solved, planned_knots = m.get("run_knots_solved"), m.get("run_knots_planned")
+    if isinstance(solved, int) and isinstance(planned_knots, int) and solved < planned_knots:
+        partial = (
+            f"; the run stopped after {solved} of {planned_knots} knots "
+            f"({m.get('run_stopped') or 'incomplete'}): only those were replayed, then the last posture held"
+        )
     return (
         f"{head}: {m['robot']} in MuJoCo {m['versions']['mujoco']}: {walk}, {tilt}, "
-        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm; results in {out}"
+        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm{partial}; results in {out}"
     )
 
 

@@ -42,17 +42,19 @@ DEFAULT_SOLE_PER_LEG = (0.22 / 0.6, 0.10 / 0.6)
 """(length, width) of a sole per metre of leg when the robot says nothing of its soles."""
 
 TIMESTEP_RANGE = (1e-4, 6e-4)
-"""Allowed simulation steps [s]. The servo gains and the contacts are designed for 0.5 ms; from 0.1 to
-0.6 ms the built-in robots' walks replay with the same verdicts (docs/simulate.md, "Integrator and
-timestep"). Longer steps lose the light swing ankles: at 0.75 ms the G1's ankle-pitch servo
-saturates (a 0.1 rad tracking error), at 1 ms the G1 falls and Talos' ankle lags 0.15 rad; at 1 s
-MuJoCo diverges. Fast walks (short steps of big strides) may need shorter steps than the default:
-a servo loop too stiff for the step saturates (qpgait simulate then says so). Below 0.1 ms
+"""Allowed simulation steps [s]. The default is 0.25 ms; from 0.1 to 0.6 ms the built-in robots'
+shipped walks replay with the same verdicts (docs/simulate.md, "Integrator and timestep"). Longer
+steps lose the light swing ankles: at 0.75 ms the G1's ankle-pitch servo saturates (a 0.1 rad
+tracking error), at 1 ms the G1 falls and Talos' ankle lags 0.15 rad; at 1 s MuJoCo diverges.
+Faster walks than the shipped ones need the shorter steps: at 0.5 ms, a G1 walk of 0.17 m steps
+in 0.5 s falls with its swing ankle's servo on its effort limit (the stiff servo loop resolved too
+coarsely) and stands at 0.3 ms and below (qpgait simulate says when a step may be too long). Below 0.1 ms
 nothing changes but the cost: every step is simulated and recorded."""
 #: a contact's time constant is at least this many time steps (MuJoCo advises at least 2)
 CONTACT_TIMESTEPS = 4
-#: the default contact time constant, in time steps (ModelSettings.contact_timeconst)
-CONTACT_STEPS_DEFAULT = 14
+#: the default contact time constant [s] (ModelSettings.contact_timeconst): a stiff floor (see there),
+#: the same at every time step of TIMESTEP_RANGE (11.7 steps at the longest)
+CONTACT_TIME_DEFAULT = 7e-3
 MAX_DURATION = 60.0
 """Longest settle / hold / after-fall time [s]: the robot comes to rest within a second (servo and
 contact time constants of 20–30 ms); each further second is 2000 steps simulated and recorded."""
@@ -96,18 +98,18 @@ class ModelSettings:
         friction: sole–floor sliding friction coefficient [-].
         contact_timeconst: time constant of the sole–floor contact [s] (MuJoCo's ``solref``,
             critically damped), at least :data:`CONTACT_TIMESTEPS` time steps; None (the
-            default): :data:`CONTACT_STEPS_DEFAULT` time steps, 7 ms at 0.5 ms. MuJoCo's own
+            default): :data:`CONTACT_TIME_DEFAULT`, 7 ms. MuJoCo's own
             default, 20 ms, is a rubbery floor: under the G1 (33 kg on 6 cm wide soles) the stance
             foot rocks by 0.015 rad and the CoP strays 21 mm (rms, sideways) from the plan's ZMP;
             at 7 ms the sole stays within 0.002 rad and the CoP within 5 mm. A stiffer contact
-            stiffens the stance ankle's servo loop too, which the time step must resolve: hence
-            the scaling with the step.
+            stiffens the stance ankle's servo loop too, which the time step must resolve (a
+            standing Talos slips 0.7 mm with 3.5 ms contacts at 0.25 ms).
         sole_thickness_per_leg: sole box thickness per metre of leg [m/m] (only its bottom face
             touches the floor).
         gravity: gravity [m/s²] (along −z).
     """
 
-    timestep: float = 5e-4
+    timestep: float = 2.5e-4
     integrator: str = "discrete"
     bandwidth_ratio: float = 10.0
     damping_ratio: float = 1.0
@@ -142,7 +144,7 @@ class ModelSettings:
     def contact_time(self) -> float:
         """The sole–floor contact's time constant in effect [s] (see ``contact_timeconst``)."""
         tc = self.contact_timeconst
-        return CONTACT_STEPS_DEFAULT * self.timestep if tc is None else float(tc)
+        return max(CONTACT_TIME_DEFAULT, CONTACT_TIMESTEPS * self.timestep) if tc is None else float(tc)
 
 
 def _is_finite_number(value: Any) -> bool:

@@ -619,8 +619,12 @@ def replay_metrics(
     j_worst = int(np.argmax(err.max(axis=0)))
     limit = sim.gains.effort_limit
     ratio_tau = np.abs(r.tau[sl]) / limit
-    j_tau = int(np.argmax(ratio_tau.max(axis=0)))
-    saturated = np.any(ratio_tau >= 0.999, axis=1)
+    on_limit = ratio_tau >= 0.999
+    saturated = np.any(on_limit, axis=1)
+    # the worst servo: the one longest on its effort limit (the largest ratio when none was)
+    per_joint = np.mean(on_limit, axis=0) if len(on_limit) else np.zeros(ratio_tau.shape[1])
+    longest = per_joint.max(initial=0.0) > 0
+    j_tau = int(np.argmax(per_joint)) if longest else int(np.argmax(ratio_tau.max(axis=0)))
     planned_tilt = float(
         np.max(np.arccos(np.clip(motion.T_base[:, 2, 2], -1.0, 1.0))) if len(motion.T_base) else 0.0
     )
@@ -675,6 +679,12 @@ def replay_metrics(
         "torque_limit_ratio_max": float(ratio_tau.max()),
         "torque_limit_ratio_max_joint": robot.joint_names[j_tau],
         "torque_saturated_fraction": float(np.mean(saturated)),
+        "torque_saturated_joint_fraction": float(per_joint[j_tau]),
+        "timestep_s": float(sim.model.opt.timestep),
+        # a run that stopped early (strict, interrupted) replays only its solved knots
+        "run_knots_solved": run.summary.get("knots_solved"),
+        "run_knots_planned": run.summary.get("knots"),
+        "run_stopped": run.summary.get("stopped"),
         # the plan's own largest torque over the limits (summary.json of the run, if it says)
         "planned_torque_limit_ratio_max": run.summary.get("torque_limit_ratio_max"),
         "floor_z_m": floor_z,

@@ -490,9 +490,16 @@ def _solve_knot(
             break
         rec.error_history.append(worst)
         if _stalled(rec.error_history):
+            pull = settings.posture_weight
+            cause = (
+                f"a residual these tasks, or the posture pull (posture_weight {pull:g}: try 1.0e-6), "
+                "cannot remove"
+                if pull
+                else "a residual these tasks cannot remove"
+            )
             rec.failure = (
                 f"stalled at {worst * 1e3:.3g} mm after {rec.updates} updates (the same error update after "
-                "update: a residual these tasks cannot remove)"
+                f"update: {cause})"
             )
             break
     rec.converged = ok

@@ -160,3 +160,20 @@ def test_outputs_of_an_empty_result(tmp_path, paper24_setup):
     assert {p.name for p in paths} >= set(FIGURE_FILES.values())
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert summary["knots_solved"] == 0 and summary["distance_walked_m"] == [0.0, 0.0]
+
+
+def test_a_walk_with_failed_knots_says_the_second_stage_was_not_applied(tmp_path):
+    """paper24 at 0.25 x leg steps in 0.42 s: its knee reaches the velocity bound and knots fail;
+    the second preview stage then corrects nothing, and the run's summary and verdict say so
+    (a review read 'TIPS' without knowing the balance correction had been skipped)."""
+    from qpgait.scenario import execute, load_scenario, prepare_run
+
+    doc = Path("scenarios/paper24.yaml").read_text()
+    doc = doc.replace("steps: 9 ", "steps: 4 ").replace("step_length: -0.05", "step_length: 0.070")
+    path = tmp_path / "fast.yaml"
+    path.write_text(doc)
+    res = execute(prepare_run(load_scenario(path)))
+    if not res.failed_knots:
+        pytest.skip("no failed knots on this install: nothing to check")
+    assert res.second_stage_note and "not applied" in res.second_stage_note
+    assert res.summary()["second_stage_note"] == res.second_stage_note

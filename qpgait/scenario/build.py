@@ -550,6 +550,11 @@ def _walk_and_balance(setup: RunSetup, solve: Callable[[GaitPlan], WalkResult]) 
             raise _WalkInterruptedError(res, plan) from None
         setup.plan, result, motion = stage.plan, stage.result, stage.motion
         result.second_stage = [p.as_dict() for p in stage.passes]
+        if len(stage.passes) == 1 and result.failed_knots:
+            result.second_stage_note = (
+                "second preview stage not applied: the first pass's IK failed knots (a walk the IK does "
+                "not follow is not corrected)"
+            )
     else:
         result, motion = solve(setup.plan), None
         if not result.knots or len(result.knots) < 2:

@@ -180,6 +180,8 @@ def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
             if err is not None:
                 figures += f", multibody ZMP within {1e3 * err:.1f} mm of the reference{stage}"
             figures += f", margin {1e3 * bal['zmp_margin_min_m']:.1f} mm"
+        if result.second_stage_note:
+            figures += f" ({result.second_stage_note})"
         word = balance_verdict(bal, bal.get("thin_margin_m", 0.0))
         if word:
             figures += f" ({word})"

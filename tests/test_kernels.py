@@ -284,3 +284,24 @@ def test_targets_copy_without_checking_again():
         assert type(twin) is Targets
         np.testing.assert_array_equal(twin.R_world_base, R_off)
         assert not twin.R_world_base.flags.writeable and dict(twin.points).keys() == {"head"}
+
+
+def test_status_says_not_built_when_the_extension_is_missing():
+    """Without the compiled module (no compiler at install), the status names that, not an import
+    error of the half-initialised package."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys, importlib.abc\n"
+        "class Block(importlib.abc.MetaPathFinder):\n"
+        "    def find_spec(self, name, path, target=None):\n"
+        "        if name == 'qpgait.kinematics._kernels':\n"
+        "            raise ModuleNotFoundError(name=name)\n"
+        "sys.meta_path.insert(0, Block())\n"
+        "from qpgait.kinematics import kernels, StanceKinematics\n"
+        "print(kernels.status()); print(kernels.available())\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    status, available = out.splitlines()
+    assert status.startswith("numpy (not built: no C compiler at install") and available == "False"

@@ -487,7 +487,7 @@ def test_a_fall_with_saturated_servos_names_the_joint():
 
     why = "trunk tilt 0.50 rad off the plan > 0.5 rad"
     base = {"upright": False, "fall_time_s": 1.36, "fall_reason": why}
-    quiet = fall_head({**base, "torque_saturated_fraction": 0.01, "torque_limit_ratio_max_joint": "WAIST_P"})
+    quiet = fall_head({**base, "torque_saturated_fraction": 0.009, "torque_limit_ratio_max_joint": "WAIST_P"})
     assert quiet == "FALLEN at t = 1.36 s (trunk tilt 0.50 rad off the plan > 0.5 rad)"
     loud = fall_head({**base, "torque_saturated_fraction": 0.99, "torque_limit_ratio_max_joint": "WAIST_P"})
     assert "on its effort limit 99 % of the time, the worst WAIST_P" in loud

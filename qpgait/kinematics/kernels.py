@@ -20,6 +20,7 @@ check that both give the same numbers.
 
 from __future__ import annotations
 
+import importlib
 import logging
 import os
 
@@ -28,12 +29,12 @@ log = logging.getLogger(__name__)
 #: the interface of _kernels.c this module calls (its ABI constant); bump both together
 _ABI = 2
 
-_NOT_BUILT = "not built: no C compiler at install"
-try:
-    from qpgait.kinematics import _kernels
+_NOT_BUILT = "not built: no C compiler at install, or a checkout not installed with pip"
+try:  # (importlib: a from-import inside the half-initialised package would hide a missing module)
+    _kernels = importlib.import_module("qpgait.kinematics._kernels")
 except ImportError as exc:  # built without a C compiler (or a build that does not load): NumPy
     _kernels = None
-    absent = getattr(exc, "name", None) == "qpgait.kinematics._kernels"
+    absent = isinstance(exc, ModuleNotFoundError) and exc.name == "qpgait.kinematics._kernels"
     _missing = _NOT_BUILT if absent else f"not loaded: {exc}"
 else:
     _missing = None

@@ -215,9 +215,13 @@ class PlacoWalker:
         P.feet_spacing = float(gait.step_width)
         sole = robot.soles["left"]
         P.foot_length, P.foot_width = float(sole.length), float(sole.width)
-        P.walk_max_dx_forward = P.walk_max_dx_backward = float(limits.step_length)
-        P.walk_max_dy = max(float(limits.lateral), 1e-6)
-        P.walk_max_dtheta = max(float(limits.yaw), 1e-6)
+        # placo clips a step's (dx, dy, dθ) jointly, inside an ellipsoid of these semi-axes;
+        # qpgait clips each on its own, inside a box: the ellipsoid through the box's corners
+        # (√3 × each) lets placo take every step qpgait takes, so both follow the same commands
+        corner = math.sqrt(3.0)
+        P.walk_max_dx_forward = P.walk_max_dx_backward = corner * float(limits.step_length)
+        P.walk_max_dy = corner * max(float(limits.lateral), 1e-6)
+        P.walk_max_dtheta = corner * max(float(limits.yaw), 1e-6)
         self.steps_ahead = (
             int(steps_ahead) if steps_ahead is not None else int(math.ceil(horizon_s / self.period)) + 1
         )

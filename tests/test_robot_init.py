@@ -344,3 +344,27 @@ def test_cli_init_of_urdfs_that_broke_the_draft_is_one_line(urdf, expected, tmp_
     else:
         assert code in (0, 1, 2)
         assert "lower bound must be strictly less" not in err
+
+
+def test_scaled_meshes_are_not_scaled_twice(tmp_path):
+    """pinocchio loads a mesh with the URDF's scale applied: the human's feet (scale 0.0067) are
+    271 x 121 mm soles, not 2 mm ones replaced by a default rectangle 76 mm above the real sole."""
+    out = tmp_path / "human.yaml"
+    urdf = "example-robot-data:human_description/robots/human.urdf"
+    assert main(["robot", "init", urdf, "--name", "human", "--out", str(out)]) == 0
+    robot = qpgait.load_robot(str(out))
+    sole = robot.soles["left"]
+    assert sole.length == pytest.approx(0.271, abs=0.003) and sole.width == pytest.approx(0.121, abs=0.003)
+    assert robot.leg_length == pytest.approx(0.958, abs=0.01)
+
+
+def test_check_warns_of_inertias_mujoco_refuses(tmp_path):
+    """romeo_laas_small's body and hip-pitch links have negative principal moments: the IK does not
+    mind, MuJoCo refuses the model; robot check says so before a replay fails. Zero or round-off
+    moments (iCub's, Talos's sensor links) MuJoCo accepts: no warning."""
+    out = tmp_path / "romeo_laas_small.yaml"
+    urdf = "example-robot-data:romeo_description/urdf/romeo_laas_small.urdf"
+    main(["robot", "init", urdf, "--out", str(out)])
+    warnings = check_robot(qpgait.load_robot(str(out))).warnings
+    assert any("negative principal moment of inertia" in w and "LHipPitch_link" in w for w in warnings)
+    assert not any("principal moment" in w for w in check_robot(qpgait.load_robot("talos")).warnings)

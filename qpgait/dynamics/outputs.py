@@ -85,6 +85,8 @@ def balance_verdict(summary: dict, thin_margin_m: float) -> str | None:
     if margin is None:
         return None
     tipping = summary.get("tipping_steps") or []
+    if summary.get("unsupported_samples"):  # the ZMP (and its margin) means nothing there
+        return "TIPS: the planned motion leaves the floor"
     if tipping or margin < 0:
         steps = ", ".join("standing" if s < 0 else str(s) for s in tipping) or "?"
         return (

@@ -185,6 +185,7 @@ def check_robot(robot: Robot) -> CheckReport:
     rep.warnings += _knee_warnings(robot, data)
     rep.warnings += _effort_warnings(robot)
     rep.warnings += _mimic_warnings(robot)
+    rep.warnings += _inertia_warnings(robot)
     return rep
 
 
@@ -355,3 +356,45 @@ def format_report(report: CheckReport, source: str) -> str:
     else:
         lines.append("no warnings")
     return "\n".join(lines)
+
+
+def _inertia_warnings(robot: Robot) -> list[str]:
+    """Links whose URDF inertia tensor has a negative principal moment (with a positive mass):
+    pinocchio loads them, MuJoCo refuses the model (``qpgait simulate``: "inertia must have
+    positive eigenvalues")."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.parse(robot.urdf_path).getroot()
+    except (ET.ParseError, OSError):
+        return []
+    bad = []
+    for link in root.iter("link"):
+        inertial = link.find("inertial")
+        if inertial is None:
+            continue
+        mass, inertia = inertial.find("mass"), inertial.find("inertia")
+        if mass is None or inertia is None:
+            continue
+        try:
+            m = float(mass.get("value", "0"))
+            c = {k: float(inertia.get(k, "0")) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+        except ValueError:
+            continue
+        if m <= 0:
+            continue
+        tensor = np.array([[c["ixx"], c["ixy"], c["ixz"]], [c["ixy"], c["iyy"], c["iyz"]],
+                           [c["ixz"], c["iyz"], c["izz"]]])  # fmt: skip
+        eig = np.linalg.eigvalsh(tensor)
+        smallest = float(eig.min())
+        # (a zero moment, or a negative one of round-off size, MuJoCo accepts: a negative one it does not)
+        if not smallest >= -1e-6 * max(float(np.abs(eig).max()), 1e-12):
+            bad.append(f"{link.get('name')} ({smallest:.2g} kg m^2)")
+    if not bad:
+        return []
+    return [
+        f"{len(bad)} links with a negative principal moment of inertia (the smallest): "
+        f"{', '.join(bad[:4])}{' …' if len(bad) > 4 else ''}: the IK and the plan do not mind, "
+        "MuJoCo refuses the model (qpgait simulate); fix their <inertia> in the URDF"
+    ]
+

@@ -207,9 +207,7 @@ def head_point(
             pts, kind = _geometry_points(go.geometry)
             if len(pts) == 0:
                 continue
-            if kind == "mesh":
-                pts = pts * np.asarray(getattr(go, "meshScale", np.ones(3)), dtype=float)
-            T = tree.data.oMi[go.parentJoint] * go.placement
+            T = tree.data.oMi[go.parentJoint] * go.placement  # (mesh vertices come scaled: see soles.py)
             world = pts @ T.rotation.T + T.translation
             top = float((world @ up).max())
             if best is None or top > best[0]:

@@ -122,9 +122,10 @@ def sole_from_collision(
         pts, kind = _geometry_points(go.geometry)
         if len(pts) == 0:
             continue
-        scale = np.asarray(getattr(go, "meshScale", np.ones(3)), dtype=float) if kind == "mesh" else 1.0
+        # (a mesh's vertices come scaled: pinocchio applies the URDF's scale when it loads the mesh,
+        # and keeps meshScale for viewers; scaling them again shrank a 0.0067-scaled foot to 2 mm)
         T = T_foot_joint * go.placement
-        clouds.append((pts * scale) @ T.rotation.T + T.translation)
+        clouds.append(pts @ T.rotation.T + T.translation)
         kinds.add(kind)
     if not clouds:
         return None

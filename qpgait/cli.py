@@ -83,7 +83,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     guard = interrupts.SignalGuard().install()
     previous, interrupts.current = interrupts.current, guard
     try:
-        return _main(argv)
+        try:
+            return _main(argv)
+        except Exception as exc:
+            # a signal raised inside C code comes back as what that code made of it (an extension's
+            # initialisation: ImportError; numpy: TypeError): once a signal came, it is the signal
+            if guard.received is not None or isinstance(exc.__cause__, KeyboardInterrupt):
+                raise interrupts.Interrupted(guard.received or signal.SIGINT) from None
+            raise
     except KeyboardInterrupt as exc:
         signum = getattr(exc, "signum", None) or guard.received or signal.SIGINT
         name = interrupts.signal_name(signum)

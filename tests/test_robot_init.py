@@ -368,3 +368,17 @@ def test_check_warns_of_inertias_mujoco_refuses(tmp_path):
     warnings = check_robot(qpgait.load_robot(str(out))).warnings
     assert any("negative principal moment of inertia" in w and "LHipPitch_link" in w for w in warnings)
     assert not any("principal moment" in w for w in check_robot(qpgait.load_robot("talos")).warnings)
+
+
+def test_check_warns_of_an_ankle_drafted_near_its_limit(tmp_path):
+    """Romeo drafted with the default crouch has its ankle pitch 0.18 rad from its -0.524 rad limit:
+    its walks fail knots there (a review); the check says so and names the way out (a smaller
+    crouch, which clears it). The shipped robots have 0.39 rad or more."""
+    urdf = "example-robot-data:romeo_description/urdf/romeo.urdf"
+    for crouch, warned in ((None, True), ("0.03", False)):
+        out = tmp_path / f"romeo_{crouch}.yaml"
+        main(["robot", "init", urdf, "--out", str(out), *(["--crouch", crouch] if crouch else [])])
+        warnings = check_robot(qpgait.load_robot(str(out))).warnings
+        assert any("LAnklePitch" in w and "--crouch" in w for w in warnings) == warned
+    for name in ("paper24", "talos", "g1"):
+        assert not any("swing ankle" in w for w in check_robot(qpgait.load_robot(name)).warnings)

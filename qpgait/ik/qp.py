@@ -14,6 +14,7 @@ Whatever the backend's tolerance, the caller projects ``q + Δq`` onto the joint
 from __future__ import annotations
 
 import logging
+import signal
 from abc import ABC, abstractmethod
 
 import numpy as np
@@ -224,21 +225,20 @@ class QpsolversBackend(QPBackend):
 
             H = sp.csc_matrix(H)
         p = problem.J_eq.shape[0]
-        x = self._qps.solve_qp(
-            H,
-            g,
-            None,
-            None,
-            problem.J_eq if p else None,
-            problem.e_eq if p else None,
-            problem.lb,
-            problem.ub,
-            solver=self.solver,
-            **self.options,
+        qp = self._qps.Problem(
+            H, g, None, None, problem.J_eq if p else None, problem.e_eq if p else None, problem.lb, problem.ub
         )
-        if x is None:
-            raise _fail(self.name, problem, None, "no solution returned")
-        return np.asarray(x)
+        sol = self._qps.solve_problem(qp, solver=self.solver, **self.options)
+        if sol.x is None or not sol.found:
+            info = (getattr(sol, "extras", None) or {}).get("info")
+            status = str(getattr(info, "status", "") or "")
+            if "interrupt" in status.lower():  # OSQP catches Ctrl-C itself and returns: pass it on
+                from qpgait.interrupts import Interrupted
+
+                raise Interrupted(signal.SIGINT)
+            why = "no solution returned" + (f" ({status})" if status else "")
+            raise _fail(self.name, problem, None, why)
+        return np.asarray(sol.x)
 
 
 class BoxFirstBackend(QPBackend):

@@ -186,6 +186,7 @@ def check_robot(robot: Robot) -> CheckReport:
     rep.warnings += _effort_warnings(robot)
     rep.warnings += _mimic_warnings(robot)
     rep.warnings += _inertia_warnings(robot)
+    rep.warnings += _ankle_warnings(robot, data)
     return rep
 
 
@@ -261,6 +262,44 @@ def _frame_axis_warnings(robot: Robot, data: pin.Data) -> list[str]:
                     f"frame {name} ({key}): its limbs ({', '.join(limb_keys)}) cannot move it in some "
                     "direction at "
                     f"home (smallest singular value {low:.4f} m/rad); its position task will not converge"
+                )
+    return out
+
+
+#: an ankle pitch joint this close to a limit at home [rad] leaves a walk no room: the swing ankle
+#: bends about as much again as the leg swings (Romeo drafted with the default crouch: 0.18 rad)
+ANKLE_ROOM = 0.25
+
+
+def _ankle_warnings(robot: Robot, data: pin.Data) -> list[str]:
+    """An ankle pitch joint (of the leg's last two, the one whose axis is along the line between
+    the soles) within :data:`ANKLE_ROOM` of a limit at home."""
+    model = robot.model
+    feet = [data.oMf[robot.frame_ids[f"{side}_foot"]].translation for side in ("left", "right")]
+    lateral = feet[0] - feet[1]
+    norm = float(np.linalg.norm(lateral))
+    if norm < 1e-6:
+        return []
+    lateral /= norm
+    out = []
+    for side in ("left", "right"):
+        for jn in robot.limbs[f"{side}_leg"][-2:]:
+            jid = model.getJointId(jn)
+            if model.joints[jid].nv != 1:
+                continue
+            S = np.asarray(data.joints[jid].S).reshape(6, -1)
+            axis = data.oMi[jid].rotation @ S[3:, 0]
+            if np.linalg.norm(axis) < 0.5 or abs(axis @ lateral) < 0.9:  # a prismatic or a roll joint
+                continue
+            i = robot.joint_names.index(jn)
+            lo, hi, v = robot.q_min[i], robot.q_max[i], robot.q_home[i]
+            room = min(v - lo, hi - v)
+            if room < ANKLE_ROOM:
+                which, limit = ("lower", lo) if v - lo < hi - v else ("upper", hi)
+                out.append(
+                    f"home {jn} = {v:+.3f} rad is {room:.3f} rad from its {which} limit ({limit:+.3f}): "
+                    "a walk bends the swing ankle about as much again and will reach it; draft with a "
+                    "smaller --crouch (or shorter, slower steps)"
                 )
     return out
 

@@ -42,8 +42,9 @@ def example_robot_data_dir() -> Path | None:
         path = Path(example_robot_data.EXAMPLE_ROBOT_DATA_MODEL_DIR)
         if path.is_dir():
             return path
-    except (ImportError, AttributeError):
-        pass
+    except (ImportError, AttributeError) as exc:
+        if isinstance(exc.__cause__, KeyboardInterrupt):  # a signal during the import: not a missing module
+            raise exc.__cause__ from None
     return None
 
 

@@ -290,7 +290,11 @@ def _run_into(out: OutputDir, scenario, args: argparse.Namespace, guard: SignalG
         tracker = _Tracker(progress)
         result = execute(setup, progress=tracker)
         guard.hold()  # from here on signals are recorded: the files are written, marked stopped
-    except KeyboardInterrupt as exc:
+    except BaseException as exc:
+        # a signal: the Interrupted, or what C code it was raised in made of it (numpy's comparison
+        # raised a TypeError, an extension's initialisation an ImportError); anything else goes on
+        if not isinstance(exc, KeyboardInterrupt) and not (isinstance(exc, Exception) and guard.received):
+            raise
         guard.hold()
         if result is None and tracker is not None and tracker.records:
             result = tracker.result(setup)  # the signal came after the knot loop

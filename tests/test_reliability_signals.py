@@ -192,3 +192,26 @@ def test_summary_is_valid_json_whenever_present(tmp_path, long_scenario):
     assert check_outcome(signal.SIGTERM, proc.returncode, proc.stderr, out) == "writing"
     s = json.loads((out / "summary.json").read_text())
     assert s["figures"].startswith("not drawn")
+
+
+def test_a_signal_that_c_code_turned_into_another_error_is_still_the_signal(tmp_path, long_scenario):
+    """A SIGTERM raised inside numpy's comparison of structured arrays came back as a TypeError
+    (seen in the random-moment test, during the second stage's support polygons): once a signal
+    came, the run treats the error as the signal: exit 143, one line, the walk written."""
+    out = tmp_path / "out"
+    code = (
+        "import signal, sys\n"
+        "import qpgait.interrupts as i, qpgait.dynamics.balance as b\n"
+        "def hull(points):\n"
+        "    i.current.received = signal.SIGTERM  # (what the handler records before it raises)\n"
+        "    raise TypeError('Cannot compare structured arrays unless they have a common dtype')\n"
+        "b._hull = hull\n"
+        "from qpgait.cli import main\n"
+        "sys.exit(main(sys.argv[1:]))\n"
+    )
+    argv = [sys.executable, "-c", code, "run", str(long_scenario), "--out", str(out), "--quiet"]
+    proc = subprocess.run(argv, capture_output=True, text=True, env=_env(), timeout=120)
+    assert proc.returncode == 143, proc.stderr
+    assert "Traceback" not in proc.stderr
+    s = assert_consistent(out)
+    assert s["stopped"] == "terminated" and s["signal"] == "SIGTERM" and s["knots_solved"] > 0

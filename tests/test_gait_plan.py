@@ -363,3 +363,17 @@ def test_knot_arrays_are_read_only(chapter):
     for arr in (k.T_world_swing, k.T_world_stance, k.T_stance_swing, k.p_world_com, k.R_world_base):
         with pytest.raises(ValueError):
             arr[0] = 0.0
+
+
+def test_hold_knots_past_the_lift_off_warn_with_the_largest_that_fits(caplog):
+    """A review scaled hold_knots with the leg (Talos: 9) and got the warning without a way out:
+    it now says the largest that keeps the holds inside the double support."""
+    import logging
+
+    from qpgait.scenario import load_scenario, prepare_run
+
+    sc = load_scenario("scenarios/talos_walk.yaml")
+    sc = sc.model_copy(update={"gait": sc.gait.model_copy(update={"hold_knots": 9})})
+    with caplog.at_level(logging.WARNING, logger="qpgait.gait.plan"):
+        prepare_run(sc, max_steps=1)
+    assert "hold_knots <= 7 keeps the holds inside the double support" in caplog.text

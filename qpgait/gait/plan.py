@@ -17,6 +17,7 @@ knot comes from the preview-control trajectory (exact between its samples), plus
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
 
@@ -437,10 +438,11 @@ def build_gait_plan(
     if hold * spacing > params.double_support / 2 + 1e-9:
         log.warning(
             "hold_knots=%d at %.4f s spacing reach past the lift-off (half DS %.4f s): the swing "
-            "foot jumps at the first moving knot",
+            "foot jumps at the first moving knot; hold_knots <= %d keeps the holds inside the double support",
             hold,
             spacing,
             params.double_support / 2,
+            int(math.floor(params.double_support / 2 / spacing + 1e-9)),
         )
     swing_plans = [SwingPlan(s, params.lift, float(tension), swing_timing) for s in footsteps.steps]
     knots: list[Knot] = []

@@ -335,7 +335,7 @@ def test_default_command_limits_scale_with_the_leg():
     its leg per step by default, so the walker's IK keeps up (a review found 31 mm IK errors and a
     fall on paper24 with the former fixed 0.3 m)."""
     from qpgait.online import CommandLimits
-    from qpgait.online.sim_cli import ik_miss
+    from qpgait.online.cli import ik_miss
 
     for name in ("scenarios/paper24.yaml", "scenarios/g1_walk.yaml"):
         walker, setup = Walker.from_scenario(name)

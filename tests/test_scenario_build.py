@@ -173,7 +173,6 @@ def test_a_walk_with_failed_knots_says_the_second_stage_was_not_applied(tmp_path
     path = tmp_path / "fast.yaml"
     path.write_text(doc)
     res = execute(prepare_run(load_scenario(path)))
-    if not res.failed_knots:
-        pytest.skip("no failed knots on this install: nothing to check")
+    assert res.failed_knots  # (the knee's velocity bound: the premise of the test)
     assert res.second_stage_note and "not applied" in res.second_stage_note
     assert res.summary()["second_stage_note"] == res.second_stage_note

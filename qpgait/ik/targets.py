@@ -109,7 +109,7 @@ class Targets:
         # (a mapping proxy cannot be pickled or deep-copied: rebuild from plain dictionaries,
         # without checking again what was checked, or made by the knot loop, already)
         fields = (self.R_world_base, self.T_world_swing, self.p_world_com, dict(self.points), self.q_posture)
-        return (_rebuild, (type(self), *fields, dict(self.frames)))
+        return (type(self)._owned, (*fields, dict(self.frames)))
 
     @classmethod
     def _owned(
@@ -119,9 +119,11 @@ class Targets:
         p_world_com: np.ndarray,
         points: dict[str, np.ndarray],
         q_posture: np.ndarray | None = None,
+        frames: dict[str, np.ndarray] | None = None,
     ) -> Targets:
         """Targets from float64 arrays of the right shapes that nothing else refers to (the
-        knot loops' fresh results): made read-only in place instead of copied and checked."""
+        knot loops' fresh results, an unpickled copy's): made read-only in place instead of
+        copied and checked."""
         obj = object.__new__(cls)
         for name, value in (
             ("R_world_base", R_world_base),
@@ -132,29 +134,14 @@ class Targets:
             if value is not None:
                 value.flags.writeable = False
             object.__setattr__(obj, name, value)
-        for v in points.values():
-            v.flags.writeable = False
+        for table in (points, frames or {}):
+            for v in table.values():
+                v.flags.writeable = False
         object.__setattr__(obj, "points", MappingProxyType(points))
-        object.__setattr__(obj, "frames", _NO_FRAMES)
+        object.__setattr__(obj, "frames", MappingProxyType(frames) if frames else _NO_FRAMES)
         return obj
 
     def replace(self, **changes) -> Targets:
         """A copy with some targets changed (the others shared: they are read-only)."""
         return dataclasses.replace(self, **changes)
 
-
-def _rebuild(cls, R_world_base, T_world_swing, p_world_com, points, q_posture, frames) -> Targets:
-    """A copy of a :class:`Targets` (of class ``cls``) from its fields, as unpickling gives them:
-    read-only arrays, mapping proxies, no checks."""
-    obj = object.__new__(cls)
-    for name, value in (("R_world_base", R_world_base), ("T_world_swing", T_world_swing),
-                        ("p_world_com", p_world_com), ("q_posture", q_posture)):  # fmt: skip
-        if value is not None:
-            value.flags.writeable = False
-        object.__setattr__(obj, name, value)
-    for table in (points, frames):
-        for v in table.values():
-            v.flags.writeable = False
-    object.__setattr__(obj, "points", MappingProxyType(points))
-    object.__setattr__(obj, "frames", MappingProxyType(frames) if frames else _NO_FRAMES)
-    return obj

@@ -20,6 +20,21 @@ from qpgait.errors import InputError
 
 STREAM_FILES = ("stream.csv", "latency.json", "stream.png")
 
+#: the walker's IK error over this many times its tolerance means its targets were out of reach
+IK_MISS_FACTOR = 5.0
+
+
+def ik_miss(online: dict) -> str:
+    """``the walker's IK missed its targets by up to X mm ...`` when its largest error is over
+    :data:`IK_MISS_FACTOR` times the tolerance (commands the robot cannot follow), else ``""``."""
+    err, tol = online.get("ik_error_max_m"), online.get("ik_tolerance_m")
+    if not isinstance(err, (int, float)) or not isinstance(tol, (int, float)) or err <= IK_MISS_FACTOR * tol:
+        return ""
+    return (
+        f"the walker's IK missed its targets by up to {1e3 * err:.1f} mm (tolerance {1e3 * tol:.1f} mm): "
+        "commands beyond what the robot can follow, or tighter CommandLimits needed"
+    )
+
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
     """Register ``stream`` on the ``qpgait`` sub-command parser."""
@@ -90,8 +105,6 @@ def cmd_stream(args: argparse.Namespace) -> int:
         f"max {1e6 * t['max_s']:.0f} us; replan p50 {1e6 * (r['p50_s'] or 0.0):.0f} us "
         f"({r['count']}); worst IK error {1e3 * worst:.3f} mm; results in {out_path}"
     )
-    from qpgait.online.sim_cli import ik_miss
-
     miss = ik_miss({"ik_error_max_m": worst, "ik_tolerance_m": walker.settings.tolerance_m})
     if miss:
         print(f"WARNING: {miss}")

@@ -62,6 +62,8 @@ class Command:
 #: the default largest advance per step, as a fraction of the leg length (hip to sole, legs
 #: straight): a quarter of the leg, the longest steps the shipped robots' plans keep balanced
 STEP_LENGTH_PER_LEG = 0.25
+#: ... and the largest sideways advance, as a fraction of the step width
+LATERAL_PER_STEP_WIDTH = 0.3
 
 
 @dataclass(frozen=True)
@@ -93,7 +95,7 @@ class CommandLimits:
     @classmethod
     def for_robot(cls, leg_length: float, step_width: float) -> CommandLimits:
         """The default limits of a robot with this leg length and step width [m]."""
-        return cls(step_length=STEP_LENGTH_PER_LEG * leg_length, lateral=0.3 * step_width)
+        return cls(step_length=STEP_LENGTH_PER_LEG * leg_length, lateral=LATERAL_PER_STEP_WIDTH * step_width)
 
 
 @dataclass
@@ -126,7 +128,7 @@ class RollingPlan:
         limits: CommandLimits | None = None,
     ) -> None:
         self.params = params
-        self.limits = limits or CommandLimits(lateral=0.3 * params.step_width)
+        self.limits = limits or CommandLimits(lateral=LATERAL_PER_STEP_WIDTH * params.step_width)
         self.zmp_offset = np.asarray(zmp_offset, dtype=float).reshape(2)
         self.feet = {"left": left0, "right": right0}  # after the committed steps
         self.planned: list[_Planned] = []

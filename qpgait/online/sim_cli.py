@@ -14,6 +14,7 @@ import argparse
 from pathlib import Path
 
 from qpgait.errors import InputError
+from qpgait.online.cli import ik_miss
 from qpgait.sim.cli import fall_head
 
 EXIT_UPRIGHT, EXIT_FALLEN = 0, 1
@@ -84,22 +85,6 @@ def _settings(args: argparse.Namespace):
         settings = replace(settings, walker=WalkerSettings(mode=args.mode))
     changes = {k: getattr(args, k) for k in ("settle", "hold") if getattr(args, k) is not None}
     return replace(settings, **changes) if changes else settings
-
-
-#: the walker's IK error over this many times its tolerance means its targets were out of reach
-IK_MISS_FACTOR = 5.0
-
-
-def ik_miss(online: dict) -> str:
-    """``the walker's IK missed its targets by up to X mm ...`` when its largest error is over
-    :data:`IK_MISS_FACTOR` times the tolerance (commands the robot cannot follow), else ``""``."""
-    err, tol = online.get("ik_error_max_m"), online.get("ik_tolerance_m")
-    if not isinstance(err, (int, float)) or not isinstance(tol, (int, float)) or err <= IK_MISS_FACTOR * tol:
-        return ""
-    return (
-        f"the walker's IK missed its targets by up to {1e3 * err:.1f} mm (tolerance {1e3 * tol:.1f} mm): "
-        "commands beyond what the robot can follow, or tighter CommandLimits needed"
-    )
 
 
 def verdict_line(metrics: dict, out: Path) -> str:

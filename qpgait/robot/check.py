@@ -184,8 +184,10 @@ def check_robot(robot: Robot) -> CheckReport:
     rep.warnings += _limit_warnings(robot)
     rep.warnings += _knee_warnings(robot, data)
     rep.warnings += _effort_warnings(robot)
-    rep.warnings += _mimic_warnings(robot)
-    rep.warnings += _inertia_warnings(robot)
+    urdf = _urdf_root(robot)
+    if urdf is not None:
+        rep.warnings += _mimic_warnings(robot, urdf)
+        rep.warnings += _inertia_warnings(urdf)
     rep.warnings += _ankle_warnings(robot, data)
     return rep
 
@@ -361,13 +363,17 @@ def _effort_warnings(robot: Robot) -> list[str]:
     return out
 
 
-def _mimic_warnings(robot: Robot) -> list[str]:
+def _urdf_root(robot: Robot):
+    """The robot's URDF as an XML tree (its root element), or None if it cannot be read again."""
     import xml.etree.ElementTree as ET
 
     try:
-        root = ET.parse(robot.urdf_path).getroot()
+        return ET.parse(robot.urdf_path).getroot()
     except (ET.ParseError, OSError):
-        return []
+        return None
+
+
+def _mimic_warnings(robot: Robot, root) -> list[str]:
     mimic = {
         j.get("name"): j.find("mimic").get("joint") for j in root.iter("joint") if j.find("mimic") is not None
     }
@@ -397,16 +403,10 @@ def format_report(report: CheckReport, source: str) -> str:
     return "\n".join(lines)
 
 
-def _inertia_warnings(robot: Robot) -> list[str]:
+def _inertia_warnings(root) -> list[str]:
     """Links whose URDF inertia tensor has a negative principal moment (with a positive mass):
     pinocchio loads them, MuJoCo refuses the model (``qpgait simulate``: "inertia must have
     positive eigenvalues")."""
-    import xml.etree.ElementTree as ET
-
-    try:
-        root = ET.parse(robot.urdf_path).getroot()
-    except (ET.ParseError, OSError):
-        return []
     bad = []
     for link in root.iter("link"):
         inertial = link.find("inertial")

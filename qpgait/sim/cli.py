@@ -104,7 +104,6 @@ def _out_dir(args: argparse.Namespace) -> Path:
 #: a replay whose servos sat on their effort limit this fraction of the time or more says so (an
 #: upright one is then called marginal)
 SATURATION_MARGINAL = 0.01
-SATURATION_NOTE = SATURATION_MARGINAL
 #: time steps above this [s] are the ones a saturated servo loop may be an artefact of
 SHORT_TIMESTEP = 2.5e-4
 
@@ -149,7 +148,7 @@ def fall_head(m: dict) -> str:
         track_txt = f", joint tracking error up to {1e3 * track:.0f} mrad" if track else ""
         return f"UPRIGHT, marginal ({_saturation(m)}{track_txt}{_shorter_step_advice(m)})"
     head = f"FALLEN at t = {m['fall_time_s']:.2f} s ({m['fall_reason']}"
-    if saturated >= SATURATION_NOTE:
+    if saturated >= SATURATION_MARGINAL:
         head += f"; {_saturation(m)}{_shorter_step_advice(m)}"
     return head + ")"
 

@@ -4,9 +4,13 @@ Exit status: 0 every knot met the tolerance; 1 some knots failed (results writte
 (handled by :func:`qpgait.cli.main`), including an unusable output directory; 130 / 143 stopped by
 SIGINT (Ctrl-C) / SIGTERM (what was solved is written, marked stopped).
 
-The output directory is checked, created and locked before anything is planned; a previous run's
-files there are removed before the new ones are written, each file is renamed into place when
-complete, and ``summary.json`` comes last, listing the files beside it.
+The output directory is checked, created and locked before anything is planned (a non-empty
+directory that is not a qpgait output, a result file there that is a directory, or the scenario
+file being one of the files a run replaces are refused: exit 2). The new run's files are written
+into a staging directory inside it and replace the previous run's files as a whole at the end
+(:class:`qpgait.outdir.ResultSet`); ``summary.json`` lists the files beside it. A run stopped by a
+signal writes what it solved that way, marked stopped; a failure while writing (a full disk) leaves
+the previous run as it was.
 """
 
 from __future__ import annotations
@@ -20,9 +24,9 @@ from typing import TextIO
 from qpgait import interrupts
 from qpgait.errors import InputError
 from qpgait.interrupts import SignalGuard
-from qpgait.outdir import OutputDir, default_run_dir
+from qpgait.outdir import WRITE_ERRNOS, OutputDir, default_run_dir
 from qpgait.scenario.build import JACOBIANS, RunSetup, _load_stack, execute, prepare_run
-from qpgait.scenario.outputs import RunWriter, distance_walked
+from qpgait.scenario.outputs import RunWriter, distance_walked, run_file_names
 from qpgait.scenario.schema import load_scenario
 from qpgait.walk import KnotRecord, WalkResult
 
@@ -265,7 +269,9 @@ def cmd_run(args: argparse.Namespace) -> int:
     if args.strict:
         scenario = scenario.model_copy(update={"strict": True})  # keeps its source file
     path, label = _out_dir(args, scenario)
-    out = OutputDir(path, label=label)  # checked here, created and locked before any work
+    # checked here (and the scenario file not one of the files it replaces), created and locked
+    # before any work
+    out = OutputDir(path, label=label, replaces=run_file_names(), inputs={"SCENARIO": args.scenario})
     try:
         out.open()
         return _run_into(out, scenario, args, guard)
@@ -321,43 +327,8 @@ def _run_into(out: OutputDir, scenario, args: argparse.Namespace, guard: SignalG
         return True
 
     signalled()
-    writer.clear()
-    writer.write_data()
-    figures = scenario.output.figures and not args.no_figures
-    if not figures:
-        writer.figures = "not drawn (figures off)"
-    elif signalled():
-        writer.figures = f"not drawn ({result.stopped})"
-    else:
-        guard.resume()  # drawing takes a while: a signal now stops it (the figures done stay)
-        failure = None
-        try:
-            writer.write_figures()
-        except KeyboardInterrupt:
-            result.stopped = result.stopped or "interrupted"
-        except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn never costs the data
-            failure = f"{type(exc).__name__}: {exc}"
-        finally:
-            guard.hold()
-        if signalled():  # (an interrupted matplotlib may also fail with its own error)
-            writer.figures = f"partial ({result.stopped})"
-        elif failure is not None:
-            writer.figures = f"partial (failed: {failure})"
-            print(f"qpgait: warning: figures not all drawn: {failure}", file=sys.stderr)
-    signalled()
-    writer.write_summary()
-    if args.html and writer.signal is None:
-        guard.resume()
-        try:
-            html = _write_html(out.path)
-        except KeyboardInterrupt:
-            result.stopped, html = result.stopped or "interrupted", None
-        finally:
-            guard.hold()
-        if html is not None:
-            writer.add_file(html)
-        signalled()
-        writer.write_summary()
+    with out.replacing():  # the new run replaces the previous one as a whole, at the end
+        _write_run(writer, scenario, args, guard, result, signalled)
     # The exit status follows what summary.json says: a signal after its last write comes after
     # the end of the run (everything is written) and changes nothing.
     stopped_by = signal.Signals[writer.written_signal] if writer.written_signal else None
@@ -374,21 +345,65 @@ def _run_into(out: OutputDir, scenario, args: argparse.Namespace, guard: SignalG
     return EXIT_OK if result.ok else EXIT_FAILED
 
 
-def _write_html(out_dir: Path) -> Path | None:
+def _write_run(writer: RunWriter, scenario, args: argparse.Namespace, guard: SignalGuard, result,
+               signalled) -> None:
+    """Write the run's files into the open result set of ``writer.out`` (signals held)."""
+    out = writer.out
+    writer.write_data()
+    figures = scenario.output.figures and not args.no_figures
+    if not figures:
+        writer.figures = "not drawn (figures off)"
+    elif signalled():
+        writer.figures = f"not drawn ({result.stopped})"
+    else:
+        guard.resume()  # drawing takes a while: a signal now stops it (the figures done stay)
+        failure = None
+        try:
+            writer.write_figures()
+        except KeyboardInterrupt:
+            result.stopped = result.stopped or "interrupted"
+        except Exception as exc:  # noqa: BLE001 - a figure that cannot be drawn never costs the data
+            if isinstance(exc, OSError) and exc.errno in WRITE_ERRNOS:
+                raise  # (a full disk: the whole set is abandoned, the previous run kept)
+            failure = f"{type(exc).__name__}: {exc}"
+        finally:
+            guard.hold()
+        if signalled():  # (an interrupted matplotlib may also fail with its own error)
+            writer.figures = f"partial ({result.stopped})"
+        elif failure is not None:
+            writer.figures = f"partial (failed: {failure})"
+            print(f"qpgait: warning: figures not all drawn: {failure}", file=sys.stderr)
+    signalled()
+    writer.write_summary()
+    if args.html and writer.signal is None:
+        guard.resume()
+        try:
+            html = _write_html(out.work, out.path)
+        except KeyboardInterrupt:
+            result.stopped, html = result.stopped or "interrupted", None
+        finally:
+            guard.hold()
+        if html is not None:
+            writer.add_file(html)
+        signalled()
+        writer.write_summary()
+
+
+def _write_html(run_dir: Path, final_dir: Path) -> Path | None:
     """The viewer page of the run (``walk.html``), or None when it cannot be made."""
     try:
         from qpgait import viewer
     except ImportError:
         print(
             "qpgait: --html: the 3-D viewer (qpgait.viewer) is not available in this install; "
-            f"the results are in {out_dir}",
+            f"the results are in {final_dir}",
             file=sys.stderr,
         )
         return None
     try:
-        path = viewer.write_html(out_dir)
+        path = viewer.write_html(run_dir, title_name=final_dir.name)
     except InputError as exc:  # e.g. meshcat missing: the run's results stand
         print(f"qpgait: --html: {exc}", file=sys.stderr)
         return None
-    print(f"viewer: {path}")
+    print(f"viewer: {final_dir / path.name}")
     return path

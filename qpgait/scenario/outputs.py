@@ -382,9 +382,10 @@ def run_file_names() -> list[str]:
 class RunWriter:
     """Writes a run's files into a locked :class:`~qpgait.outdir.OutputDir`, summary last.
 
-    ``summary.json`` always describes the files beside it: :meth:`clear` removes the previous
-    run's files (its summary first); each file is written to a temporary name and renamed into
-    place; :meth:`write_summary` lists the files written (with the row counts of the CSVs, equal to
+    ``summary.json`` always describes the files beside it: the files are written where the
+    directory writes now (:attr:`~qpgait.outdir.OutputDir.work`: the staging directory of its open
+    result set, which replaces the previous run's files as a whole when committed); each file is
+    written to a temporary name and renamed into place; :meth:`write_summary` lists the files written (with the row counts of the CSVs, equal to
     ``knots_solved`` for ``knots.csv`` and ``joints.csv``) and says whether the run is complete.
 
     Args:
@@ -406,7 +407,7 @@ class RunWriter:
 
     def write_data(self) -> list[Path]:
         """``knots.csv``, ``joints.csv``, ``updates.csv`` and ``plan.json``."""
-        out, setup, result = self.out.path, self.setup, self.result
+        out, setup, result = self.out.work, self.setup, self.result
         n = len(result.knots)
         paths = [_write_csv(out / "knots.csv", _knot_header(result), knot_rows(result))]
         self.files["knots.csv"] = n
@@ -437,12 +438,12 @@ class RunWriter:
         self.figures = "partial"
         paths: list[Path] = []
         try:
-            write_run_figures(self.result, self.setup.plan, self.out.path, written=paths)
+            write_run_figures(self.result, self.setup.plan, self.out.work, written=paths)
             if self.result.balance_report is not None:
                 from qpgait.dynamics.outputs import BALANCE_FIGURE, plot_balance
 
                 title = f"{self.setup.name}: ZMP in the support polygon"
-                report, target = self.result.balance_report, self.out.path / BALANCE_FIGURE
+                report, target = self.result.balance_report, self.out.work / BALANCE_FIGURE
                 paths.append(plot_balance(report, target, title=title))
         finally:
             for p in paths:
@@ -460,7 +461,7 @@ class RunWriter:
         doc["figures"] = self.figures
         doc["signal"] = self.signal
         doc["files"] = dict(self.files)
-        path = _write_json(self.out.path / SUMMARY_FILE, doc)
+        path = _write_json(self.out.work / SUMMARY_FILE, doc)
         self.written_signal = self.signal
         return path
 
@@ -470,8 +471,8 @@ def write_outputs(
 ) -> list[Path]:
     """Write every output file of a run into ``out_dir`` (created if needed), ``summary.json`` last.
 
-    A previous run's files in that directory are removed first; every file is written to a
-    temporary name and renamed into place; the directory is locked while it is written.
+    The new files replace a previous run's in that directory as a whole, at the end
+    (:class:`~qpgait.outdir.ResultSet`); the directory is locked while it is written.
 
     Args:
         setup: the run setup.
@@ -487,13 +488,18 @@ def write_outputs(
     """
     if isinstance(out_dir, OutputDir):
         return _write_all(setup, result, out_dir, figures)
-    with OutputDir(out_dir) as out:
+    with OutputDir(out_dir, replaces=run_file_names()) as out:
         return _write_all(setup, result, out, figures)
 
 
 def _write_all(setup: RunSetup, result: WalkResult, out: OutputDir, figures: bool) -> list[Path]:
+    with out.replacing(run_file_names()):
+        paths = _write_set(setup, result, out, figures)
+    return [out.path / p.name for p in paths]
+
+
+def _write_set(setup: RunSetup, result: WalkResult, out: OutputDir, figures: bool) -> list[Path]:
     writer = RunWriter(setup, result, out)
-    writer.clear()
     written = writer.write_data()
     if figures:
         try:
@@ -502,6 +508,8 @@ def _write_all(setup: RunSetup, result: WalkResult, out: OutputDir, figures: boo
             if isinstance(exc, KeyboardInterrupt):
                 result.stopped = result.stopped or "interrupted"
             writer.write_summary()
+            if out.result_set is not None:
+                out.result_set.complete = True  # an interrupt: the partial set replaces the old one
             raise
     else:
         writer.figures = "not drawn (figures off)"

@@ -33,7 +33,11 @@ def _load_robot(run: RunData):
 
 
 def write_html(
-    run_dir: str | Path, out: str | Path | None = None, *, max_triangles: int = DEFAULT_MAX_TRIANGLES
+    run_dir: str | Path,
+    out: str | Path | None = None,
+    *,
+    max_triangles: int = DEFAULT_MAX_TRIANGLES,
+    title_name: str | None = None,
 ) -> Path:
     """Write the 3D animation of a solved walk as one self-contained HTML file.
 
@@ -42,6 +46,8 @@ def write_html(
             ``knots.csv`` used when present).
         out: output file; default ``run_dir / "walk.html"``. A directory means ``out / "walk.html"``.
         max_triangles: triangle budget for the robot's meshes (0: keep every triangle).
+        title_name: the run's name in the page title (default: ``run_dir``'s name; ``qpgait run
+            --html`` passes its output directory's, the page being made in its staging directory).
 
     Returns:
         The path of the written file.
@@ -85,7 +91,7 @@ def write_html(
         "triangles": visuals.triangles_out,
     }
     text = render_page(
-        title=f"qpgait · {robot.name} · {run.run_dir.name}",
+        title=f"qpgait · {robot.name} · {title_name or run.run_dir.name}",
         subtitle=subtitle,
         commands=scene.commands,
         meta=meta,

@@ -118,13 +118,27 @@ def _main(argv: Sequence[str] | None) -> int:
         print(f"qpgait: internal error: {_one_line(str(exc))}", file=sys.stderr)
         return INTERNAL_ERROR
     except BrokenPipeError:  # e.g. `qpgait run ... | head -1`: the reader went away
-        with contextlib.suppress(OSError):
-            sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keeps the interpreter's flush quiet
-        return 141
+        return _broken_pipe()
+    except OSError as exc:
+        from qpgait.outdir import WRITE_ERRNOS, write_error
+
+        if exc.errno not in WRITE_ERRNOS:
+            raise
+        # a write that failed (a full disk, a read-only or failing filesystem) where no writer said
+        # more (e.g. a sweep's journal): one line; what was written before it stays
+        print(f"qpgait: error: {_one_line(str(write_error(exc, kept='what was written before it is kept')))}",
+              file=sys.stderr)
+        return 2
     except (MemoryError, RecursionError) as exc:
         what = "out of memory" if isinstance(exc, MemoryError) else "input nested too deeply"
         print(f"qpgait: error: {what} ({type(exc).__name__}); the input is too large", file=sys.stderr)
         return 2
+
+
+def _broken_pipe() -> int:
+    with contextlib.suppress(OSError):
+        sys.stdout = open(os.devnull, "w")  # noqa: SIM115 - keeps the interpreter's flush quiet
+    return 141
 
 
 def _one_line(text: str, limit: int = 2000) -> str:

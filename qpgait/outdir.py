@@ -33,6 +33,7 @@ from __future__ import annotations
 import contextlib
 import errno
 import hashlib
+import json
 import logging
 import os
 import re
@@ -40,7 +41,6 @@ import secrets
 import shutil
 import socket
 import stat
-import json
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -378,6 +378,11 @@ class OutputDir:
         path: the directory (created with its parents if needed).
         what, label: for messages.
 
+    Before anything is created, a non-empty directory that is not a qpgait output is refused
+    (unless ``foreign_ok``: e.g. ``simulate`` writing into the run directory it reads), and so are
+    the files of ``replaces`` (names) and ``patterns`` (globs) that are directories or not regular
+    files, and ``inputs`` that are among them (:meth:`check_inputs`).
+
     Use as a context manager, or call :meth:`open` and :meth:`close`::
 
         with OutputDir("runs/x") as out:
@@ -394,6 +399,7 @@ class OutputDir:
         replaces: Iterable[str] = (),
         patterns: Iterable[str] = (),
         inputs: dict[str, str | Path | None] | None = None,
+        foreign_ok: bool = False,
     ):
         self.path = check_output_path(path, what=what, label=label)
         self.what, self.label = what, label
@@ -404,7 +410,8 @@ class OutputDir:
         self.lock_path = self.path / LOCK_NAME
         self.result_set: ResultSet | None = None
         if os.path.isdir(self.path):
-            self.check_foreign()
+            if not foreign_ok:
+                self.check_foreign()
             self.check_replaceable()
         self.check_inputs(inputs or {})
 

@@ -2,9 +2,12 @@
 
 Writes ``stream.csv`` (one row per control tick: time, phase, step, stance, IK error, updates,
 tick time, the CoM and swing targets, q), ``latency.json`` (per-tick and per-replan wall times:
-p50/p99/max) and ``stream.png``. Exit status 0; 1 when the walker's IK missed its targets by
-more than five times the tolerance (commands the robot cannot follow: a WARNING line says so); 2
-on bad input (one line on stderr, by :func:`qpgait.cli.main`).
+p50/p99/max) and ``stream.png``, as one set replacing a previous stream's at the end (a stream
+stopped by SIGINT / SIGTERM writes the ticks it made, ``latency.json`` saying ``stopped``, no
+figure, exit 130 / 143; one that fails leaves the previous stream as it was). Exit status 0; 1
+when the walker's IK missed its targets by more than five times the tolerance (commands the robot
+cannot follow: a WARNING line says so); 2 on bad input (one line on stderr, by
+:func:`qpgait.cli.main`).
 """
 
 from __future__ import annotations
@@ -12,6 +15,8 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import signal
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -72,6 +77,7 @@ def _settings(args: argparse.Namespace):
 
 def cmd_stream(args: argparse.Namespace) -> int:
     """Run ``qpgait stream``; returns the exit status."""
+    from qpgait import __version__, interrupts
     from qpgait.online import Walker
     from qpgait.online.commands import load_commands, play
     from qpgait.outdir import OutputDir, safe_component
@@ -80,22 +86,41 @@ def cmd_stream(args: argparse.Namespace) -> int:
     settings = _settings(args)
     script = load_commands(args.commands)
     scenario = load_scenario(args.scenario)
-    walker, setup = Walker.from_scenario(scenario, settings=settings)
     out_path = Path(args.out) if args.out else Path("runs") / f"{safe_component(scenario.name)}-stream"
-    with OutputDir(out_path) as out:
-        out.clear(STREAM_FILES)
-        rows: list = []
+    # checked before any work: not another program's folder, no result file a directory, neither
+    # input one of the files the stream replaces
+    out = OutputDir(out_path, replaces=STREAM_FILES, inputs={"--commands": args.commands,
+                                                               "SCENARIO": args.scenario})
+    walker, setup = Walker.from_scenario(scenario, settings=settings)
+    rows: list = []
+    stopped = None
 
-        def record(o) -> None:
-            tg = walker.last_targets
-            rows.append((o, tg.p_world_com.copy(), tg.T_world_swing[:3, 3].copy()))
+    def record(o) -> None:
+        tg = walker.last_targets
+        rows.append((o, tg.p_world_com.copy(), tg.T_world_swing[:3, 3].copy()))
 
-        outputs = play(walker, script, on_tick=record)
+    with out:
+        try:
+            outputs = play(walker, script, on_tick=record)
+        except KeyboardInterrupt as exc:  # the ticks done are written, as a whole new set
+            signum = getattr(exc, "signum", None) or (interrupts.current and interrupts.current.received)
+            stopped = interrupts.STOPPED.get(signum or signal.SIGINT, "interrupted")
+            if interrupts.current is not None:
+                interrupts.current.hold()
+            if not rows:
+                raise
+            outputs = [o for o, _, _ in rows]
         latency = stream_latency(walker)
-        out.write_text("stream.csv", stream_csv(setup.robot.joint_names, rows))
-        out.write_text("latency.json", json.dumps(latency, indent=2) + "\n")
-        if not args.no_figures:
-            stream_figure(out.path / "stream.png", walker, rows)
+        latency.update(qpgait=__version__, ticks=len(rows), stopped=stopped)
+        with out.replacing(first="latency.json"):
+            out.write_text("stream.csv", stream_csv(setup.robot.joint_names, rows))
+            out.write_text("latency.json", json.dumps(latency, indent=2) + "\n")
+            if not args.no_figures and stopped is None:
+                stream_figure(out.file("stream.png"), walker, rows)
+    if stopped is not None:
+        print(f"qpgait: {stopped}: {len(rows)} ticks ({outputs[-1].t:.2f} s) written to {out_path} "
+              f"(latency.json: \"stopped\": \"{stopped}\")", file=sys.stderr)
+        return interrupts.EXIT_STATUS.get(signum or signal.SIGINT, 130)
     t = latency["tick"]
     r = latency["replan"]
     worst = max((o.error_m for o in outputs if np.isfinite(o.error_m)), default=float("nan"))

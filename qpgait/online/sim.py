@@ -501,9 +501,10 @@ def _online_metrics(
     return out
 
 
-def write_online_outputs(result, out_dir: str | Path, *, figures: bool = True) -> list[Path]:
+def write_online_outputs(result, out_dir, *, figures: bool = True) -> list[Path]:
     """``sim.json``, ``sim.csv`` and ``sim.png`` of an online simulation, as the offline replay's
-    (:func:`qpgait.sim.write_sim_outputs`)."""
+    (:func:`qpgait.sim.write_sim_outputs`; ``out_dir`` a path or an opened
+    :class:`~qpgait.outdir.OutputDir`)."""
     from qpgait.sim.outputs import write_sim_outputs
 
     return write_sim_outputs(

@@ -123,7 +123,8 @@ def cmd_simulate_online(args: argparse.Namespace) -> int:
     from qpgait.online.sim import simulate_online, write_online_outputs
     from qpgait.outdir import OutputDir, safe_component
     from qpgait.scenario import load_scenario
-    from qpgait.sim import SIM_CSV, SIM_JSON, SIM_PNG, require_mujoco
+    from qpgait.sim import require_mujoco
+    from qpgait.sim.outputs import SIM_FILES
 
     require_mujoco()
     if args.commands is None:
@@ -132,9 +133,10 @@ def cmd_simulate_online(args: argparse.Namespace) -> int:
     script = load_commands(args.commands)
     scenario = load_scenario(args.run_dir)
     out_path = Path(args.out) if args.out else Path("runs") / f"{safe_component(scenario.name)}-sim-online"
-    with OutputDir(out_path) as out:
-        out.clear((SIM_JSON, SIM_CSV, SIM_PNG))
+    inputs = {"--commands": args.commands, "SCENARIO": args.run_dir}
+    out = OutputDir(out_path, replaces=SIM_FILES, inputs=inputs)
+    with out:  # (checked before any work; the replay's files replace the previous ones as a whole)
         result = simulate_online(scenario, script, settings)
-        write_online_outputs(result, out.path, figures=not args.no_figures)
+        write_online_outputs(result, out, figures=not args.no_figures)
     print(verdict_line(result.metrics, out_path))
     return EXIT_UPRIGHT if result.upright else EXIT_FALLEN

@@ -385,8 +385,9 @@ class RunWriter:
     ``summary.json`` always describes the files beside it: the files are written where the
     directory writes now (:attr:`~qpgait.outdir.OutputDir.work`: the staging directory of its open
     result set, which replaces the previous run's files as a whole when committed); each file is
-    written to a temporary name and renamed into place; :meth:`write_summary` lists the files written (with the row counts of the CSVs, equal to
-    ``knots_solved`` for ``knots.csv`` and ``joints.csv``) and says whether the run is complete.
+    written to a temporary name and renamed into place; :meth:`write_summary` lists the files
+    written (with the row counts of the CSVs, equal to ``knots_solved`` for ``knots.csv`` and
+    ``joints.csv``) and says whether the run is complete.
 
     Args:
         setup: the run setup.

@@ -15,6 +15,7 @@ one line on stderr, no ``sim.json`` (a fall always writes one).
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 from qpgait.errors import InputError
@@ -90,15 +91,14 @@ def _settings(args: argparse.Namespace):
     return replace(settings, **changes) if changes else settings
 
 
-def _out_dir(args: argparse.Namespace) -> Path:
+def _out_dir(args: argparse.Namespace):
+    """The output directory (checked before any work: see :class:`qpgait.outdir.OutputDir`)."""
+    from qpgait.outdir import OutputDir
+    from qpgait.sim.outputs import SIM_FILES
+
     out = Path(args.out) if args.out else Path(args.run_dir)
-    if out.exists() and not out.is_dir():
-        raise InputError("exists and is not a directory", source=str(out), field="--out")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise InputError(f"cannot create the output directory ({exc.strerror})", source=str(out)) from None
-    return out
+    own_run = out.is_dir() and os.path.samefile(out, args.run_dir)  # the run read (checked by the replay)
+    return OutputDir(out, replaces=SIM_FILES, foreign_ok=own_run)
 
 
 #: a replay whose servos sat on their effort limit this fraction of the time or more says so (an
@@ -195,9 +195,10 @@ def cmd_simulate(args: argparse.Namespace) -> int:
     if not Path(args.run_dir).is_dir():
         raise InputError("run directory not found", source=args.run_dir)
     out = _out_dir(args)
-    result = simulate_run(args.run_dir, settings)
-    write_sim_outputs(result, out, figures=not args.no_figures, record_period=settings.record_period)
-    line = verdict_line(result.metrics, out)
+    with out:
+        result = simulate_run(args.run_dir, settings)
+        write_sim_outputs(result, out, figures=not args.no_figures, record_period=settings.record_period)
+    line = verdict_line(result.metrics, out.path)
     if not result.upright and not settings.stabilizer.enabled:
         line += (
             "; this was the plan replayed open loop: --stabilizer closes a balance loop (DCM feedback "

@@ -6,7 +6,10 @@
 robot's joint order — the same columns as ``joints.csv`` after its metadata, so a viewer can play
 it the same way with a free base.
 
-Every file is written to a temporary name and renamed into place once complete.
+The three files are one result set (:class:`qpgait.outdir.ResultSet`): written into a staging
+directory and swapped in at the end as a whole, so a previous replay's files are never left beside
+new ones (``--no-figures`` leaves no old ``sim.png``), and a failure (a full disk) leaves the
+previous replay as it was.
 """
 
 from __future__ import annotations
@@ -15,27 +18,24 @@ import csv
 import io
 import json
 import logging
-import os
 from pathlib import Path
 
 import numpy as np
 
+from qpgait.outdir import OutputDir, atomic_path
 from qpgait.sim.replay import SimResult
 
 log = logging.getLogger(__name__)
 
 SIM_JSON, SIM_CSV, SIM_PNG = "sim.json", "sim.csv", "sim.png"
+#: The result set of a replay (replaced as a whole).
+SIM_FILES = (SIM_JSON, SIM_CSV, SIM_PNG)
 BASE_COLUMNS = ("base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy", "base_qz")
 
 
 def _atomic_write(path: Path, data: bytes) -> None:
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    try:
+    with atomic_path(path) as tmp:
         tmp.write_bytes(data)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def _json_safe(value):
@@ -66,15 +66,31 @@ def sim_csv_rows(result: SimResult, period: float) -> tuple[list[str], np.ndarra
 
 
 def write_sim_outputs(
-    result: SimResult, out_dir: str | Path, *, figures: bool = True, record_period: float | None = None
+    result: SimResult,
+    out_dir: str | Path | OutputDir,
+    *,
+    figures: bool = True,
+    record_period: float | None = None,
 ) -> list[Path]:
-    """Write ``sim.json``, ``sim.csv`` and (with ``figures``) ``sim.png`` into ``out_dir``.
+    """Write ``sim.json``, ``sim.csv`` and (with ``figures``) ``sim.png`` into ``out_dir``, as one
+    set replacing a previous replay's (see the module docstring).
+
+    Args:
+        out_dir: a path (checked, created and locked here) or an opened
+            :class:`~qpgait.outdir.OutputDir`.
 
     Returns:
         the paths written.
     """
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    if not isinstance(out_dir, OutputDir):
+        with OutputDir(out_dir, replaces=SIM_FILES) as out:
+            return write_sim_outputs(result, out, figures=figures, record_period=record_period)
+    with out_dir.replacing(SIM_FILES, first=SIM_JSON):
+        names = _write_set(result, out_dir.work, figures, record_period)
+    return [out_dir.path / n for n in names]
+
+
+def _write_set(result: SimResult, out: Path, figures: bool, record_period: float | None) -> list[str]:
     period = record_period or result.metrics.get("settings", {}).get("record_period_s", 0.01)
     paths = []
     doc = json.dumps(_json_safe(result.summary()), indent=2, allow_nan=False) + "\n"
@@ -91,7 +107,7 @@ def write_sim_outputs(
     if figures:
         paths.append(plot_sim(result, out / SIM_PNG))
     log.info("wrote %s", ", ".join(p.name for p in paths))
-    return paths
+    return [p.name for p in paths]
 
 
 def plot_sim(result: SimResult, path: str | Path) -> Path:
@@ -185,11 +201,6 @@ def plot_sim(result: SimResult, path: str | Path) -> Path:
         walked = f", walked {100 * ratio:.0f} % of the plan" if ratio is not None else ""
         fig.suptitle(f"{m['robot']} in MuJoCo {m['versions']['mujoco']}: {verdict}{walked}", fontsize=9)
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(f".{path.stem}.tmp-{os.getpid()}.png")
-        try:
+        with atomic_path(path) as tmp:
             fig.savefig(tmp, dpi=150)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
     return path

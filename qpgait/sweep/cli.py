@@ -222,7 +222,9 @@ def _report_only(spec, out: Path, figures: bool) -> int:
         raise InputError(
             f"{out} holds the results of another sweep ({previous.get('name')!r})", field="--out"
         )
-    with OutputDir(out) as d:
+    from qpgait.sweep.report import REPORT_FILES
+
+    with OutputDir(out, replaces=REPORT_FILES) as d:
         store = ResultsStore(d.path, columns_for(spec.param_types, spec.metrics), resume=True)
         from qpgait.sweep.metrics import feasible
 

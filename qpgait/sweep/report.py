@@ -443,11 +443,17 @@ def write_report(
     Returns:
         ``{"best": row or None, "front": [rows], "files": [names written]}``.
     """
+    from qpgait.outdir import ResultSet
+
+    # one set, replacing the previous report's files as a whole (never mixed with this one's; a
+    # failure, such as a full disk, leaves the previous report as it was)
+    with ResultSet(out_dir, REPORT_FILES, first="report.md") as rs:
+        return _write_report(spec, rows, rs.work, sessions, figures)
+
+
+def _write_report(spec: SweepSpec, rows: list[dict], out: Path, sessions, figures: bool) -> dict[str, Any]:
     from qpgait.outdir import atomic_write_text
 
-    out = Path(out_dir)
-    for name in REPORT_FILES:  # a previous report's files: never mixed with this one's
-        (out / name).unlink(missing_ok=True)
     feasible_rows = [r for r in rows if r.get("feasible")]
     obj = spec.objective.metric
     other = next((m for m in spec.pareto if m != obj), None)  # ties go to the other Pareto metric

@@ -7,6 +7,9 @@ same rows with their types; it is rewritten from all rows (to a temporary name, 
 place) every few seconds while the sweep runs and once at its end, so it is always a complete
 Parquet file, at most a few seconds behind the CSV.
 
+The journal is opened without following symbolic links (a ``results.csv`` that is a link, or not a
+regular file, is refused: exit 2): it is never appended to, or cut, through a planted link.
+
 ``--resume`` reads the CSV back (typed by the columns' known types; a last line cut by a crash is
 dropped), and the points whose ``point_id`` has a row are not run again. A point run again
 (``--retry-failed``) appends a new row; the table keeps the last row of each point.
@@ -132,30 +135,38 @@ class ResultsStore:
         self.rows: dict[str, dict[str, Any]] = {}
         self._dirty = False
         self._last_parquet = 0.0
-        if resume and self.csv_path.exists():
+        if resume and os.path.lexists(self.csv_path):
             self._read()
         else:
             self._start()
-        self._fh = open(self.csv_path, "a", encoding="utf-8", newline="")  # noqa: SIM115 - held open
+        fd = self._open(os.O_WRONLY | os.O_APPEND)
+        self._fh = os.fdopen(fd, "a", encoding="utf-8", newline="")
+
+    def _open(self, flags: int) -> int:
+        """The journal's descriptor, opened without following a link (refused: InputError)."""
+        from qpgait.outdir import open_nofollow
+
+        return open_nofollow(self.csv_path, flags, what="results table (the sweep's journal)")
 
     # ----------------------------------------------------------------- reading
     def _start(self) -> None:
+        from qpgait.outdir import atomic_write_text
+
         with contextlib.suppress(FileNotFoundError):
             os.unlink(self.parquet_path)
         buf = io.StringIO()
         csv.writer(buf, lineterminator="\n").writerow(self.names)
-        tmp = self.csv_path.with_name(f".{CSV_NAME}.tmp-{os.getpid()}")
-        tmp.write_text(buf.getvalue(), encoding="utf-8")
-        os.replace(tmp, self.csv_path)
+        atomic_write_text(self.csv_path, buf.getvalue())  # (a link there is replaced, not followed)
 
     def _read(self) -> None:
-        raw = self.csv_path.read_bytes()
-        cut = raw.rfind(b"\n") + 1
-        if cut < len(raw):  # a last line cut by a crash: dropped (that point runs again)
-            log.warning("%s: dropping an incomplete last line (%d bytes)", self.csv_path, len(raw) - cut)
-            with open(self.csv_path, "r+b") as fh:
+        fd = self._open(os.O_RDWR)
+        with os.fdopen(fd, "r+b") as fh:
+            raw = fh.read()
+            cut = raw.rfind(b"\n") + 1
+            if cut < len(raw):  # a last line cut by a crash: dropped (that point runs again)
+                log.warning("%s: dropping an incomplete last line (%d bytes)", self.csv_path, len(raw) - cut)
                 fh.truncate(cut)
-            raw = raw[:cut]
+                raw = raw[:cut]
         try:
             text = raw.decode("utf-8")
         except UnicodeDecodeError:

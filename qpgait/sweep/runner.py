@@ -52,7 +52,8 @@ __all__ = ["RAY_HINT", "SWEEP_JSON", "Progress", "SweepOutcome", "require_ray", 
 
 SWEEP_JSON = "sweep.json"
 RAY_HINT = 'pip install "qpgait[sweep]"'
-#: Files of a sweep's output directory (replaced by a new sweep, kept by --resume).
+#: Files of a sweep's output directory (replaced by a new sweep, kept by --resume); with the
+#: report's files (:data:`qpgait.sweep.report.REPORT_FILES`), the sweep's result set.
 SWEEP_FILES = (SWEEP_JSON, CSV_NAME, PARQUET_NAME)
 _clock = time.monotonic
 
@@ -148,6 +149,7 @@ def _sweep_doc(spec: SweepSpec) -> dict[str, Any]:
     f = spec.file
     return {
         "name": spec.name,
+        "qpgait": __version__,
         "sweep_file": str(spec.path) if spec.path else spec.source,
         "fingerprint": spec.fingerprint,
         "scenario": spec.base_label,
@@ -409,12 +411,15 @@ def run_sweep(
         KeyboardInterrupt: interrupted (every finished point is written).
     """
     from qpgait.outdir import OutputDir
+    from qpgait.sweep.report import REPORT_FILES
 
     require_pyarrow()
     ray = None if sequential else require_ray()
     if workers is not None and workers < 1:
         raise InputError(f"got {workers}; must be >= 1", field="--workers")
-    out = OutputDir(out_dir)  # the path is checked here, before anything else
+    # the path is checked here, before anything else: not another program's folder, no file of the
+    # sweep's a directory (results.csv, results.parquet, the report's), the sweep file not one of them
+    out = OutputDir(out_dir, replaces=[*SWEEP_FILES, *REPORT_FILES], inputs={"SWEEP": spec.path})
     out.open()
     store: ResultsStore | None = None
     ray_was_up = ray is not None and ray.is_initialized()
@@ -450,8 +455,8 @@ def run_sweep(
             cpus = int(ray.cluster_resources().get("CPU", 1))
             slots = max(1, min(workers, cpus) if (workers and address) else cpus)
         startup = _clock() - t0
-        if store is None:
-            out.clear(SWEEP_FILES)
+        if store is None:  # a new sweep: the previous one's whole set goes (table and report)
+            out.clear([SWEEP_JSON, *SWEEP_FILES[1:], *REPORT_FILES])
             store = ResultsStore(out.path, columns, resume=False)
         doc = previous if resume and previous is not None else _sweep_doc(spec)
         doc["status"] = "running"

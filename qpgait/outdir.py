@@ -160,10 +160,22 @@ def is_qpgait_output(path: str | Path) -> bool:
     return False
 
 
-def write_error(exc: OSError, *, kept: str = "the previous results are kept") -> InputError:
-    """One line for an :class:`OSError` of a write: the file, the reason, what was kept."""
-    where = exc.filename if exc.filename else "an output file"
-    return InputError(f"{where}: cannot write: {exc.strerror or exc}; {kept}")
+def public_path(path: str | Path) -> Path:
+    """The path a user knows for ``path``: a temporary file's target, a staged file's final place."""
+    p = Path(path)
+    parts = [q for q in p.parts if not _SET_RE.match(q)]
+    p = Path(*parts) if parts else p
+    m = re.match(r"^\.(.+)\.tmp-\d+-[0-9a-f]{8}(\.[A-Za-z0-9]+)?$", p.name)
+    return p.with_name(m.group(1) + (m.group(2) or "")) if m else p
+
+
+def write_error(exc: OSError, *, where: str | Path | None = None,
+                kept: str = "the previous results are kept") -> InputError:
+    """One line for an :class:`OSError` of a write: the file (``exc.filename``, else ``where``) as
+    the user knows it, the reason, what was kept."""
+    name = exc.filename or where
+    what = str(public_path(name)) if name else "an output file"
+    return InputError(f"{what}: cannot write: {exc.strerror or exc}; {kept}")
 
 
 def open_nofollow(path: str | Path, flags: int, mode: int = 0o644, *, what: str = "file") -> int:
@@ -727,7 +739,9 @@ class ResultSet:
         try:
             os.mkdir(self.work, 0o700)
         except OSError as exc:
-            raise write_error(exc) from None
+            if exc.errno not in WRITE_ERRNOS:
+                raise
+            raise write_error(exc, where=self.dir, kept=self._kept()) from None
         self._open = True
         return self.work
 
@@ -742,7 +756,10 @@ class ResultSet:
             return
         self.abort()
         if isinstance(exc, OSError) and exc.errno in WRITE_ERRNOS:
-            raise write_error(exc) from None
+            raise write_error(exc, where=self.dir, kept=self._kept()) from None
+
+    def _kept(self) -> str:
+        return "nothing was replaced: the previous results are as they were"
 
     def _staged(self) -> list[Path]:
         out = []
@@ -800,7 +817,7 @@ class ResultSet:
                 log.error("%s: could not put the previous results back; they are in %s", self.dir, aside)
             self.abort()
             if isinstance(exc, OSError) and exc.errno in WRITE_ERRNOS:
-                raise write_error(exc) from None
+                raise write_error(exc, where=self.dir, kept=self._kept()) from None
             raise
         shutil.rmtree(aside, ignore_errors=True)
         self.abort()  # (the staging directory, now empty)

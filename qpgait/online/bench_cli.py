@@ -89,14 +89,14 @@ def cmd_bench_online(args: argparse.Namespace) -> int:
     else:
         commands = None
     say = None if args.quiet else (lambda msg: print(f"  {msg}", file=sys.stderr, flush=True))
-    out = OutputDir(args.out).open()
+    out = OutputDir(args.out, replaces=ONLINE_FILES, inputs={"--commands": args.commands}).open()
     try:
         data = bench_online(
             scenario, commands, rounds=args.repeat, rate_hz=args.rate, mode=args.walker_mode, progress=say
         )
-        out.clear(ONLINE_FILES)
-        write_json(out.path / "online_bench.json", data)
-        out.write_text("online_bench.md", online_markdown(data))
+        with out.replacing(first="online_bench.json"):  # the new set replaces the old as a whole
+            write_json(out.file("online_bench.json"), data)
+            out.write_text("online_bench.md", online_markdown(data))
     finally:
         out.close(keep=out.has_files())
     headers, rows = online_table(data)

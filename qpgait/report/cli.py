@@ -185,11 +185,20 @@ def cmd_compare(args: argparse.Namespace) -> int:
     from qpgait.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    out = OutputDir(Path(args.out) if args.out else default_compare_dir(scenario.name)).open()
+    where = Path(args.out) if args.out else default_compare_dir(scenario.name)
+    out = OutputDir(where, replaces=COMPARE_FILES, patterns=COMPARE_PATTERNS,
+                    inputs={"SCENARIO": args.scenario}).open()
     try:
         return _compare_into(out, args, methods, sweep, tolerances)
     finally:
         out.close(keep=out.has_files())
+
+
+#: The files of a comparison (replaced as a whole by the next one into the same directory).
+COMPARE_FILES = ("comparison.json", "report.md", "report.html")
+COMPARE_PATTERNS = ("figures/*.png",)
+BENCH_FILES = ("bench.json", "bench.md")
+SCALING_FILES = ("scaling.json", "scaling.csv", "scaling.png")
 
 
 def default_compare_dir(name: str) -> Path:
@@ -210,9 +219,11 @@ def _compare_into(out: OutputDir, args: argparse.Namespace, methods, sweep, tole
                          tolerance_m=None if args.tolerance_mm is None else args.tolerance_mm * 1e-3,
                          sweep_methods=sweep, tolerances_m=tolerances, warmup_knots=args.warmup_knots,
                          repeat=args.repeat, progress=say)
-    with _deferred():  # the report's files are written whole, even if Ctrl-C comes now
-        out.clear(["comparison.json", "report.md", "report.html"], patterns=["figures/*.png"])
-        paths = write_comparison(comparison, out.path)
+    # the report's files are written whole, even if Ctrl-C comes now, as one set replacing the
+    # previous report's
+    with _deferred(), out.replacing(first="comparison.json"):
+        staged = write_comparison(comparison, out.work)
+    paths = {k: out.path / p.relative_to(out.work) for k, p in staged.items()}
     _print_rows(comparison.data)
     print(f"wrote {paths['json']}, {paths['markdown']}, {paths['html']} "
           f"and {sum(k.startswith('figure:') for k in paths)} figures")
@@ -278,7 +289,9 @@ def cmd_bench(args: argparse.Namespace) -> int:
     solvers = parse_list(args.solvers) or default_bench_solvers()
     for name in solvers:
         canonical_solver(name)  # unknown names fail before any scenario is planned
-    out = OutputDir(args.out).open()  # checked, created and locked before any work
+    # checked (no scenario file among the files it replaces), created and locked before any work
+    inputs = {f"scenario {i + 1}": p for i, p in enumerate(paths)}
+    out = OutputDir(args.out, replaces=BENCH_FILES, inputs=inputs).open()
     try:
         setups = [load_setup(p, max_steps=args.max_steps, chapter=not args.balanced,
                              predict=True if args.predict else None) for p in paths]
@@ -293,8 +306,8 @@ def cmd_bench(args: argparse.Namespace) -> int:
             scenario = next((p for p in paths if Path(p).name == Path(DEFAULT_SCENARIO).name), paths[0])
             data["online"] = bench_online(scenario, None, rounds=args.repeat, progress=say)
             online_md = "\n" + online_markdown(data["online"]).replace("# qpgait bench --online", "## Online")
-        with _deferred():
-            html.write_json(out.path / "bench.json", data)
+        with _deferred(), out.replacing(first="bench.json"):
+            html.write_json(out.file("bench.json"), data)
             out.write_text("bench.md", html.bench_document(data).to_markdown() + _second_stage_markdown(data)
                            + online_md)
     finally:
@@ -423,16 +436,15 @@ def cmd_bench_scaling(args: argparse.Namespace) -> int:
         raise InputError("needs at least one robot", field="--robots")
     select_robots(robots)  # unknown names fail before the output directory is made
     say = _progress(args)
-    out = OutputDir(args.out).open()
+    out = OutputDir(args.out, replaces=SCALING_FILES).open()
     try:
         data = scaling(robots, solvers, repeat=args.repeat, max_steps=args.max_steps or 2,
                        jacobian=args.jacobian, tolerance_m=tol, warmup_knots=args.warmup_knots,
                        chapter=not args.balanced, progress=say)
-        with _deferred():
-            out.clear(["scaling.json", "scaling.csv", "scaling.png"])
-            html.write_json(out.path / "scaling.json", data)
+        with _deferred(), out.replacing(first="scaling.json"):
+            html.write_json(out.file("scaling.json"), data)
             out.write_text("scaling.csv", scaling_csv(data))
-            write_scaling_figure(data, out.path / "scaling.png")
+            write_scaling_figure(data, out.file("scaling.png"))
     finally:
         out.close(keep=out.has_files())
     headers, rows = scaling_table(data)

@@ -8,9 +8,11 @@ URDF, a file that is not one, a spec that does not load) is one line and exit st
 from __future__ import annotations
 
 import argparse
+import os
 from pathlib import Path
 
 from qpgait.errors import InputError
+from qpgait.outdir import atomic_write_text, safe_component, write_error
 
 __all__ = ["add_commands"]
 
@@ -81,20 +83,27 @@ def _cmd_init(argv: list[str]) -> int:
             f"got {crouch}; must be in (0, 0.3) (a fraction of the leg length)", field="--crouch"
         )
     draft0 = draft_spec(urdf, name=args.name, crouch=crouch)
-    out = Path(args.out) if args.out else Path(f"{draft0.doc['name']}.yaml")
-    if out.exists() and not args.force and not out.is_file():
+    # the default file is named after the robot: made one harmless component (never a path)
+    out = Path(args.out) if args.out else Path(f"{safe_component(draft0.doc['name'], fallback='robot')}.yaml")
+    if os.path.lexists(out) and not args.force and not out.is_file():
         raise InputError("exists and is not a file", source=str(out), field="--out")
-    if out.is_file() and not args.force:
+    if os.path.lexists(out) and not args.force:
         raise InputError("exists; give --force to overwrite it", source=str(out), field="--out")
+    if out.is_dir() or (os.path.lexists(out) and not (out.is_file() or out.is_symlink())):
+        raise InputError("exists and is not a file", source=str(out), field="--out")
     if not out.parent.is_dir():
         raise InputError("its folder does not exist", source=str(out), field="--out")
+    if out.exists() and os.path.samefile(out, urdf):
+        raise InputError(f"is the URDF itself ({urdf}); write the spec to another file", source=str(out),
+                         field="--out")
     draft0.doc["urdf"] = urdf_reference(urdf, out.parent)
     for line in draft0.decisions:
         print(f"  {line}")
     text = spec_yaml(draft0, header=f"Robot spec for {urdf.name}.")
-    tmp = out.with_name(f".{out.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    tmp.replace(out)
+    try:  # a temporary name (exclusive, never through a link) renamed into place: whole or not at all
+        atomic_write_text(out, text)
+    except OSError as exc:
+        raise write_error(exc, where=out, kept=f"{out} was not changed") from None
     robot = build_robot(draft0.spec().model_copy(update={"urdf": draft0.doc["urdf"]}), out.resolve())
     print(
         f"wrote {out}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "

@@ -9,14 +9,19 @@ from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
 
 
 def _cmd_view(args: argparse.Namespace) -> int:
-    from qpgait.outdir import check_output_file
+    from qpgait.outdir import WRITE_ERRNOS, check_output_file, write_error
     from qpgait.viewer import write_html
 
     target = Path(args.output) if args.output is not None else Path(args.run_dir) / HTML_NAME
     if target.is_dir():
         target = target / HTML_NAME
     check_output_file(target, what="viewer page", label="-o")  # before any work
-    path = write_html(args.run_dir, target, max_triangles=args.max_triangles)
+    try:  # (a temporary name renamed into place: a failed write leaves the previous page)
+        path = write_html(args.run_dir, target, max_triangles=args.max_triangles)
+    except OSError as exc:
+        if exc.errno not in WRITE_ERRNOS:
+            raise
+        raise write_error(exc, where=target, kept=f"{target} was not changed") from None
     size = path.stat().st_size / 1e6
     print(f"wrote {path} ({size:.1f} MB): open it in a web browser (works offline)")
     return 0

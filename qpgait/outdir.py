@@ -60,6 +60,7 @@ __all__ = [
     "is_qpgait_output",
     "is_temporary_name",
     "open_nofollow",
+    "public_path",
     "safe_component",
     "write_error",
 ]

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from qpgait.errors import InputError
-from qpgait.outdir import OutputDir, safe_component
+from qpgait.outdir import OutputDir, public_path, safe_component
 
 log = logging.getLogger(__name__)
 
@@ -223,7 +223,7 @@ def _compare_into(out: OutputDir, args: argparse.Namespace, methods, sweep, tole
     # previous report's
     with _deferred(), out.replacing(first="comparison.json"):
         staged = write_comparison(comparison, out.work)
-    paths = {k: out.path / p.relative_to(out.work) for k, p in staged.items()}
+    paths = {k: public_path(p) for k, p in staged.items()}  # (where they are now)
     _print_rows(comparison.data)
     print(f"wrote {paths['json']}, {paths['markdown']}, {paths['html']} "
           f"and {sum(k.startswith('figure:') for k in paths)} figures")

@@ -423,7 +423,7 @@ def test_a_results_file_that_is_a_folder_is_refused_before_any_point(tmp_path, c
     assert _snapshot(out) == before
 
 
-def test_an_interrupted_overwrite_leaves_no_report_of_the_old_sweep(tmp_path, capsys, good_sweep, monkeypatch):
+def test_an_interrupted_overwrite_leaves_no_old_report(tmp_path, capsys, good_sweep, monkeypatch):
     import qpgait.sweep.runner as runner
 
     sweep, good = good_sweep

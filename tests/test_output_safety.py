@@ -265,6 +265,24 @@ def test_stream_interrupted_over_a_good_stream(tmp_path, capsys, monkeypatch):
     assert _hidden(out) == []
 
 
+def test_stream_interrupted_while_drawing_writes_its_data(tmp_path, capsys, monkeypatch):
+    import qpgait.online.cli as stream_cli
+
+    cmds = tmp_path / "c.yaml"
+    cmds.write_text(COMMANDS)
+    out = tmp_path / "D"
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(stream_cli, "stream_figure", interrupted)
+    assert main(["stream", str(PAPER24), "--commands", str(cmds), "--out", str(out)]) == 130
+    lat = json.loads((out / "latency.json").read_text())
+    assert lat["stopped"] is None and lat["figure"] == "not drawn (interrupted)"
+    assert len((out / "stream.csv").read_text().splitlines()) == lat["ticks"] + 1 == lat["tick"]["count"] + 1
+    assert sorted(p.name for p in out.iterdir()) == ["latency.json", "stream.csv"]
+
+
 def test_an_input_that_is_an_output_of_stream_is_refused(tmp_path, capsys):
     cmds = tmp_path / "c.yaml"
     cmds.write_text(COMMANDS)

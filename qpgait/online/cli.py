@@ -99,28 +99,35 @@ def cmd_stream(args: argparse.Namespace) -> int:
         tg = walker.last_targets
         rows.append((o, tg.p_world_com.copy(), tg.T_world_swing[:3, 3].copy()))
 
+    guard = interrupts.current
+    signum = None
     with out:
         try:
             outputs = play(walker, script, on_tick=record)
         except KeyboardInterrupt as exc:  # the ticks done are written, as a whole new set
-            signum = getattr(exc, "signum", None) or (interrupts.current and interrupts.current.received)
-            stopped = interrupts.STOPPED.get(signum or signal.SIGINT, "interrupted")
-            if interrupts.current is not None:
-                interrupts.current.hold()
+            signum = getattr(exc, "signum", None) or (guard.received if guard else None) or signal.SIGINT
+            stopped = interrupts.STOPPED.get(signum, "interrupted")
             if not rows:
                 raise
             outputs = [o for o, _, _ in rows]
+        if guard is not None:
+            guard.hold()  # the files are written whole: a signal now is recorded, acted on after
         latency = stream_latency(walker)
         latency.update(qpgait=__version__, ticks=len(rows), stopped=stopped)
         with out.replacing(first="latency.json"):
             out.write_text("stream.csv", stream_csv(setup.robot.joint_names, rows))
-            out.write_text("latency.json", json.dumps(latency, indent=2) + "\n")
+            latency["figure"] = "not drawn (--no-figures)" if args.no_figures else f"not drawn ({stopped})"
             if not args.no_figures and stopped is None:
-                stream_figure(out.file("stream.png"), walker, rows)
-    if stopped is not None:
-        print(f"qpgait: {stopped}: {len(rows)} ticks ({outputs[-1].t:.2f} s) written to {out_path} "
-              f"(latency.json: \"stopped\": \"{stopped}\")", file=sys.stderr)
-        return interrupts.EXIT_STATUS.get(signum or signal.SIGINT, 130)
+                latency["figure"] = _draw(out.file("stream.png"), walker, rows, guard)
+            out.write_text("latency.json", json.dumps(latency, indent=2) + "\n")
+    if guard is not None and guard.received is not None:
+        signum = signum or guard.received
+    if signum is not None:
+        what = f"{len(rows)} ticks ({outputs[-1].t:.2f} s)"
+        said = f'"stopped": "{stopped}"' if stopped else f'"figure": "{latency["figure"]}"'
+        print(f"qpgait: {interrupts.STOPPED.get(signum, 'interrupted')} ({interrupts.signal_name(signum)}): "
+              f"{what} written to {out_path} (latency.json: {said})", file=sys.stderr)
+        return interrupts.EXIT_STATUS.get(signum, 130)
     t = latency["tick"]
     r = latency["replan"]
     worst = max((o.error_m for o in outputs if np.isfinite(o.error_m)), default=float("nan"))
@@ -135,6 +142,25 @@ def cmd_stream(args: argparse.Namespace) -> int:
         print(f"WARNING: {miss}")
         return 1
     return 0
+
+
+def _draw(path: Path, walker, rows, guard) -> str:
+    """Draw ``stream.png`` with signals let through (drawing takes a while); returns what
+    ``latency.json`` says of the figure."""
+    if guard is not None:
+        if guard.received is not None:  # a signal while the data were written: no figure then
+            return "not drawn (interrupted)"
+        guard.resume()
+    try:
+        stream_figure(path, walker, rows)
+    except KeyboardInterrupt as exc:
+        if guard is not None and guard.received is None:  # (raised without the CLI's handler)
+            guard.received = getattr(exc, "signum", None) or signal.SIGINT
+        return "not drawn (interrupted)"
+    finally:
+        if guard is not None:
+            guard.hold()
+    return "drawn"
 
 
 def stream_latency(walker) -> dict:

@@ -371,7 +371,7 @@ HTML_FILE = "walk.html"
 
 
 def run_file_names() -> list[str]:
-    """Every file name a run may write (a previous run's files are removed before a new run's)."""
+    """Every file name a run may write: its result set, which a new run replaces as a whole."""
     from qpgait.dynamics.outputs import BALANCE_CSV, BALANCE_FIGURE, TORQUES_CSV
     from qpgait.report.figures import FIGURE_FILES
 
@@ -401,10 +401,6 @@ class RunWriter:
         self.figures = "not drawn"
         self.signal: str | None = None
         self.written_signal: str | None = None  # the signal named by the summary on disk
-
-    def clear(self) -> list[str]:
-        """Remove a previous run's files from the directory (``summary.json`` first)."""
-        return self.out.clear(run_file_names())
 
     def write_data(self) -> list[Path]:
         """``knots.csv``, ``joints.csv``, ``updates.csv`` and ``plan.json``."""

@@ -145,7 +145,14 @@ def is_qpgait_output(path: str | Path) -> bool:
         return False
     if not entries:
         return True
-    for e in entries:
+
+    def size(e) -> int:
+        try:
+            return e.stat(follow_symlinks=False).st_size
+        except OSError:
+            return 0
+
+    for e in sorted(entries, key=size):  # (index files are small: read first)
         if not e.name.endswith(".json"):
             continue
         try:
@@ -192,6 +199,8 @@ def open_nofollow(path: str | Path, flags: int, mode: int = 0o644, *, what: str 
         if exc.errno == errno.ELOOP or (exc.errno == errno.EEXIST and os.path.islink(path)):
             raise InputError(f"{path}: the {what} is a symbolic link; qpgait never writes through one "
                              "(remove it)") from None
+        if exc.errno == errno.EISDIR:
+            raise InputError(f"{path}: the {what} is a directory, not a regular file (remove it)") from None
         raise
     if not stat.S_ISREG(os.fstat(fd).st_mode):
         os.close(fd)

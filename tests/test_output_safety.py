@@ -147,6 +147,19 @@ def test_a_lock_file_linked_outside_is_never_written_through(tmp_path, capsys, n
     assert (out / LOCK_NAME).is_symlink()
 
 
+@pytest.mark.parametrize("kind", ["directory", "fifo"])
+def test_a_lock_that_is_not_a_file_is_refused(tmp_path, capsys, no_work, kind):
+    out = tmp_path / "D"
+    out.mkdir()
+    if kind == "directory":
+        (out / LOCK_NAME).mkdir()
+    else:
+        os.mkfifo(out / LOCK_NAME)
+    assert main(["run", str(PAPER24), "--out", str(out), *QUICK]) == 2
+    line = _error_line(capsys)
+    assert LOCK_NAME in line and "not a regular file" in line
+
+
 def test_robot_init_never_writes_through_a_planted_temporary_name(tmp_path, capsys):
     outside = tmp_path / "precious.txt"
     outside.write_text("keep me\n")

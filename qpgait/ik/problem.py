@@ -47,6 +47,7 @@ class IKProblem:
             walking (straight knee); None = the whole J.
         pull: a posture pull ``(w, dq_ref)``: ``w ‖Δq − dq_ref‖²`` added to the cost (QP mode),
             or None.
+        G, h: user inequalities ``G Δq ≤ h``, (k, nv) and (k,), or None (every backend takes them).
     """
 
     q: np.ndarray
@@ -62,6 +63,8 @@ class IKProblem:
     hard: tuple[str, ...]
     h_block: tuple[np.ndarray, np.ndarray] | None = None
     pull: tuple[float, np.ndarray] | None = None
+    G: np.ndarray | None = None
+    h: np.ndarray | None = None
 
     def hessian(self) -> tuple[np.ndarray, np.ndarray]:
         """``(H, g)`` of ``½ xᵀHx + gᵀx`` (the factor 2 dropped: same minimiser)."""
@@ -77,14 +80,21 @@ class IKProblem:
 
     def to_problem(self, G: np.ndarray | None = None, h: np.ndarray | None = None):
         """This update as a ``qpsolvers.Problem`` (``½ xᵀPx + qᵀx``, ``G x ≤ h``, ``A x = b``,
-        ``lb ≤ x ≤ ub``), with optional extra inequalities ``G Δq ≤ h``."""
+        ``lb ≤ x ≤ ub``): the problem's own inequalities (:attr:`G`, :attr:`h`), or ``G``, ``h``
+        given here."""
         import qpsolvers
 
         P, g = self.hessian()
         p = self.J_eq.shape[0]
+        if G is None and self.G is not None and self.G.shape[0]:
+            G, h = self.G, self.h
         return qpsolvers.Problem(
             P, g, G, h, self.J_eq if p else None, self.e_eq if p else None, self.lb.copy(), self.ub.copy()
         )
+
+    def n_inequalities(self) -> int:
+        """Number of rows of :attr:`G` (0 without inequalities)."""
+        return 0 if self.G is None else self.G.shape[0]
 
     def objective(self, dq: np.ndarray) -> float:
         """Value of Σ w ‖J Δq − e‖² + μ ‖Δq‖² (+ the posture pull) at ``dq``."""
@@ -558,4 +568,6 @@ def copy_problem(problem: IKProblem) -> IKProblem:
         hard=problem.hard,
         h_block=problem.h_block,
         pull=None if problem.pull is None else (problem.pull[0], problem.pull[1].copy()),
+        G=None if problem.G is None else problem.G.copy(),
+        h=None if problem.h is None else problem.h.copy(),
     )

@@ -119,11 +119,16 @@ class DaqpBackend(QPBackend):
         if H is None or g is None:
             H, g = problem.hessian()
         p = problem.J_eq.shape[0]
+        k = problem.n_inequalities()
         n = H.shape[0]
-        if self._sense is None or self._sense.shape[0] != n + p:
-            self._sense = np.zeros(n + p, dtype=np.int32)
-            self._sense[n:] = 5  # equality
-        if p:
+        if self._sense is None or self._sense.shape[0] != n + p + k:
+            self._sense = np.zeros(n + p + k, dtype=np.int32)
+            self._sense[n : n + p] = 5  # equality (the inequalities after them: 0, two-sided)
+        if k:  # G Δq ≤ h: rows with an infinite lower bound
+            A = np.vstack([problem.J_eq, problem.G])
+            bu = np.concatenate([problem.ub, problem.e_eq, problem.h])
+            bl = np.concatenate([problem.lb, problem.e_eq, np.full(k, -1e30)])
+        elif p:
             A = problem.J_eq
             bu = np.concatenate([problem.ub, problem.e_eq])
             bl = np.concatenate([problem.lb, problem.e_eq])
@@ -163,23 +168,26 @@ class ProxsuiteBackend(QPBackend):
     def solve(self, problem: IKProblem) -> np.ndarray:
         px = self._px.proxqp
         H, g = problem.hessian()
-        n, p = H.shape[0], problem.J_eq.shape[0]
+        n, p, k = H.shape[0], problem.J_eq.shape[0], problem.n_inequalities()
         A = problem.J_eq if p else None
         b = problem.e_eq if p else None
-        if self._qp is None or self._shape != (n, p):
-            qp = px.dense.QP(n, p, 0, True)
+        C, u = (problem.G, problem.h) if k else (None, None)
+        l_in = np.full(k, -1e30) if k else None  # G Δq ≤ h: no lower side
+        if self._qp is None or self._shape != (n, p, k):
+            qp = px.dense.QP(n, p, k, True)
             qp.settings.eps_abs = self.eps_abs
             qp.settings.eps_rel = self.eps_rel
             qp.settings.max_iter = self.max_iter
             qp.settings.verbose = False
-            qp.init(H, g, A, b, None, None, None, problem.lb, problem.ub)
+            qp.init(H, g, A, b, C, l_in, u, problem.lb, problem.ub)
             qp.solve()  # cold start; later solves warm-start from the previous result
             self._warm = False
             qp.settings.initial_guess = px.InitialGuess.WARM_START_WITH_PREVIOUS_RESULT
-            self._qp, self._shape = qp, (n, p)
+            self._qp, self._shape = qp, (n, p, k)
         else:
             qp = self._qp
-            qp.update(H=H, g=g, A=A, b=b, l_box=problem.lb, u_box=problem.ub, update_preconditioner=False)
+            qp.update(H=H, g=g, A=A, b=b, C=C, l=l_in, u=u, l_box=problem.lb, u_box=problem.ub,
+                      update_preconditioner=False)  # fmt: skip
             qp.solve()
             self._warm = True
         status = qp.results.info.status
@@ -224,10 +232,11 @@ class QpsolversBackend(QPBackend):
             import scipy.sparse as sp
 
             H = sp.csc_matrix(H)
-        p = problem.J_eq.shape[0]
+        p, k = problem.J_eq.shape[0], problem.n_inequalities()
         qp = self._qps.Problem(
-            H, g, None, None, problem.J_eq if p else None, problem.e_eq if p else None, problem.lb, problem.ub
-        )
+            H, g, problem.G if k else None, problem.h if k else None, problem.J_eq if p else None,
+            problem.e_eq if p else None, problem.lb, problem.ub,
+        )  # fmt: skip
         sol = self._qps.solve_problem(qp, solver=self.solver, **self.options)
         if sol.x is None or not sol.found:
             info = (getattr(sol, "extras", None) or {}).get("info")
@@ -277,6 +286,9 @@ class BoxFirstBackend(QPBackend):
 
     def solve(self, problem: IKProblem) -> np.ndarray:
         H, g = problem.hessian()
+        if problem.n_inequalities():  # general inequalities: the wrapped backend's
+            self.fallback_solves += 1
+            return self.fallback.solve(problem)
         if problem.J_eq.shape[0] == 0 and not self._bound_active:
             _c, x, info = self._posv(H, -g, overwrite_a=1, overwrite_b=1)  # factorises H in place
             if info == 0 and (x >= problem.lb).all() and (x <= problem.ub).all():

@@ -8,7 +8,7 @@ import numpy as np
 from scipy.linalg.lapack import dposv as _posv
 from scipy.linalg.lapack import dpotrs as _potrs
 
-from qpgait.errors import ParameterError
+from qpgait.errors import ParameterError, SolverError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
 from qpgait.ik.pinv import PinvStep
@@ -349,10 +349,9 @@ class StanceIK(WalkingIK):
 
     def _contract_update(self, problem: IKProblem, t0: float, t1: float) -> UpdateInfo:
         """One QP with the user's tasks (extra soft rows) and constraints (``G Δq ≤ h``)."""
-        from qpgait.errors import SolverError
-
         cfg = self.configuration()
         J, e, w = [problem.J], [problem.e], [problem.w]
+        slices, m = dict(problem.slices), problem.J.shape[0]
         for task in self.extra_tasks:
             Jt = np.atleast_2d(np.asarray(task.compute_jacobian(cfg), dtype=float))
             et = np.atleast_1d(np.asarray(task.compute_error(cfg), dtype=float))
@@ -366,27 +365,30 @@ class StanceIK(WalkingIK):
             J.append(Jt)
             e.append(et)
             w.append(np.full(et.size, task.weight))
-        full = IKProblem(
-            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=problem.J_eq,
-            e_eq=problem.e_eq, lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=problem.slices,
-            hard=problem.hard, h_block=problem.h_block,
-        )  # fmt: skip
+            slices[task.name] = slice(m, m + et.size)
+            m += et.size
         G, h = [], []
         for c in self.constraints:
             Gc, hc = c.compute(cfg)
-            G.append(np.atleast_2d(np.asarray(Gc, dtype=float)))
-            h.append(np.atleast_1d(np.asarray(hc, dtype=float)))
-        qp = full.to_problem(np.vstack(G) if G else None, np.concatenate(h) if h else None)
-        solver = getattr(getattr(self.step, "fallback", self.step), "solver", None) or "daqp"
-        if solver not in ("daqp", "proxsuite", "osqp", "quadprog", "clarabel", "highs", "piqp", "scs"):
-            solver = "daqp"
-        import qpsolvers
-
-        sol = qpsolvers.solve_problem(qp, solver=solver)
-        if sol.x is None or not sol.found:
-            raise SolverError(f"the QP with user tasks/constraints has no solution ({solver})")
-        q = self._q + np.asarray(sol.x)
+            Gc, hc = np.atleast_2d(np.asarray(Gc, dtype=float)), np.atleast_1d(np.asarray(hc, dtype=float))
+            if Gc.shape != (hc.size, self.robot.nv):
+                raise SolverError(
+                    f"constraint {c.name!r}: G {Gc.shape} / h {hc.shape}; must be (k, nv) / (k,)"
+                )
+            G.append(Gc)
+            h.append(hc)
+        # the stack's rows, the user's, the same posture pull and the user's inequalities, solved
+        # by the backend the solver was built with (qp:proxsuite is proxsuite here too)
+        full = IKProblem(
+            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=problem.J_eq,
+            e_eq=problem.e_eq, lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=slices,
+            hard=problem.hard, h_block=problem.h_block, pull=problem.pull,
+            G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
+        )  # fmt: skip
+        dq = self.step.solve(full)
+        q = self._q + np.asarray(dq)
         np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
+        check_step(q)
         self._q = q
         self._fresh = False
         self.last_problem = full

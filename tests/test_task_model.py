@@ -81,3 +81,47 @@ def test_qp_proxsuite_with_a_user_constraint_runs_proxsuite(paper24, monkeypatch
     ref.update(targets)
     assert problem.objective(dq) == pytest.approx(problem.objective(ref.q - robot.q_home), rel=1e-4)
     assert (problem.G @ dq <= problem.h + 1e-9).all()
+
+
+# ------------------------------------------------------------------------------ priorities
+def _walk_summary(scenario: str, posture_weight: float, steps: int) -> dict:
+    from qpgait.scenario import execute, load_scenario, prepare_run
+
+    base = load_scenario(scenario)
+    setup = prepare_run(base.model_copy(update={"posture_weight": posture_weight}), max_steps=steps)
+    return execute(setup).summary()
+
+
+@pytest.mark.parametrize(
+    ("scenario", "steps"), [("scenarios/paper24.yaml", 3), ("scenarios/talos_walk.yaml", 2)]
+)
+def test_a_posture_pull_100_times_the_default_leaves_the_checked_tasks_converged(scenario, steps):
+    from qpgait.scenario.schema import Scenario
+
+    default = Scenario.model_fields["posture_weight"].default
+    s = _walk_summary(scenario, 100 * default, steps)
+    assert s["failed_knots"] == [], s["failures"][:2]
+
+
+def test_the_pull_acts_in_the_tasks_null_space(paper24):
+    """One update with the pull moves the tasks' quantities as one without it does (their
+    linearised change J Δq is the same, to the damped projector's leak, here < 1e-7 m), while the
+    posture moves; the same pull as a soft term of the tasks' cost moves them 10³ times more."""
+    robot, stack, targets = paper24
+    ik = make_solver("qp", robot, stack)
+    plain = _step(ik, robot, targets, 0.0)
+    pulled = _step(ik, robot, targets, 1.0)  # 10⁴ × the default weight
+    J = ik.last_problem.J if ik.last_problem is not None else None
+    if J is None:  # (the fused path keeps no problem: build the same rows)
+        ik.start(robot.q_home, "left", np.eye(4))
+        J = ik.build(targets).J
+        w = ik.build(targets).w
+    rows = w > 0
+    assert np.abs(pulled - plain).max() > 1e-3  # the pull does move the joints
+    leak = np.abs(J[rows] @ (pulled - plain)).max()
+    assert leak < 1e-7
+    # the old form: w ‖Δq − v‖² in the tasks' cost
+    H = (J * w[:, None]).T @ J + (stack.regularization + 1.0) * np.eye(robot.nv)
+    problem = ik.build(targets)
+    soft = np.linalg.solve(H, (J * w[:, None]).T @ problem.e + 1.0 * 0.05 * np.ones(robot.nv))
+    assert np.abs(J[rows] @ (soft - plain)).max() > 1e3 * leak

@@ -288,7 +288,7 @@ def test_default_stack_on_talos_chatters_and_is_reported():
     fields.update(tasks="fjacobian", balance=no_balance.model_dump())
     chapter_stack = Scenario.model_validate(fields)
     found = execute(prepare_run(chapter_stack, max_steps=3)).chattering_joints()
-    assert "head_1_joint" in found and sum(found.values()) > 50
+    assert any(j.startswith("head_") for j in found) and sum(found.values()) > 50
     shipped = base.model_copy(update={"balance": no_balance})
     assert execute(prepare_run(shipped, max_steps=3)).chattering_joints() == {}
 
@@ -302,17 +302,22 @@ def test_a_knot_stalled_above_the_tolerance_stops_updating():
     assert _stalled([1e-3, 5.3e-5, 5.36e-5, 5.36e-5, 5.36e-5, 5.36e-5])
     assert not _stalled([1e-3, 3e-4, 1e-4, 3e-5, 1e-5])  # converging
     assert not _stalled([1e-3, 5e-5, 6e-5, 5e-5, 6e-5])  # oscillating: not this rule's
-    # G1: its checked hands' residual floor is ~0.02-0.05 mm under the shipped stack
+    # G1 with its head checked: its head point cannot move in some direction (no neck), a residual
+    # floor of ~0.2 mm
+    import copy
+
     from qpgait.scenario import load_scenario, prepare_run
     from qpgait.scenario.build import execute
 
     sc = load_scenario("scenarios/g1_walk.yaml")
     no_balance = sc.balance.model_copy(update={"analyse": False})
-    sc = sc.model_copy(update={"tolerance_mm": 0.02, "balance": no_balance})
+    tasks = copy.deepcopy(sc.tasks)
+    tasks["tasks"]["head"] = {"weight": 1e-3, "converge": True}
+    sc = sc.model_copy(update={"tasks": tasks, "balance": no_balance})
     res = execute(prepare_run(sc, max_steps=1))
     stalled = [k for k in res.knots if (k.failure or "").startswith("stalled")]
     assert stalled and all(k.updates <= 2 * STALL_UPDATES + 3 for k in stalled)
     assert "mm after" in stalled[0].failure and max(k.updates for k in res.knots) < 50
-    # the default mode pulls every joint towards home: the reason names that pull as a suspect
-    # (a review's Talos at a lower CoM stalled on every knot at posture_weight 1e-4, not at 1e-6)
-    assert sc.posture_weight > 0 and f"posture_weight {sc.posture_weight:g}: try 1.0e-6" in stalled[0].failure
+    assert "off: head" in stalled[0].failure
+    # the posture pull (default mode) is no suspect any more: it cannot bias the tasks
+    assert sc.posture_weight > 0 and "posture_weight" not in stalled[0].failure

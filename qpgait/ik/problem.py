@@ -45,8 +45,9 @@ class IKProblem:
         h_block: (rows, cols) of J whose manipulability drives RDLS damping — the stance leg's
             base-orientation and CoM rows × its joints (6×6), the singularity that matters in
             walking (straight knee); None = the whole J.
-        pull: a posture pull ``(w, dq_ref)``: ``w ‖Δq − dq_ref‖²`` added to the cost (QP mode),
-            or None.
+        pull: a posture pull ``(w, dq_ref)`` of the regularisation level (QP mode), or None: a
+            step towards ``dq_ref`` in the null space of the tasks after they are solved
+            (:mod:`qpgait.ik.priorities`), never a term of :meth:`hessian`'s cost.
         G, h: user inequalities ``G Δq ≤ h``, (k, nv) and (k,), or None (every backend takes them).
     """
 
@@ -71,11 +72,8 @@ class IKProblem:
         Jw = self.J * self.w[:, None]
         H = Jw.T @ self.J
         g = -(Jw.T @ self.e)
-        diag = self.mu + (self.pull[0] if self.pull is not None else 0.0)
-        if diag:
-            H.ravel()[:: H.shape[0] + 1] += diag  # H is a fresh C-contiguous array: a view
-        if self.pull is not None:  # w ‖Δq − dq_ref‖²
-            g -= self.pull[0] * self.pull[1]
+        if self.mu:
+            H.ravel()[:: H.shape[0] + 1] += self.mu  # H is a fresh C-contiguous array: a view
         return H, g
 
     def to_problem(self, G: np.ndarray | None = None, h: np.ndarray | None = None):
@@ -97,13 +95,10 @@ class IKProblem:
         return 0 if self.G is None else self.G.shape[0]
 
     def objective(self, dq: np.ndarray) -> float:
-        """Value of Σ w ‖J Δq − e‖² + μ ‖Δq‖² (+ the posture pull) at ``dq``."""
+        """Value of the task level's Σ w ‖J Δq − e‖² + μ ‖Δq‖² at ``dq`` (the posture pull, a
+        lower level, is not part of it)."""
         r = self.J @ dq - self.e
-        extra = 0.0
-        if self.pull is not None:
-            d = dq - self.pull[1]
-            extra = self.pull[0] * float(d @ d)
-        return float(self.w @ (r * r) + self.mu * dq @ dq) + extra
+        return float(self.w @ (r * r) + self.mu * dq @ dq)
 
 
 _log3 = pin.log3

@@ -41,6 +41,12 @@ _TIGHT_OPTIONS = {
 }
 
 
+def _n_inequalities(problem) -> int:
+    """Rows of a problem's user inequalities ``G Δq ≤ h`` (0 without; duck-typed problems too)."""
+    G = getattr(problem, "G", None)
+    return 0 if G is None else G.shape[0]
+
+
 class QPBackend(ABC):
     """Solves an :class:`IKProblem` for Δq."""
 
@@ -119,7 +125,7 @@ class DaqpBackend(QPBackend):
         if H is None or g is None:
             H, g = problem.hessian()
         p = problem.J_eq.shape[0]
-        k = problem.n_inequalities()
+        k = _n_inequalities(problem)
         n = H.shape[0]
         if self._sense is None or self._sense.shape[0] != n + p + k:
             self._sense = np.zeros(n + p + k, dtype=np.int32)
@@ -168,7 +174,7 @@ class ProxsuiteBackend(QPBackend):
     def solve(self, problem: IKProblem) -> np.ndarray:
         px = self._px.proxqp
         H, g = problem.hessian()
-        n, p, k = H.shape[0], problem.J_eq.shape[0], problem.n_inequalities()
+        n, p, k = H.shape[0], problem.J_eq.shape[0], _n_inequalities(problem)
         A = problem.J_eq if p else None
         b = problem.e_eq if p else None
         C, u = (problem.G, problem.h) if k else (None, None)
@@ -232,7 +238,7 @@ class QpsolversBackend(QPBackend):
             import scipy.sparse as sp
 
             H = sp.csc_matrix(H)
-        p, k = problem.J_eq.shape[0], problem.n_inequalities()
+        p, k = problem.J_eq.shape[0], _n_inequalities(problem)
         qp = self._qps.Problem(
             H, g, problem.G if k else None, problem.h if k else None, problem.J_eq if p else None,
             problem.e_eq if p else None, problem.lb, problem.ub,
@@ -286,7 +292,7 @@ class BoxFirstBackend(QPBackend):
 
     def solve(self, problem: IKProblem) -> np.ndarray:
         H, g = problem.hessian()
-        if problem.n_inequalities():  # general inequalities: the wrapped backend's
+        if _n_inequalities(problem):  # general inequalities: the wrapped backend's
             self.fallback_solves += 1
             return self.fallback.solve(problem)
         if problem.J_eq.shape[0] == 0 and not self._bound_active:

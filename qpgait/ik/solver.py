@@ -6,12 +6,15 @@ import time
 
 import numpy as np
 from scipy.linalg.lapack import dposv as _posv
+from scipy.linalg.lapack import dpotrf as _potrf
 from scipy.linalg.lapack import dpotrs as _potrs
 
 from qpgait.errors import ParameterError, SolverError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
+from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.pinv import PinvStep
+from qpgait.ik.priorities import feasible_fraction, null_space_step, pull_gain, regularisation_step
 from qpgait.ik.problem import IKProblem, ProblemBuilder
 from qpgait.ik.qp import BoxFirstBackend, QPBackend
 from qpgait.ik.stack import TaskStack
@@ -124,12 +127,10 @@ class StanceIK(WalkingIK):
         self.reused_updates = 0
         self.tolerance_m: float | None = None  # the knot loop's acceptable error, if it said
         self._seen: tuple[Targets, np.ndarray] | None = None  # last error_norms at this posture
-        angular = ("base_orientation", "swing_foot_rot")
-        self._checked_positions = [
-            i
-            for i, n in enumerate(self.builder._block_names)
-            if n in stack.tasks and stack.tasks[n].converge and n not in angular
-        ]
+        # the checked position blocks of error_norms (the knot loop's check: qpgait.ik.convergence)
+        self._checked_positions = ConvergenceCheck(stack, 1.0, 1.0, self.extra_tasks).position_blocks(
+            self.builder.block_names
+        )
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -202,11 +203,12 @@ class StanceIK(WalkingIK):
             self.step.reset()
 
     def set_posture_pull(self, weight: float, q_ref: np.ndarray | None = None) -> None:
-        """A light pull of every joint towards ``q_ref`` [rad] (default home): ``w ‖q + Δq − q_ref‖²``
-        added to every update's cost (``weight`` w ≥ 0; 0 removes it). Redundant joints then keep
-        to the home posture instead of drifting in the null space of the tasks, and a task that
-        cannot be met does not drive the others' joints onto their limits. QP mode only; with the
-        stack's weights (10⁰–10³) a weight of 1e-4 moves the tasks' solution by ~10⁻⁶ of theirs."""
+        """A pull of every joint towards ``q_ref`` [rad] (default home), ``w ‖q + Δq − q_ref‖²``, at
+        the regularisation level (``weight`` w ≥ 0; 0 removes it): after the tasks' step, a step
+        in their null space (:mod:`qpgait.ik.priorities`), so redundant joints keep to the
+        reference instead of drifting, and the tasks are not biased by it whatever ``w``. Each
+        update moves the null-space part of the distance by ``w / (w + μ)`` (μ the stack's
+        regularization). QP mode only."""
         if not (np.isfinite(weight) and weight >= 0):
             raise ParameterError(f"got {weight!r}; must be a finite number >= 0", field="weight")
         ref = self.robot.q_home if q_ref is None else np.asarray(q_ref, dtype=float)
@@ -337,6 +339,8 @@ class StanceIK(WalkingIK):
         if self.extra_tasks or self.constraints:
             return self._contract_update(problem, t0, t1)
         dq = self.step.solve(problem) if self._is_qp else self.step(problem)
+        if problem.pull is not None:  # the regularisation level, in the tasks' null space
+            dq = regularisation_step(problem, dq, *problem.pull)
         q = self._q + dq
         if self.project or self._motion_bounded:  # onto the limits (and the motion bounds)
             np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
@@ -385,8 +389,10 @@ class StanceIK(WalkingIK):
             hard=problem.hard, h_block=problem.h_block, pull=problem.pull,
             G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
         )  # fmt: skip
-        dq = self.step.solve(full)
-        q = self._q + np.asarray(dq)
+        dq = np.asarray(self.step.solve(full))
+        if full.pull is not None:
+            dq = regularisation_step(full, dq, *full.pull)
+        q = self._q + dq
         np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
         check_step(q)
         self._q = q
@@ -421,6 +427,24 @@ class StanceIK(WalkingIK):
         self.last_problem = None
         return UpdateInfo(t1 - t0, _clock() - t1, status)
 
+    def _with_pull(
+        self, factor: np.ndarray, dq: np.ndarray, pull: tuple[float, np.ndarray], *, bounded: bool = False
+    ) -> np.ndarray:
+        """The task step ``dq`` plus the posture pull's step in the tasks' damped null space
+        (:func:`~qpgait.ik.priorities.null_space_step`, with the task step's Cholesky ``factor``).
+        The pull's step is scaled to keep ``q + Δq`` inside the bounds (always when ``bounded``:
+        ``dq`` sits on some; else only if the sum leaves them, so that an unconstrained task step
+        inside the bounds stays the fast path's)."""
+        mu = self.stack.regularization
+        v = pull[1] - self._q
+        v -= dq  # (the level below minimises ‖Δq − v‖ over the null-space steps added to dq)
+        n = null_space_step(factor, mu, pull_gain(pull[0], mu), v)
+        out = dq + n
+        lo, hi = self._q_min - self._q, self._q_max - self._q
+        if bounded or not _inside(out, lo, hi, self._all_true):
+            out = dq + feasible_fraction(dq, n, lo, hi) * n
+        return out
+
     def _fast_update(self, targets: Targets) -> UpdateInfo:
         """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
 
@@ -452,17 +476,18 @@ class StanceIK(WalkingIK):
             builder.fill_errors(targets)
             self._filled_for = targets
         reuse = self._reuse
+        pull = self._pull
         if reuse is not None:
             self._reuse = None
             reuse_targets, Jw_t, factor, g_prev, norms_before = reuse
             if reuse_targets is targets and self._reuse_pays(targets, norms_before):
                 g = Jw_t @ builder._E
-                if self._pull is not None:
-                    g += self._pull[0] * (self._pull[1] - self._q)
                 if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
                     t1 = _clock()
                     dq, info = _potrs(factor, g)
                     q_new = self._q + dq
+                    if info == 0 and pull is not None:
+                        q_new = self._q + self._with_pull(factor, dq, pull)
                     if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                         self.reused_updates += 1
                         return self._accept(q_new, t0, t1, "reused")
@@ -473,34 +498,41 @@ class StanceIK(WalkingIK):
         Jw_t = Sw.T
         np.dot(Jw_t, S, out=H)
         np.add(H, mu_diag, out=H)
-        np.dot(builder._E, Sw, out=g)  # Jᵀ W e = −(gradient): H Δq = Jᵀ W e
-        pull = self._pull
-        if pull is not None:  # w ‖q + Δq − q_ref‖²: w I in H, w (q_ref − q) in g
-            H.ravel()[:: H.shape[0] + 1] += pull[0]
-            g += pull[0] * (pull[1] - self._q)
+        np.dot(builder._E, Sw, out=g)  # Jᵀ W e = −(gradient): H Δq = Jᵀ W e (the task level)
         t1 = _clock()
         q = self._q
         dq_free = None
+        factor = None
         if not backend._bound_active:
             factor, dq, info = _posv(H, g)
+            if info == 0 and pull is not None:  # the regularisation level, in the null space
+                dq = self._with_pull(factor, dq, pull)
             q_new = q + dq
             if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
                 backend.fast_solves += 1
                 if self.reuse_jacobian:
                     self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))
                 return self._accept(q_new, t0, t1)
+            if info != 0:
+                factor = None
             dq_free = dq if info == 0 else None  # a bound becomes active: those it crosses first
         # with a bound active: the step on the active bounds (KKT-checked), else daqp below
         dq = backend.solve_active(H, g, self._q_min - q, self._q_max - q, dq_free)
-        if dq is not None:
-            q_new = q + dq
-            np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-            return self._accept(q_new, t0, t1)
-        problem = builder.dense_problem(S)
-        problem.pull = None if pull is None else (pull[0], pull[1] - q)
-        dq = backend.solve_from(problem, H, -g, try_active=False)
+        problem = None
+        if dq is None:
+            problem = builder.dense_problem(S)
+            dq = backend.solve_from(problem, H, -g, try_active=False)
+        if pull is not None:
+            if factor is None:
+                factor, info = _potrf(H, lower=0)
+                factor = factor if info == 0 else None
+            if factor is not None:
+                dq = self._with_pull(factor, dq, pull, bounded=True)
         q_new = q + dq
         np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
+        if problem is None:
+            return self._accept(q_new, t0, t1)
+        problem.pull = None if pull is None else (pull[0], pull[1] - q)
         check_step(q_new)  # (the fast paths above never accept NaN: it fails their bound tests)
         self._q = q_new
         self._fresh = False

@@ -28,18 +28,15 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from qpgait.errors import InputError, UnknownNameError
+from qpgait.kinematics.stance import BLOCK_ROWS
 from qpgait.messages import _fmt_loc, _given, format_validation_error
 
 TASK_NAMES = ("base_orientation", "swing_foot", "com", "left_hand", "right_hand", "head", "posture")
-TASK_ROWS = {
-    "base_orientation": 3,
-    "swing_foot": 6,
-    "com": 3,
-    "left_hand": 3,
-    "right_hand": 3,
-    "head": 3,
-}
-ANGULAR_TASKS = ("base_orientation",)
+TASK_ROWS = BLOCK_ROWS
+"""Rows of each block task (the stacked Jacobian's blocks: one table, the kinematics')."""
+ANGULAR_BLOCKS = frozenset({"base_orientation", "swing_foot_rot"})
+"""The error norms of the block tasks that are angles [rad] (the one place that says it; frame
+and user tasks add theirs: :func:`qpgait.ik.convergence.angular_blocks`)."""
 TASKS_DIR = Path(__file__).resolve().parents[1] / "data" / "tasks"
 """The shipped task stacks (inside the package, so an installed wheel has them)."""
 

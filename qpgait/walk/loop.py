@@ -13,13 +13,14 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
-from math import isfinite, sqrt
+from math import isfinite
 
 import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import ParameterError, SolverError
 from qpgait.ik.base import WalkingIK
+from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import world_state
@@ -45,9 +46,9 @@ class WalkSettings:
             per knot is followed in jumps), which time-interpolated becomes accelerations of
             several m/s² and a multibody ZMP off by decimetres. One update makes the solution a
             smooth function of time (its residual is second order in the knot's motion).
-        posture_weight: weight of a light pull of every joint towards the starting posture, in
-            every update (solvers with :meth:`~qpgait.ik.StanceIK.set_posture_pull`); 0 = none,
-            the chapter's.
+        posture_weight: weight of a pull of every joint towards the starting posture, in every
+            update, at the regularisation level (the tasks' null space: it cannot bias them;
+            solvers with :meth:`~qpgait.ik.StanceIK.set_posture_pull`); 0 = none, the chapter's.
         predict: start each knot from the posture extrapolated (linearly in time) from the two
             previous converged knots, instead of the previous knot's (solvers with
             :meth:`~qpgait.ik.StanceIK.warm_start`); most knots then start within the tolerance.
@@ -130,119 +131,8 @@ def knot_targets(
     )
 
 
-class _Checker:
-    """Which errors must be under the tolerance, with which threshold.
-
-    Only the rows a task keeps (its ``mask``) are measured: a task that controls x and y of a point
-    is not failed by its z.
-    """
-
-    def __init__(self, stack: TaskStack | None, tol: float, ang_tol: float):
-        names = None if stack is None else {n for n, s in stack.tasks.items() if s.converge}
-        self.names = names
-        self.tol, self.ang_tol = tol, ang_tol
-        self.unchecked: set[str] = set()  # user tasks that do not converge (when all are checked)
-        self._rows: dict[str, np.ndarray] = {}
-        self._swing_rows = (slice(0, 3), slice(3, 6))
-        self._thr_cache: dict[tuple[str, ...], tuple[tuple[float, ...], tuple[bool, ...]]] = {}
-        self._last_names: tuple[str, ...] | None = None
-        self._last_thr: tuple[tuple[float, ...], tuple[bool, ...]] | None = None
-        self._angular = {"base_orientation", "swing_foot_rot"}
-        self._split: set[str] = set()  # 6-row tasks reported as <name> (position) and <name>_rot
-        if stack is not None:
-            names_frames = {n for n, sp in stack.frames.items() if sp.converge}
-            if self.names is not None:
-                self.names |= names_frames
-            for name, spec in stack.frames.items():
-                if spec.type == "orientation":
-                    self._angular.add(name)
-                elif spec.type == "pose" and spec.mask is None:
-                    self._split.add(name)
-                    self._angular.add(f"{name}_rot")
-            for name, spec in stack.tasks.items():
-                if spec.mask is None:
-                    continue
-                rows = np.asarray(spec.mask, dtype=int)
-                if name == "swing_foot":
-                    self._swing_rows = (rows[rows < 3], rows[rows >= 3])
-                else:
-                    self._rows[name] = rows
-
-    def norms(self, errors: dict[str, np.ndarray]) -> dict[str, float]:
-        out = {}
-        rows = self._rows
-        for name, e in errors.items():
-            if name == "posture":
-                continue
-            if name == "swing_foot":
-                p, r = e[self._swing_rows[0]], e[self._swing_rows[1]]
-                out["swing_foot"] = sqrt(p.dot(p))
-                out["swing_foot_rot"] = sqrt(r.dot(r))
-            elif name in self._split:
-                p, r = e[:3], e[3:]
-                out[name] = sqrt(p.dot(p))
-                out[f"{name}_rot"] = sqrt(r.dot(r))
-            else:
-                if name in rows:
-                    e = e[rows[name]]
-                out[name] = sqrt(e.dot(e))
-        return out
-
-    def evaluate(self, ik: WalkingIK, targets: Targets) -> tuple[bool, float]:
-        """(all checked errors under tolerance, largest checked position error [m]) for ``ik``.
-
-        Uses the solver's vectorised ``error_norms`` when it has one (qpgait's own), else the
-        error dictionary of :meth:`WalkingIK.measure`.
-        """
-        fast = getattr(ik, "error_norms", None)
-        result = None if fast is None else fast(targets)
-        if result is None:
-            return self.check(self.norms(ik.measure(targets)))
-        names, norms = result
-        if names is not self._last_names:
-            self._last_names = names
-            self._last_thr = self._thresholds(names)
-        thr, pos = self._last_thr
-        ok, worst = True, 0.0
-        values = norms.tolist()  # a handful of blocks: Python floats are faster than NumPy here
-        for v, t, p in zip(values, thr, pos):
-            if not v <= t:  # NaN fails too
-                ok = False
-            if p and v > worst:
-                worst = v
-        if not ok and any(v != v for v in values):
-            worst = float("nan")  # diverged: the loop stops on a non-finite error
-        return ok, worst
-
-    def _thresholds(self, names: tuple[str, ...]) -> tuple[tuple[float, ...], tuple[bool, ...]]:
-        cached = self._thr_cache.get(names)
-        if cached is None:
-            thr, pos = [], []
-            for name in names:
-                base = "swing_foot" if name == "swing_foot_rot" else name
-                checked = self.names is None or base in self.names
-                angular = name in ("base_orientation", "swing_foot_rot")
-                thr.append((self.ang_tol if angular else self.tol) if checked else float("inf"))
-                pos.append(checked and not angular)
-            cached = self._thr_cache[names] = (tuple(thr), tuple(pos))
-        return cached
-
-    def check(self, norms: dict[str, float]) -> tuple[bool, float]:
-        """(all under tolerance, largest checked position error [m])."""
-        ok, worst = True, 0.0
-        for name, v in norms.items():
-            base = name[:-4] if name.endswith("_rot") else name
-            if (self.names is not None and base not in self.names) or base in self.unchecked:
-                continue
-            angular = name in self._angular
-            if angular:
-                ok = ok and v <= self.ang_tol
-            else:
-                ok = ok and v <= self.tol
-                worst = max(worst, v)
-        if not ok and any(v != v for v in norms.values()):
-            worst = float("nan")  # diverged: the loop stops on a non-finite error
-        return ok, worst
+#: the knot loop's check is the one convergence check (kept under its old name)
+_Checker = ConvergenceCheck
 
 
 def walk(
@@ -274,15 +164,8 @@ def walk(
     settings = settings or WalkSettings()
     q0 = robot.q_home.copy() if q0 is None else np.asarray(q0, dtype=float)
     ang_tol = settings.angular_tolerance_rad or settings.tolerance_m / robot.leg_length
-    checker = _Checker(stack, settings.tolerance_m, ang_tol)
-    for task in getattr(ik, "extra_tasks", ()):  # user tasks (qpgait.ik.contract) the loop checks
-        if task.converge:
-            if checker.names is not None:
-                checker.names.add(task.name)
-        elif checker.names is None:
-            checker.unchecked.add(task.name)
-        if task.angular:
-            checker._angular.add(task.name)
+    # user tasks (qpgait.ik.contract) are checked as the stack's are
+    checker = ConvergenceCheck(stack, settings.tolerance_m, ang_tol, getattr(ik, "extra_tasks", ()))
     home = HomeReference(robot, q0)
     knots = list(plan)
     result = WalkResult(
@@ -404,7 +287,7 @@ def _extrapolate(
 
 def _failure_detail(
     robot: Robot,
-    checker: _Checker,
+    checker: ConvergenceCheck,
     errors: dict[str, float],
     q: np.ndarray,
     q_prev: np.ndarray,
@@ -412,16 +295,7 @@ def _failure_detail(
 ) -> str:
     """Why a knot failed: which checked tasks are off by how much, and which joints sit on a
     position limit or on their velocity bound (``; off: swing_foot 0.35 mm; ...``)."""
-    off = []
-    for name, v in sorted(errors.items(), key=lambda kv: -kv[1]):
-        base = name[:-4] if name.endswith("_rot") else name
-        if checker.names is not None and base not in checker.names:
-            continue
-        angular = name in checker._angular
-        if angular and v > checker.ang_tol:
-            off.append(f"{name} {v * 1e3:.3g} mrad")
-        elif not angular and not v <= checker.tol:
-            off.append(f"{name} {v * 1e3:.3g} mm")  # (3 digits: a 0.02 mm tolerance, 0.0236 mm off)
+    off = checker.off(errors)  # (3 digits: a 0.02 mm tolerance, 0.0236 mm off)
     parts = [f"off: {', '.join(off[:4])}"] if off else []
     span = robot.q_max - robot.q_min
     at_lo = np.flatnonzero(q <= robot.q_min + 1e-6 * span)
@@ -457,7 +331,7 @@ def _stalled(history: list[float]) -> bool:
 
 
 def _solve_knot(
-    ik: WalkingIK, targets: Targets, checker: _Checker, settings: WalkSettings, rec: KnotRecord
+    ik: WalkingIK, targets: Targets, checker: ConvergenceCheck, settings: WalkSettings, rec: KnotRecord
 ) -> None:
     t0 = _clock()
     ok, worst = checker.evaluate(ik, targets)
@@ -490,16 +364,10 @@ def _solve_knot(
             break
         rec.error_history.append(worst)
         if _stalled(rec.error_history):
-            pull = settings.posture_weight
-            cause = (
-                f"a residual these tasks, or the posture pull (posture_weight {pull:g}: try 1.0e-6), "
-                "cannot remove"
-                if pull
-                else "a residual these tasks cannot remove"
-            )
+            # (not the posture pull: it acts in the tasks' null space, qpgait.ik.priorities)
             rec.failure = (
                 f"stalled at {worst * 1e3:.3g} mm after {rec.updates} updates (the same error update after "
-                f"update: {cause})"
+                "update: a residual these tasks cannot remove)"
             )
             break
     rec.converged = ok

@@ -125,3 +125,93 @@ def test_the_pull_acts_in_the_tasks_null_space(paper24):
     problem = ik.build(targets)
     soft = np.linalg.solve(H, (J * w[:, None]).T @ problem.e + 1.0 * 0.05 * np.ones(robot.nv))
     assert np.abs(J[rows] @ (soft - plain)).max() > 1e3 * leak
+
+
+@pytest.fixture(scope="module")
+def romeo(tmp_path_factory):
+    """Romeo (example-robot-data) drafted as docs/robots.md advises (``--crouch 0.03``)."""
+    from qpgait.robot import example_robot_data_dir
+    from qpgait.robot.draft import draft_spec, spec_yaml, urdf_reference
+
+    erd = example_robot_data_dir()
+    urdf = None if erd is None else erd / "romeo_description" / "urdf" / "romeo.urdf"
+    if urdf is None or not urdf.is_file():
+        pytest.skip("example-robot-data's romeo is not installed")
+    out = tmp_path_factory.mktemp("romeo") / "romeo.yaml"
+    draft = draft_spec(urdf, name="romeo", urdf_ref=urdf_reference(urdf, out.parent), crouch=0.03)
+    out.write_text(spec_yaml(draft), encoding="utf-8")
+    return out
+
+
+def _romeo_walk(spec, steps: int, **fields) -> dict:
+    import qpgait
+    from qpgait.scenario import execute, parse_scenario, prepare_run
+    from tests.test_robot_init import scaled_walk
+
+    doc = scaled_walk(spec, qpgait.load_robot(spec).leg_length)
+    doc["gait"]["steps"] = steps
+    doc.update(fields)
+    return execute(prepare_run(parse_scenario(doc, source="romeo"))).summary()
+
+
+@pytest.mark.slow
+def test_a_drafted_romeo_has_no_knot_stalled_by_the_posture_pull(romeo):
+    """A drafted Romeo walking its scaled walk: with the default posture pull, and with 100× it,
+    no knot fails (velocity bounds off); with its URDF's velocity limits as bounds, the knots
+    that fail are those that fail without any pull, each at a joint velocity bound (the swing
+    foot cannot keep up: no posture weight is the cause)."""
+    from qpgait.scenario.schema import Scenario
+
+    default = Scenario.model_fields["posture_weight"].default
+    free = {"balance": {"velocity_limits": False, "analyse": False}}
+    for weight in (default, 100 * default):
+        s = _romeo_walk(romeo, 4, posture_weight=weight, **free)
+        assert s["failed_knots"] == [], (weight, s["failures"][:2])
+    bounded = _romeo_walk(romeo, 4, balance={"analyse": False})
+    unpulled = _romeo_walk(romeo, 4, posture_weight=0.0, balance={"analyse": False})
+    assert all("joint velocity limit reached" in f["reason"] for f in bounded["failures"])
+    assert len(bounded["failed_knots"]) <= len(unpulled["failed_knots"])
+
+
+# ------------------------------------------------------------------------------ one check
+def test_the_check_gives_the_same_verdict_from_norms_and_from_the_dictionary(paper24):
+    """The vectorised block norms and measure()'s dictionary, through the one check, agree; a
+    masked task is not failed by the rows it does not keep; a checked user task is checked."""
+    from qpgait.ik.convergence import ConvergenceCheck
+    from qpgait.ik.stack import parse_task_stack
+
+    robot, _stack, targets = paper24
+    doc = {"tasks": {"base_orientation": {"weight": 1e3}, "com": {"weight": 1e3},
+                     "swing_foot": {"weight": 1e2, "mask": [0, 1, 3, 4, 5]}}}  # fmt: skip
+    stack = parse_task_stack(doc)
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    far = targets.T_world_swing.copy()
+    far[2, 3] += 0.05  # 50 mm off in z only: the masked row
+    t = targets.replace(T_world_swing=far)
+    check = ConvergenceCheck.for_solver(ik, stack, 2e-4, 1e-3)
+    for _ in range(6):
+        ik.update(t)
+    by_norms = check.evaluate(ik, t)
+    by_dict = check.check(check.norms(ik.measure(t)))
+    assert by_norms[0] and by_dict[0]
+    assert by_norms[1] == pytest.approx(by_dict[1], abs=1e-12)
+    # a user task marked converge is part of it
+    ik2 = make_solver("qp", robot, stack, tasks=[_Far(robot.nv)])
+    ik2.start(robot.q_home, "left", np.eye(4))
+    check2 = ConvergenceCheck.for_solver(ik2, stack, 2e-4, 1e-3)
+    assert not check2.evaluate(ik2, t)[0] and check2.off(check2.norms(ik2.measure(t)))[0].startswith("far ")
+
+
+class _Far(Task):
+    """A checked task whose error (1 m) no update can remove (its Jacobian is zero)."""
+
+    def __init__(self, nv: int):
+        super().__init__("far", 1e-6, converge=True)
+        self.nv = nv
+
+    def compute_error(self, cfg: Configuration) -> np.ndarray:
+        return np.ones(1)
+
+    def compute_jacobian(self, cfg: Configuration) -> np.ndarray:
+        return np.zeros((1, self.nv))

@@ -87,6 +87,14 @@ class ConvergenceCheck:
             elif self.names is None:
                 self.unchecked.add(task.name)
 
+    @classmethod
+    def for_solver(
+        cls, ik, stack: TaskStack | None, tolerance_m: float, angular_tolerance_rad: float
+    ) -> ConvergenceCheck:
+        """The check of solver ``ik`` under ``stack``: its user tasks (``ik.extra_tasks``, if
+        any) checked as the stack's are. What the knot loop and the online walker call."""
+        return cls(stack, tolerance_m, angular_tolerance_rad, getattr(ik, "extra_tasks", ()))
+
     # ------------------------------------------------------------------ what is checked
     def is_checked(self, name: str) -> bool:
         """Whether the norm called ``name`` (``swing_foot_rot`` and ``<pose task>_rot`` included)

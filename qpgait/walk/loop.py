@@ -165,7 +165,7 @@ def walk(
     q0 = robot.q_home.copy() if q0 is None else np.asarray(q0, dtype=float)
     ang_tol = settings.angular_tolerance_rad or settings.tolerance_m / robot.leg_length
     # user tasks (qpgait.ik.contract) are checked as the stack's are
-    checker = ConvergenceCheck(stack, settings.tolerance_m, ang_tol, getattr(ik, "extra_tasks", ()))
+    checker = ConvergenceCheck.for_solver(ik, stack, settings.tolerance_m, ang_tol)
     home = HomeReference(robot, q0)
     knots = list(plan)
     result = WalkResult(

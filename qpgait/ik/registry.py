@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Sequence
 from typing import Any
 
@@ -13,6 +14,20 @@ from qpgait.ik.stack import TaskStack
 from qpgait.robot import Robot
 
 DEFAULT_QP = "daqp"  # the fastest exact backend measured here (see docs/results.md)
+
+#: the peers' solvers: name → (package they need, "module:class" of their WalkingIK). The peers
+#: sit above this layer (they build on ik.base and ik.stack), so the registry names them and loads
+#: them on demand instead of importing them: a plugin table, the one late binding of the layers
+#: (tests/test_layers.py)
+PEER_SOLVERS = {
+    "placo": ("placo", "qpgait.peers.placo_ik:PlacoIK"),
+    "pink": ("pink", "qpgait.peers.pink_ik:PinkIK"),
+}
+
+
+def _peer_class(name: str):
+    module, cls = PEER_SOLVERS[name][1].split(":")
+    return getattr(importlib.import_module(module), cls)
 
 
 def _peer_available(module: str) -> bool:
@@ -26,10 +41,7 @@ def _peer_available(module: str) -> bool:
 def available_solvers() -> list[str]:
     """Every solver name usable on this machine."""
     names = ["qp"] + [f"qp:{b}" for b in qp_backend_names()] + list(METHODS)
-    if _peer_available("placo"):
-        names.append("placo")
-    if _peer_available("pink"):
-        names.append("pink")
+    names += [name for name, (package, _where) in PEER_SOLVERS.items() if _peer_available(package)]
     return names
 
 
@@ -62,6 +74,11 @@ def make_solver(
     from qpgait.ik.options import validate_options
     from qpgait.ik.solver import StanceIK
 
+    if name in PEER_SOLVERS and not _peer_available(PEER_SOLVERS[name][0]):
+        raise UnknownNameError(
+            f"solver {name!r} needs the package {PEER_SOLVERS[name][0]}, which is not installed: "
+            "pip install 'qpgait[peers]'"
+        )
     if name not in available_solvers():
         raise UnknownNameError(f"unknown solver {name!r}; available: {', '.join(available_solvers())}")
     opts = validate_options(name, options)  # InputError: unknown option, wrong type or range
@@ -89,12 +106,6 @@ def make_solver(
             name=name,
             step_limit=step_limit,
         )
-    if name == "placo" and _peer_available("placo"):
-        from qpgait.peers.placo_ik import PlacoIK
-
-        return PlacoIK(robot, stack, **opts)
-    if name == "pink" and _peer_available("pink"):
-        from qpgait.peers.pink_ik import PinkIK
-
-        return PinkIK(robot, stack, **opts)
+    if name in PEER_SOLVERS and _peer_available(PEER_SOLVERS[name][0]):
+        return _peer_class(name)(robot, stack, **opts)
     raise UnknownNameError(f"unknown solver {name!r}; available: {', '.join(available_solvers())}")

@@ -83,7 +83,7 @@ def _import_pink() -> Any:
     except ImportError as exc:
         raise UnknownNameError(
             f"IK solver 'pink' is not available: the package pin-pink cannot be imported ({exc}); "
-            "install it with pip install 'qpgait[bench]' (or pip install pin-pink)"
+            "install the peers with pip install 'qpgait[peers]' (or pip install pin-pink)"
         ) from None
     return pink
 

@@ -81,7 +81,7 @@ def _import_placo() -> Any:
     except ImportError as exc:
         raise UnknownNameError(
             f"IK solver 'placo' is not available: the package placo cannot be imported ({exc}); "
-            "install it with pip install placo (it pins pin==3.8.0)"
+            "install the peers with pip install 'qpgait[peers]' (placo pins pin==3.8.0)"
         ) from None
     return placo
 

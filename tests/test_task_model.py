@@ -215,3 +215,50 @@ class _Far(Task):
 
     def compute_jacobian(self, cfg: Configuration) -> np.ndarray:
         return np.zeros((1, self.nv))
+
+
+# ------------------------------------------------------------------------------ one task model
+def test_a_yaml_frame_task_and_a_user_frame_task_are_one(paper24):
+    """``frames: {type: position}`` in a stack and a user :class:`FrameTask` (or the older
+    FramePositionTask) with the same target give the same update."""
+    from qpgait.ik.contract import FramePositionTask, FrameTask
+    from qpgait.ik.stack import parse_task_stack
+
+    robot, stack, targets = paper24
+    ik0 = make_solver("qp", robot, stack)
+    ik0.start(robot.q_home, "left", np.eye(4))
+    target = ik0.configuration().frame_pose("l_forearm")[:3, 3] + [0.0, 0.01, 0.01]
+    doc = stack.model_dump(exclude={"name"})
+    doc["frames"] = {"elbow": {"frame": "l_forearm", "type": "position", "weight": 10.0, "mask": [1, 2]}}
+    yaml_ik = make_solver("qp:daqp", robot, parse_task_stack(doc))
+    yaml_ik.start(robot.q_home, "left", np.eye(4))
+    yaml_ik.update(targets.replace(frames={"elbow": target}))
+    for task in (FrameTask("elbow", "l_forearm", target, 10.0, mask=[1, 2]),
+                 FramePositionTask("elbow", "l_forearm", target, 10.0, axes=(1, 2))):  # fmt: skip
+        user = make_solver("qp:daqp", robot, stack, tasks=[task])
+        user.start(robot.q_home, "left", np.eye(4))
+        user.update(targets)
+        np.testing.assert_allclose(user.q, yaml_ik.q, atol=1e-9)
+
+
+def test_a_hard_user_task_holds_exactly_and_a_mask_drops_rows(paper24):
+    from qpgait.ik.contract import FrameTask
+
+    robot, stack, targets = paper24
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    p0 = ik.configuration().frame_pose("r_forearm")[:3, 3]
+    # hard: the elbow's height exactly 20 mm up after the update (linearised), whatever the weights
+    hard = FrameTask("elbow", "r_forearm", p0 + [0.03, 0.0, 0.02], mask=[2], priority="hard")
+    ik = make_solver("qp", robot, stack, tasks=[hard])
+    ik.start(robot.q_home, "left", np.eye(4))
+    cfg0 = ik.configuration()
+    ik.update(targets)
+    problem = ik.last_problem
+    dq = ik.q - robot.q_home
+    sl = problem.slices["elbow"]
+    assert "elbow" in problem.hard and problem.J_eq[sl].shape == (1, robot.nv)
+    np.testing.assert_allclose(problem.J_eq[sl] @ dq, 0.02, atol=1e-9)
+    assert ik.measure(targets)["elbow"].shape == (1,)  # the kept row only
+    # the x row, masked out, is not pursued: the elbow's x barely moves
+    assert abs(ik.configuration().frame_pose("r_forearm")[0, 3] - cfg0.frame_pose("r_forearm")[0, 3]) < 0.01

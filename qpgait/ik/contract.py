@@ -29,6 +29,7 @@ from abc import ABC, abstractmethod
 from collections.abc import Sequence
 
 import numpy as np
+import pinocchio as pin
 
 from qpgait.errors import ParameterError, check_finite
 from qpgait.robot.frames import frame_id
@@ -39,6 +40,7 @@ __all__ = [
     "Constraint",
     "FrameBoxConstraint",
     "FramePositionTask",
+    "FrameTask",
     "MinDistanceConstraint",
     "Task",
 ]
@@ -89,39 +91,89 @@ class Configuration:
 
 
 class Task(ABC):
-    """A weighted least-squares term of the update (see the module docstring).
+    """A term of the update (see the module docstring): an error, its stance-rooted Jacobian, the
+    rows kept (``mask``), a weight and a priority.
 
     Args:
         name: unique name (the error's key in ``measure()`` and ``knots.csv``).
-        weight: cost weight w > 0 (relative to the stack's: CoM and base 1e3, swing foot 1e2).
+        weight: cost weight w > 0 of a soft task (relative to the stack's: CoM and base 1e3, swing
+            foot 1e2); a hard task ignores it.
         converge: whether the knot loop requires this task's error under the tolerance.
         angular: its error is an angle [rad] (checked against the angular tolerance).
+        mask: the rows of :meth:`compute_error` / :meth:`compute_jacobian` kept (None: all).
+        priority: ``soft`` (the task level: ``w ‖J Δq − e‖²``) or ``hard`` (an equality
+            ``J Δq = e`` of the hard level: :mod:`qpgait.ik.priorities`).
     """
 
-    def __init__(self, name: str, weight: float = 1.0, *, converge: bool = False, angular: bool = False):
+    def __init__(
+        self,
+        name: str,
+        weight: float = 1.0,
+        *,
+        converge: bool = False,
+        angular: bool = False,
+        mask: Sequence[int] | None = None,
+        priority: str = "soft",
+    ):
         if not isinstance(name, str) or not name:
             raise ParameterError(f"got {name!r}; must be a non-empty string", field="name")
         check_finite("weight", weight)
         if not 0 < weight <= 1e12:
             raise ParameterError(f"got {weight!r}; must be in (0, 1e12]", field="weight")
+        if priority not in ("soft", "hard"):
+            raise ParameterError(f"got {priority!r}; allowed: soft, hard", field="priority")
+        rows = None
+        if mask is not None:
+            rows = np.asarray(mask, dtype=int).reshape(-1)
+            if rows.size == 0 or (rows < 0).any() or np.unique(rows).size != rows.size:
+                raise ParameterError(f"got {list(mask)!r}; must list distinct row indices >= 0", field="mask")
         self.name, self.weight, self.converge, self.angular = (
             name,
             float(weight),
             bool(converge),
             bool(angular),
         )
+        self.mask, self.priority = rows, priority
 
     @abstractmethod
     def compute_error(self, cfg: Configuration) -> np.ndarray:
-        """Target minus current, (m,) [m or rad]."""
+        """Target minus current, (m,) [m or rad] (all rows: the solver applies the mask)."""
 
     @abstractmethod
     def compute_jacobian(self, cfg: Configuration) -> np.ndarray:
         """(m, nv): how the error's quantity moves with Δq (the error falls by ``J Δq``)."""
 
+    def rows(self, cfg: Configuration, nv: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(J, e)`` of the kept rows, checked: (k, nv) and (k,), finite; else a
+        :class:`~qpgait.errors.SolverError` naming the task."""
+        from qpgait.errors import SolverError
+
+        J = np.atleast_2d(np.asarray(self.compute_jacobian(cfg), dtype=float))
+        e = np.atleast_1d(np.asarray(self.compute_error(cfg), dtype=float))
+        if J.shape != (e.size, nv):
+            raise SolverError(
+                f"task {self.name!r}: error {e.shape} / Jacobian {J.shape}; must be (m,) / (m, nv)"
+            )
+        mask = getattr(self, "mask", None)  # (duck-typed tasks: Task.rows(task, ...))
+        if mask is not None:
+            if mask.max() >= e.size:
+                raise SolverError(f"task {self.name!r}: mask {mask.tolist()} for {e.size} rows")
+            J, e = J[mask], e[mask]
+        if not (np.isfinite(J).all() and np.isfinite(e).all()):
+            what = "error" if not np.isfinite(e).all() else "Jacobian"
+            raise SolverError(f"task {self.name!r}: its {what} has NaN or infinite entries")
+        return J, e
+
+    def error(self, cfg: Configuration) -> np.ndarray:
+        """The kept rows of the error (what ``measure()`` reports and the knot loop checks)."""
+        e = np.atleast_1d(np.asarray(self.compute_error(cfg), dtype=float))
+        mask = getattr(self, "mask", None)
+        return e if mask is None else e[mask]
+
 
 class Constraint(ABC):
-    """A linear inequality ``G Δq ≤ h`` of the update, at the current configuration."""
+    """A linear inequality ``G Δq ≤ h`` of the update, at the current configuration (the hard
+    level). ``compute`` may take the update's period ``dt`` [s] (velocity limits need it)."""
 
     def __init__(self, name: str) -> None:
         self.name = name
@@ -132,22 +184,96 @@ class Constraint(ABC):
 
 
 # ------------------------------------------------------------------------------ built-ins
-class FramePositionTask(Task):
-    """Keep a frame's origin at a world position ``target`` [m] (rows ``axes`` of x, y, z)."""
+#: rows of a frame task's 6-row Jacobian (origin velocity, then angular), by type
+FRAME_ROWS = {"position": np.arange(3), "orientation": np.arange(3, 6), "pose": np.arange(6)}
 
-    def __init__(self, name: str, frame: str, target: Sequence[float], weight: float = 1.0, *,
-                 axes: Sequence[int] = (0, 1, 2), converge: bool = False) -> None:  # fmt: skip
-        super().__init__(name, weight, converge=converge)
-        self.frame = frame
-        self.target = np.array(target, dtype=float).reshape(3)
-        check_finite("target", self.target)
-        self.axes = np.asarray(axes, dtype=int)
+
+def frame_error(kind: str, T_world_frame: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Error ``target − current`` of a frame task of type ``kind`` (``position``: (3,) target [m];
+    ``orientation``: 3×3 target, ``log3(R* Rᵀ)`` [rad]; ``pose``: 4×4 target, both, 6 rows)."""
+    if kind == "position":
+        return target - T_world_frame[:3, 3]
+    rot = pin.log3(target[:3, :3] @ T_world_frame[:3, :3].T)
+    if kind == "orientation":
+        return rot
+    return np.concatenate([target[:3, 3] - T_world_frame[:3, 3], rot])
+
+
+class FrameTask(Task):
+    """A task on any model frame: its world ``position`` (3 rows, m), ``orientation`` (3, rad) or
+    ``pose`` (6: position then orientation), stance-rooted. The stack's ``frames:`` tasks are
+    these (:meth:`from_spec`), their targets given per update (``Targets.frames``); as a user task
+    its ``target`` is set here ((3,), 3×3 or 4×4 by type)."""
+
+    def __init__(
+        self,
+        name: str,
+        frame: str,
+        target: Sequence | np.ndarray | None = None,
+        weight: float = 1.0,
+        *,
+        type: str = "position",  # noqa: A002 (the YAML field's name)
+        mask: Sequence[int] | None = None,
+        priority: str = "soft",
+        converge: bool = False,
+    ) -> None:
+        if type not in FRAME_ROWS:
+            raise ParameterError(f"got {type!r}; allowed: {', '.join(FRAME_ROWS)}", field="type")
+        super().__init__(name, weight, converge=converge, angular=type == "orientation", mask=mask,
+                         priority=priority)  # fmt: skip
+        self.frame, self.type = frame, type
+        self.target = None if target is None else np.asarray(target, dtype=float)
+        if self.target is not None:
+            shape = {"position": (3,), "orientation": (3, 3), "pose": (4, 4)}[type]
+            if self.target.size == 3 and shape == (3,):
+                self.target = self.target.reshape(3)
+            if self.target.shape != shape:
+                raise ParameterError(
+                    f"got shape {self.target.shape}; a {type} target is {shape}", field="target"
+                )
+            check_finite("target", self.target)
+
+    @classmethod
+    def from_spec(cls, name: str, spec) -> FrameTask:
+        """The task of a stack's ``frames:`` entry (a :class:`~qpgait.ik.stack.FrameTaskSpec`)."""
+        return cls(
+            name, spec.frame, None, spec.weight, type=spec.type, mask=spec.mask,
+            priority=spec.priority, converge=spec.converge,
+        )  # fmt: skip
+
+    def error_at(self, T_world_frame: np.ndarray, target: np.ndarray) -> np.ndarray:
+        """All rows of the error at a frame pose, towards ``target``."""
+        return frame_error(self.type, T_world_frame, target)
 
     def compute_error(self, cfg: Configuration) -> np.ndarray:
-        return (self.target - cfg.frame_pose(self.frame)[:3, 3])[self.axes]
+        if self.target is None:
+            raise ParameterError(f"frame task {self.name!r} has no target", field="target")
+        return self.error_at(cfg.frame_pose(self.frame), self.target)
 
     def compute_jacobian(self, cfg: Configuration) -> np.ndarray:
-        return cfg.frame_jacobian(self.frame)[self.axes]
+        return cfg.frame_jacobian(self.frame)[FRAME_ROWS[self.type]]
+
+
+class FramePositionTask(FrameTask):
+    """Keep a frame's origin at a world position ``target`` [m] (rows ``axes`` of x, y, z): a
+    :class:`FrameTask` of type ``position`` with ``mask=axes``."""
+
+    def __init__(
+        self,
+        name: str,
+        frame: str,
+        target: Sequence[float],
+        weight: float = 1.0,
+        *,
+        axes: Sequence[int] = (0, 1, 2),
+        converge: bool = False,
+        priority: str = "soft",
+    ) -> None:
+        axes = tuple(int(a) for a in axes)
+        mask = None if axes == (0, 1, 2) else axes
+        super().__init__(name, frame, target, weight, type="position", mask=mask, priority=priority,
+                         converge=converge)  # fmt: skip
+        self.axes = np.asarray(axes, dtype=int)
 
 
 class FrameBoxConstraint(Constraint):

@@ -22,6 +22,7 @@ import pinocchio as pin
 
 from qpgait.errors import ParameterError, UnknownNameError
 from qpgait.ik.base import block_names
+from qpgait.ik.contract import FrameTask
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, kernels
@@ -149,6 +150,7 @@ class ProblemBuilder:
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
         # general frame tasks: (name, spec, frame id, rows of the 6-row frame Jacobian they use)
         self.frame_tasks = []
+        self._frame_task: dict[str, FrameTask] = {}
         for name, spec in stack.frames.items():
             if not self.robot.model.existFrame(spec.frame):
                 raise UnknownNameError(
@@ -159,6 +161,7 @@ class ProblemBuilder:
             ]
             rows = base_rows if spec.mask is None else base_rows[np.asarray(spec.mask, dtype=int)]
             self.frame_tasks.append((name, spec, frame_id(self.robot.model, spec.frame), rows))
+            self._frame_task[name] = FrameTask.from_spec(name, spec)  # (one frame task, also a user's)
             self._rows[name] = np.arange(len(rows))
         self._frame_err: dict[str, np.ndarray] = {}
         self._frame_kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}
@@ -434,14 +437,7 @@ class ProblemBuilder:
             target = targets.frames.get(name)
             if target is None:
                 continue
-            T = kin.frame_pose(fid)
-            target = np.asarray(target, dtype=float)
-            if spec.type == "position":
-                err = target - T[:3, 3]
-            elif spec.type == "orientation":
-                err = _log3(target[:3, :3] @ T[:3, :3].T)
-            else:
-                err = np.concatenate([target[:3, 3] - T[:3, 3], _log3(target[:3, :3] @ T[:3, :3].T)])
+            err = self._frame_task[name].error_at(kin.frame_pose(fid), np.asarray(target, dtype=float))
             if spec.mask is not None:
                 err = err[np.asarray(spec.mask, dtype=int)]
             out[name] = err

@@ -12,6 +12,7 @@ from scipy.linalg.lapack import dpotrs as _potrs
 from qpgait.errors import ParameterError, SolverError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
+from qpgait.ik.contract import Configuration, Task
 from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.pinv import PinvStep
 from qpgait.ik.priorities import feasible_fraction, null_space_step, pull_gain, regularisation_step
@@ -270,7 +271,7 @@ class StanceIK(WalkingIK):
             self._errors = self.builder.errors(targets)
             if self.extra_tasks:
                 cfg = self.configuration()
-                self._errors = {**self._errors, **{t.name: np.asarray(t.compute_error(cfg), dtype=float)
+                self._errors = {**self._errors, **{t.name: Task.error(t, cfg)
                                                    for t in self.extra_tasks}}  # fmt: skip
             self._errors_for = targets
             self._filled_for = targets
@@ -279,8 +280,6 @@ class StanceIK(WalkingIK):
     def configuration(self):
         """The current posture as tasks and constraints see it (a
         :class:`~qpgait.ik.contract.Configuration`)."""
-        from qpgait.ik.contract import Configuration
-
         self._refresh()
         return Configuration(self.robot, self.kin, self.jacobian)
 
@@ -354,18 +353,20 @@ class StanceIK(WalkingIK):
     def _contract_update(self, problem: IKProblem, t0: float, t1: float) -> UpdateInfo:
         """One QP with the user's tasks (extra soft rows) and constraints (``G Δq ≤ h``)."""
         cfg = self.configuration()
+        nv = self.robot.nv
         J, e, w = [problem.J], [problem.e], [problem.w]
-        slices, m = dict(problem.slices), problem.J.shape[0]
+        J_eq, e_eq = [problem.J_eq], [problem.e_eq]
+        slices, m, p = dict(problem.slices), problem.J.shape[0], problem.J_eq.shape[0]
+        hard = list(problem.hard)
         for task in self.extra_tasks:
-            Jt = np.atleast_2d(np.asarray(task.compute_jacobian(cfg), dtype=float))
-            et = np.atleast_1d(np.asarray(task.compute_error(cfg), dtype=float))
-            if Jt.shape != (et.size, self.robot.nv):
-                raise SolverError(
-                    f"task {task.name!r}: error {et.shape} / Jacobian {Jt.shape}; must be (m,) / (m, nv)"
-                )
-            if not (np.isfinite(Jt).all() and np.isfinite(et).all()):
-                what = "error" if not np.isfinite(et).all() else "Jacobian"
-                raise SolverError(f"task {task.name!r}: its {what} has NaN or infinite entries")
+            Jt, et = Task.rows(task, cfg, nv)  # (the kept rows, checked)
+            if getattr(task, "priority", "soft") == "hard":  # the hard level: J Δq = e
+                J_eq.append(Jt)
+                e_eq.append(et)
+                slices[task.name] = slice(p, p + et.size)
+                hard.append(task.name)
+                p += et.size
+                continue
             J.append(Jt)
             e.append(et)
             w.append(np.full(et.size, task.weight))
@@ -384,9 +385,9 @@ class StanceIK(WalkingIK):
         # the stack's rows, the user's, the same posture pull and the user's inequalities, solved
         # by the backend the solver was built with (qp:proxsuite is proxsuite here too)
         full = IKProblem(
-            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=problem.J_eq,
-            e_eq=problem.e_eq, lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=slices,
-            hard=problem.hard, h_block=problem.h_block, pull=problem.pull,
+            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=np.vstack(J_eq),
+            e_eq=np.concatenate(e_eq), lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=slices,
+            hard=tuple(hard), h_block=problem.h_block, pull=problem.pull,
             G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
         )  # fmt: skip
         dq = np.asarray(self.step.solve(full))

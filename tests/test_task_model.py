@@ -262,3 +262,28 @@ def test_a_hard_user_task_holds_exactly_and_a_mask_drops_rows(paper24):
     assert ik.measure(targets)["elbow"].shape == (1,)  # the kept row only
     # the x row, masked out, is not pursued: the elbow's x barely moves
     assert abs(ik.configuration().frame_pose("r_forearm")[0, 3] - cfg0.frame_pose("r_forearm")[0, 3]) < 0.01
+
+
+def test_solve_ik_takes_tasks_of_every_level_and_the_limits(paper24):
+    from qpgait.ik import compile_tasks, solve_ik
+    from qpgait.ik.contract import ConfigurationLimit, FrameTask, PostureTask, VelocityLimit
+
+    robot = paper24[0]
+    cfg = Configuration.at(robot, robot.q_home)
+    p = cfg.frame_pose("left_hand")[:3, 3]
+    hand = FrameTask("hand", "left_hand", p + [0.05, 0.0, 0.05], 10.0)
+    height = FrameTask("rh", "right_hand", cfg.frame_pose("right_hand")[:3, 3] + [0, 0, 0.01], mask=[2],
+                       priority="hard")  # fmt: skip
+    posture = PostureTask(robot.q_home + 0.1)
+    dt, v_max = 0.01, np.full(robot.nv, 2.0)
+    limits = [ConfigurationLimit(), VelocityLimit(v_max)]
+    v = solve_ik(cfg, [hand, height, posture], dt, constraints=limits)
+    dq = v * dt
+    assert np.abs(dq).max() <= 2.0 * dt + 1e-9 and np.abs(dq).max() > 0.5 * 2.0 * dt  # the bound binds
+    problem = compile_tasks(cfg, [hand, height, posture], dt=dt, constraints=limits)
+    np.testing.assert_allclose(problem.J_eq @ dq, 0.01, atol=1e-9)  # the hard row exactly
+    # the posture (regularisation level) does not move the tasks' rows: same J Δq without it
+    v0 = solve_ik(cfg, [hand, height], dt, constraints=limits)
+    assert np.abs(problem.J @ (dq - v0 * dt)).max() < 1e-6
+    with pytest.raises(Exception, match="dt"):
+        solve_ik(cfg, [hand], 0.0)

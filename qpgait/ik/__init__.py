@@ -13,6 +13,7 @@ from qpgait.ik.qp import (
     qp_backend_names,
 )
 from qpgait.ik.registry import available_solvers, make_solver
+from qpgait.ik.solve import compile_tasks, solve_ik
 from qpgait.ik.solver import StanceIK
 from qpgait.ik.stack import TaskSpec, TaskStack, load_task_stack, parse_task_stack
 from qpgait.ik.targets import Targets
@@ -34,6 +35,7 @@ __all__ = [
     "UpdateInfo",
     "WalkingIK",
     "available_solvers",
+    "compile_tasks",
     "copy_problem",
     "load_task_stack",
     "make_backend",
@@ -41,4 +43,5 @@ __all__ = [
     "parse_task_stack",
     "qp_backend_names",
     "rdls_damping",
+    "solve_ik",
 ]

@@ -31,18 +31,24 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
-from qpgait.errors import ParameterError, check_finite
+from qpgait.errors import ParameterError, SolverError, check_finite
+from qpgait.kinematics import StanceKinematics
 from qpgait.robot.frames import frame_id
 
 __all__ = [
+    "PRIORITIES",
     "CoMSupportConstraint",
     "Configuration",
+    "ConfigurationLimit",
     "Constraint",
     "FrameBoxConstraint",
     "FramePositionTask",
     "FrameTask",
     "MinDistanceConstraint",
+    "PostureTask",
     "Task",
+    "VelocityLimit",
+    "constraint_rows",
 ]
 
 
@@ -62,6 +68,22 @@ class Configuration:
         self.T_world_stance = (
             self.T_world_base @ kin.data.oMf[robot.frame_ids[f"{kin.stance}_foot"]].homogeneous
         )
+
+    @classmethod
+    def at(
+        cls,
+        robot,
+        q: np.ndarray,
+        stance: str = "left",
+        T_world_stance: np.ndarray | None = None,
+        jacobian: str = "fjacobian",
+    ) -> Configuration:
+        """The configuration of ``robot`` at posture ``q`` [rad], rooted at the ``stance`` foot
+        (at ``T_world_stance``, default the world origin): what :func:`qpgait.ik.solve_ik` takes."""
+        kin = StanceKinematics(robot)
+        T = np.eye(4) if T_world_stance is None else np.asarray(T_world_stance, dtype=float)
+        kin.update(np.asarray(q, dtype=float), stance, T)
+        return cls(robot, kin, jacobian)
 
     def _frame_id(self, frame: str | int) -> int:
         if isinstance(frame, (int, np.integer)):
@@ -101,8 +123,11 @@ class Task(ABC):
         converge: whether the knot loop requires this task's error under the tolerance.
         angular: its error is an angle [rad] (checked against the angular tolerance).
         mask: the rows of :meth:`compute_error` / :meth:`compute_jacobian` kept (None: all).
-        priority: ``soft`` (the task level: ``w ‖J Δq − e‖²``) or ``hard`` (an equality
-            ``J Δq = e`` of the hard level: :mod:`qpgait.ik.priorities`).
+        priority: ``soft`` (the task level: ``w ‖J Δq − e‖²``), ``hard`` (an equality
+            ``J Δq = e`` of the hard level) or ``regularisation`` (below the tasks, in their null
+            space: posture tasks only, :class:`PostureTask`); :mod:`qpgait.ik.priorities`.
+        cost: per-row weights of a soft task, one per row of :meth:`compute_error` (before the
+            mask), each > 0; None: ``weight`` on every row.
     """
 
     def __init__(
@@ -114,14 +139,24 @@ class Task(ABC):
         angular: bool = False,
         mask: Sequence[int] | None = None,
         priority: str = "soft",
+        cost: Sequence[float] | None = None,
     ):
         if not isinstance(name, str) or not name:
             raise ParameterError(f"got {name!r}; must be a non-empty string", field="name")
         check_finite("weight", weight)
         if not 0 < weight <= 1e12:
             raise ParameterError(f"got {weight!r}; must be in (0, 1e12]", field="weight")
-        if priority not in ("soft", "hard"):
-            raise ParameterError(f"got {priority!r}; allowed: soft, hard", field="priority")
+        if priority not in PRIORITIES:
+            raise ParameterError(f"got {priority!r}; allowed: {', '.join(PRIORITIES)}", field="priority")
+        if priority == "regularisation" and not isinstance(self, PostureTask):
+            raise ParameterError(
+                f"got {priority!r} for task {name!r}; the regularisation level holds posture tasks "
+                "(PostureTask): other tasks are hard or soft", field="priority",
+            )  # fmt: skip
+        if cost is not None:
+            cost = np.asarray(cost, dtype=float).reshape(-1)
+            if not (np.isfinite(cost).all() and (cost > 0).all()):
+                raise ParameterError("must be finite weights > 0, one per row", field="cost")
         rows = None
         if mask is not None:
             rows = np.asarray(mask, dtype=int).reshape(-1)
@@ -133,7 +168,7 @@ class Task(ABC):
             bool(converge),
             bool(angular),
         )
-        self.mask, self.priority = rows, priority
+        self.mask, self.priority, self.cost = rows, priority, cost
 
     @abstractmethod
     def compute_error(self, cfg: Configuration) -> np.ndarray:
@@ -146,8 +181,6 @@ class Task(ABC):
     def rows(self, cfg: Configuration, nv: int) -> tuple[np.ndarray, np.ndarray]:
         """``(J, e)`` of the kept rows, checked: (k, nv) and (k,), finite; else a
         :class:`~qpgait.errors.SolverError` naming the task."""
-        from qpgait.errors import SolverError
-
         J = np.atleast_2d(np.asarray(self.compute_jacobian(cfg), dtype=float))
         e = np.atleast_1d(np.asarray(self.compute_error(cfg), dtype=float))
         if J.shape != (e.size, nv):
@@ -163,6 +196,17 @@ class Task(ABC):
             what = "error" if not np.isfinite(e).all() else "Jacobian"
             raise SolverError(f"task {self.name!r}: its {what} has NaN or infinite entries")
         return J, e
+
+    def row_weights(self, k: int) -> np.ndarray:
+        """The weights of the ``k`` kept rows (``cost`` masked, or ``weight`` on each)."""
+        cost = getattr(self, "cost", None)
+        if cost is None:
+            return np.full(k, self.weight)
+        mask = getattr(self, "mask", None)
+        w = cost if mask is None else cost[mask]
+        if w.size != k:
+            raise SolverError(f"task {self.name!r}: {cost.size} costs for its rows; must be one per row")
+        return w
 
     def error(self, cfg: Configuration) -> np.ndarray:
         """The kept rows of the error (what ``measure()`` reports and the knot loop checks)."""
@@ -183,7 +227,94 @@ class Constraint(ABC):
         """``(G, h)``: (k, nv) and (k,)."""
 
 
+#: a task's priority levels, highest first (:mod:`qpgait.ik.priorities`)
+PRIORITIES = ("hard", "soft", "regularisation")
+
+
+def constraint_rows(
+    con, cfg: Configuration, nv: int, dt: float | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(G, h)`` of a constraint, checked ((k, nv), (k,), finite); ``dt`` [s] passed to those
+    whose ``compute`` takes it (velocity limits)."""
+    G, h = con.compute(cfg, dt) if getattr(con, "takes_dt", False) else con.compute(cfg)
+    G, h = np.atleast_2d(np.asarray(G, dtype=float)), np.atleast_1d(np.asarray(h, dtype=float))
+    if G.shape != (h.size, nv):
+        raise SolverError(f"constraint {con.name!r}: G {G.shape} / h {h.shape}; must be (k, nv) / (k,)")
+    if not (np.isfinite(G).all() and not np.isnan(h).any()):
+        raise SolverError(f"constraint {con.name!r}: NaN or infinite entries")
+    return G, h
+
+
 # ------------------------------------------------------------------------------ built-ins
+class PostureTask(Task):
+    """Every joint towards ``q_ref`` [rad]: error ``q_ref − q``, Jacobian the identity. At the
+    ``regularisation`` level (the default) it acts in the null space of the tasks above it, and
+    cannot bias them; ``soft`` makes it a term of the task level, ``hard`` pins the joints."""
+
+    def __init__(self, q_ref: Sequence[float], weight: float = 1e-4, *, name: str = "posture_pull",
+                 priority: str = "regularisation", mask: Sequence[int] | None = None) -> None:  # fmt: skip
+        if priority == "regularisation" and mask is not None:
+            raise ParameterError(
+                "a regularisation-level posture task pulls every joint; mask it at the soft level",
+                field="mask",
+            )
+        super().__init__(name, weight, priority=priority, mask=mask)
+        self.q_ref = np.asarray(q_ref, dtype=float).reshape(-1)
+        check_finite("q_ref", self.q_ref)
+
+    def compute_error(self, cfg: Configuration) -> np.ndarray:
+        return self.q_ref - cfg.q
+
+    def compute_jacobian(self, cfg: Configuration) -> np.ndarray:
+        return np.eye(cfg.q.size)
+
+
+class ConfigurationLimit(Constraint):
+    """The joint limits: ``q_min ≤ q + Δq ≤ q_max`` (the robot's), as ``G Δq ≤ h`` or, for
+    solvers that take simple bounds, as :meth:`bounds`."""
+
+    def __init__(self, name: str = "configuration_limit") -> None:
+        super().__init__(name)
+
+    def bounds(self, cfg: Configuration, dt: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``(lb, ub)`` on Δq [rad]."""
+        return cfg.robot.q_min - cfg.q, cfg.robot.q_max - cfg.q
+
+    def compute(self, cfg: Configuration) -> tuple[np.ndarray, np.ndarray]:
+        lb, ub = self.bounds(cfg)
+        eye = np.eye(cfg.q.size)
+        return np.vstack([eye, -eye]), np.concatenate([ub, -lb])
+
+
+class VelocityLimit(Constraint):
+    """``|Δq| ≤ v_max dt`` per joint (``v_max`` [rad/s], default the robot's URDF velocity limits;
+    ``dt`` [s] the update's period, given by the caller: :func:`qpgait.ik.solve_ik`)."""
+
+    takes_dt = True
+
+    def __init__(self, v_max: Sequence[float] | None = None, name: str = "velocity_limit") -> None:
+        super().__init__(name)
+        self.v_max = None if v_max is None else np.asarray(v_max, dtype=float).reshape(-1)
+        if self.v_max is not None and not (self.v_max > 0).all():
+            raise ParameterError("must be one limit > 0 [rad/s] per joint", field="v_max")
+
+    def _limit(self, cfg: Configuration, dt: float | None) -> np.ndarray:
+        if dt is None or not dt > 0:
+            raise ParameterError(f"got dt {dt!r}; a velocity limit needs the period dt > 0 [s]", field="dt")
+        v = self.v_max if self.v_max is not None else cfg.robot.model.velocityLimit
+        return np.asarray(v, dtype=float) * dt
+
+    def bounds(self, cfg: Configuration, dt: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """``(lb, ub)`` on Δq [rad]."""
+        d = self._limit(cfg, dt)
+        return -d, d
+
+    def compute(self, cfg: Configuration, dt: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        d = self._limit(cfg, dt)
+        eye = np.eye(cfg.q.size)
+        return np.vstack([eye, -eye]), np.concatenate([d, d])
+
+
 #: rows of a frame task's 6-row Jacobian (origin velocity, then angular), by type
 FRAME_ROWS = {"position": np.arange(3), "orientation": np.arange(3, 6), "pose": np.arange(6)}
 

@@ -35,7 +35,14 @@ import numpy as np
 from scipy.linalg.lapack import dpotrf as _potrf
 from scipy.linalg.lapack import dpotrs as _potrs
 
-__all__ = ["LEVELS", "feasible_fraction", "null_space_step", "pull_gain", "regularisation_step"]
+__all__ = [
+    "LEVELS",
+    "combine_pulls",
+    "feasible_fraction",
+    "null_space_step",
+    "pull_gain",
+    "regularisation_step",
+]
 
 #: the priority levels, highest first (a task's ``priority`` is ``hard`` or ``soft`` = the task
 #: level; the posture pull is the regularisation level)
@@ -46,6 +53,17 @@ def pull_gain(weight: float, mu: float) -> float:
     """The fraction ``c = w_p / (w_p + μ)`` of the null-space distance to the reference that one
     update moves (1 without damping)."""
     return weight / (weight + mu) if weight + mu > 0 else 0.0
+
+
+def combine_pulls(pulls) -> tuple[float, np.ndarray] | None:
+    """One pull ``(w, v)`` equivalent to several ``(w_i, v_i)`` (scalar weights: ``Σ w_i ‖Δq −
+    v_i‖²`` has the minimiser and curvature of ``w ‖Δq − v‖²``, w = Σ w_i, v = Σ w_i v_i / w), or
+    None without any."""
+    pulls = list(pulls)
+    if not pulls:
+        return None
+    w = float(sum(wi for wi, _ in pulls))
+    return w, sum(wi * vi for wi, vi in pulls) / w
 
 
 def null_space_step(factor: np.ndarray, mu: float, gain: float, v: np.ndarray) -> np.ndarray:

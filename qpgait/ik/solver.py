@@ -9,13 +9,19 @@ from scipy.linalg.lapack import dposv as _posv
 from scipy.linalg.lapack import dpotrf as _potrf
 from scipy.linalg.lapack import dpotrs as _potrs
 
-from qpgait.errors import ParameterError, SolverError
+from qpgait.errors import ParameterError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
-from qpgait.ik.contract import Configuration, Task
+from qpgait.ik.contract import Configuration, Task, constraint_rows
 from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.pinv import PinvStep
-from qpgait.ik.priorities import feasible_fraction, null_space_step, pull_gain, regularisation_step
+from qpgait.ik.priorities import (
+    combine_pulls,
+    feasible_fraction,
+    null_space_step,
+    pull_gain,
+    regularisation_step,
+)
 from qpgait.ik.problem import IKProblem, ProblemBuilder
 from qpgait.ik.qp import BoxFirstBackend, QPBackend
 from qpgait.ik.stack import TaskStack
@@ -358,9 +364,14 @@ class StanceIK(WalkingIK):
         J_eq, e_eq = [problem.J_eq], [problem.e_eq]
         slices, m, p = dict(problem.slices), problem.J.shape[0], problem.J_eq.shape[0]
         hard = list(problem.hard)
+        pulls = [] if problem.pull is None else [problem.pull]  # the regularisation level
         for task in self.extra_tasks:
             Jt, et = Task.rows(task, cfg, nv)  # (the kept rows, checked)
-            if getattr(task, "priority", "soft") == "hard":  # the hard level: J Δq = e
+            priority = getattr(task, "priority", "soft")
+            if priority == "regularisation":  # a PostureTask (unmasked): q_ref − q
+                pulls.append((task.weight, et))
+                continue
+            if priority == "hard":  # the hard level: J Δq = e
                 J_eq.append(Jt)
                 e_eq.append(et)
                 slices[task.name] = slice(p, p + et.size)
@@ -369,17 +380,12 @@ class StanceIK(WalkingIK):
                 continue
             J.append(Jt)
             e.append(et)
-            w.append(np.full(et.size, task.weight))
+            w.append(Task.row_weights(task, et.size))
             slices[task.name] = slice(m, m + et.size)
             m += et.size
         G, h = [], []
         for c in self.constraints:
-            Gc, hc = c.compute(cfg)
-            Gc, hc = np.atleast_2d(np.asarray(Gc, dtype=float)), np.atleast_1d(np.asarray(hc, dtype=float))
-            if Gc.shape != (hc.size, self.robot.nv):
-                raise SolverError(
-                    f"constraint {c.name!r}: G {Gc.shape} / h {hc.shape}; must be (k, nv) / (k,)"
-                )
+            Gc, hc = constraint_rows(c, cfg, nv)
             G.append(Gc)
             h.append(hc)
         # the stack's rows, the user's, the same posture pull and the user's inequalities, solved
@@ -387,7 +393,7 @@ class StanceIK(WalkingIK):
         full = IKProblem(
             q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=np.vstack(J_eq),
             e_eq=np.concatenate(e_eq), lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=slices,
-            hard=tuple(hard), h_block=problem.h_block, pull=problem.pull,
+            hard=tuple(hard), h_block=problem.h_block, pull=combine_pulls(pulls),
             G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
         )  # fmt: skip
         dq = np.asarray(self.step.solve(full))

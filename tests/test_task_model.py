@@ -287,3 +287,23 @@ def test_solve_ik_takes_tasks_of_every_level_and_the_limits(paper24):
     assert np.abs(problem.J @ (dq - v0 * dt)).max() < 1e-6
     with pytest.raises(Exception, match="dt"):
         solve_ik(cfg, [hand], 0.0)
+
+
+@pytest.mark.parametrize("jacobian", ["fjacobian", "conventional"])
+def test_the_stacks_blocks_as_task_objects_take_the_walking_solvers_step(paper24, jacobian):
+    """stack_tasks: the chapter's blocks as Task objects; solve_ik on them (plus the limits) is the
+    fused fast path's update, and measure()'s errors are theirs."""
+    from qpgait.ik import solve_ik, stack_tasks
+
+    robot, stack, targets = paper24
+    stack = stack.with_jacobian(jacobian)
+    ik = make_solver("qp", robot, stack)
+    ik.start(robot.q_home, "left", np.eye(4))
+    tasks = stack_tasks(stack, targets, point_keys=ik.kin.point_keys)
+    cfg = ik.configuration()
+    errors = ik.measure(targets)
+    for task in tasks:
+        np.testing.assert_allclose(task.compute_error(cfg), errors[task.name], atol=1e-12)
+    v = solve_ik(cfg, tasks, 1.0, damping=stack.regularization)
+    ik.update(targets)
+    np.testing.assert_allclose(robot.q_home + v, ik.q, atol=1e-8)

@@ -2,6 +2,7 @@
 pseudo-inverse family, and placo/pink as peers. Usable on its own (no walking needed)."""
 
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.blocks import BlockTask, stack_tasks
 from qpgait.ik.pinv import METHODS, PinvStep, rdls_damping
 from qpgait.ik.problem import IKProblem, ProblemBuilder, copy_problem
 from qpgait.ik.qp import (
@@ -20,6 +21,7 @@ from qpgait.ik.targets import Targets
 
 __all__ = [
     "METHODS",
+    "BlockTask",
     "DaqpBackend",
     "IKProblem",
     "PinvStep",
@@ -44,4 +46,5 @@ __all__ = [
     "qp_backend_names",
     "rdls_damping",
     "solve_ik",
+    "stack_tasks",
 ]

@@ -103,6 +103,16 @@ class Configuration:
         """Stance-rooted world Jacobian (6, nv) of a frame: origin velocity [m/s], then angular [rad/s]."""
         return self._kin.frame_jacobian(self._frame_id(frame), self.jacobian)
 
+    def world_state(self):
+        """World poses of base, swing foot, hands, head and CoM
+        (:class:`~qpgait.kinematics.WorldState`)."""
+        return self._kin.world_state()
+
+    def row_block(self, name: str) -> np.ndarray:
+        """The stance-rooted Jacobian rows of one of the chapter's blocks (``com``, ``swing_foot``,
+        ``base_orientation``, ``left_hand``, ...), as the stacked Jacobian has them."""
+        return self._kin.row_blocks(self.jacobian)[name]
+
     def com(self) -> np.ndarray:
         """World CoM [m], (3,)."""
         return self._kin.world_state().p_world_com

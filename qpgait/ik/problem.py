@@ -389,6 +389,20 @@ class ProblemBuilder:
         return self._E
 
     @property
+    def errors_array(self) -> np.ndarray:
+        """The error array :meth:`fill_errors` writes (laid out like the stacked Jacobian's rows;
+        the same array object for the builder's life)."""
+        return self._E
+
+    @property
+    def row_weights(self) -> np.ndarray:
+        """Per-row weights of the dense layout (0 on blocks the stack does not use); dense
+        stacks only."""
+        if not self.dense:
+            raise AttributeError("row_weights: only a dense stack has the stacked layout's weights")
+        return self._w_full
+
+    @property
     def block_names(self) -> tuple[str, ...]:
         """Names of the 3-row blocks of :meth:`fill_errors` (``swing_foot_rot`` = its orientation)."""
         return self._block_names

@@ -290,6 +290,12 @@ class BoxFirstBackend(QPBackend):
     def version(self) -> str:
         return self.fallback.version()
 
+    @property
+    def bound_active(self) -> bool:
+        """Whether the last solution sat on a bound (the next update then skips the
+        unconstrained attempt and starts from the active set)."""
+        return self._bound_active
+
     def solve(self, problem: IKProblem) -> np.ndarray:
         H, g = problem.hessian()
         if _n_inequalities(problem):  # general inequalities: the wrapped backend's

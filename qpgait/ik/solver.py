@@ -5,38 +5,26 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.linalg.lapack import dposv as _posv
-from scipy.linalg.lapack import dpotrf as _potrf
-from scipy.linalg.lapack import dpotrs as _potrs
 
 from qpgait.errors import ParameterError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
 from qpgait.ik.contract import Configuration, Task, constraint_rows
 from qpgait.ik.convergence import ConvergenceCheck
+from qpgait.ik.fastpath import FusedStep
 from qpgait.ik.pinv import PinvStep
 from qpgait.ik.priorities import (
     combine_pulls,
-    feasible_fraction,
-    null_space_step,
-    pull_gain,
     regularisation_step,
 )
 from qpgait.ik.problem import IKProblem, ProblemBuilder
-from qpgait.ik.qp import BoxFirstBackend, QPBackend
+from qpgait.ik.qp import QPBackend
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, other_side
 from qpgait.robot import Robot
 
 _clock = time.perf_counter
-
-
-def _inside(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, all_true: bytes) -> bool:
-    """Whether ``lo <= q <= hi`` everywhere (False where q is NaN); ``all_true`` is
-    ``np.ones(q.size, bool).tobytes()``. Comparing the boolean arrays' bytes with it is a few
-    times cheaper than two ``.all()`` reductions (a per-update cost on the fast path)."""
-    return (q >= lo).tobytes() == all_true and (q <= hi).tobytes() == all_true
 
 
 class StanceIK(WalkingIK):
@@ -113,31 +101,19 @@ class StanceIK(WalkingIK):
             raise ParameterError(
                 f"got {clash}; task names must be unique, also against the stack's", field="tasks"
             )
-        self._fast = None
-        if (
-            isinstance(step, BoxFirstBackend)
-            and self.builder.dense
-            and self.project
-            and step_limit is None
-            and not self.extra_tasks
-            and not self.constraints
-        ):
-            w = self.builder._w_full[:, None]
-            self._fast = (w, stack.regularization * np.eye(robot.nv), step)
-            m, nv = w.shape[0], robot.nv
-            # the fused step's arrays, rewritten by every full step: W S, Jᵀ W J + μ I, Jᵀ W e
-            self._Sw, self._H, self._g = np.zeros((m, nv)), np.zeros((nv, nv)), np.zeros(nv)
-            self._all_true = np.ones(nv, dtype=bool).tobytes()
+        # the checked position blocks of error_norms (the knot loop's check: qpgait.ik.convergence)
+        check = ConvergenceCheck(stack, 1.0, 1.0, self.extra_tasks)
+        checked = check.position_blocks(self.builder.block_names)
+        # the fused fast path (plain qp on a dense stack), one object: qpgait.ik.fastpath
+        self._fast: FusedStep | None = None
+        if FusedStep.eligible(step, self.builder, project=self.project, step_limit=step_limit,
+                              tasks=self.extra_tasks, constraints=self.constraints):  # fmt: skip
+            self._fast = FusedStep(self.kin, self.builder, step, jacobian=self.jacobian,
+                                   mu=stack.regularization, reuse_jacobian=reuse_jacobian,
+                                   checked_positions=checked)  # fmt: skip
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
-        # (targets, (WJ)ᵀ, Cholesky factor, g, block norms before) of the last full step
-        self._reuse: tuple | None = None
-        self.reused_updates = 0
         self.tolerance_m: float | None = None  # the knot loop's acceptable error, if it said
         self._seen: tuple[Targets, np.ndarray] | None = None  # last error_norms at this posture
-        # the checked position blocks of error_norms (the knot loop's check: qpgait.ik.convergence)
-        self._checked_positions = ConvergenceCheck(stack, 1.0, 1.0, self.extra_tasks).position_blocks(
-            self.builder.block_names
-        )
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -187,21 +163,27 @@ class StanceIK(WalkingIK):
                 f"got {tolerance_m!r}; must be a number > 0 [m], or None", field="tolerance_m"
             )
         self.tolerance_m = tolerance_m
+        if self._fast is not None:
+            self._fast.tolerance_m = tolerance_m
+
+    @property
+    def reused_updates(self) -> int:
+        """Updates that reused an earlier update's Jacobian and factorisation (fused path)."""
+        return 0 if self._fast is None else self._fast.reused_updates
+
+    def _forget(self) -> None:
+        """The posture, stance or pull changed: the fused path's reusable step is stale."""
+        if self._fast is not None:
+            self._fast.forget()
 
     def _seen_norms(self, targets: Targets) -> np.ndarray | None:
         """The block norms of the last :meth:`error_norms` here, if for ``targets`` at this posture."""
         seen = self._seen
         return seen[1] if seen is not None and seen[0] is targets else None
 
-    def _checked_error(self, norms: np.ndarray | None) -> float | None:
-        """Largest checked position error [m] among block ``norms`` (None without norms)."""
-        if norms is None or not self._checked_positions:
-            return None
-        return max(norms.item(i) for i in self._checked_positions)
-
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
         q0, stance, T_world_stance = check_start(self.robot.nq, q0, stance, T_world_stance)
-        self._reuse = None
+        self._forget()
         self._q = q0
         self.stance = stance
         self.T_world_stance = T_world_stance
@@ -222,7 +204,7 @@ class StanceIK(WalkingIK):
         if ref.shape != self._q.shape or not np.all(np.isfinite(ref)):
             raise ParameterError(f"got shape {ref.shape}; must be ({self._q.size},), finite", field="q_ref")
         self._pull = (float(weight), ref.copy()) if weight > 0 else None
-        self._reuse = None
+        self._forget()
 
     def warm_start(self, q: np.ndarray) -> None:
         """Continue from posture ``q`` [rad] (an initial guess for the next target), same stance
@@ -232,7 +214,7 @@ class StanceIK(WalkingIK):
             raise ParameterError(f"got shape {q.shape}; must be ({self._q.size},), finite", field="q")
         self._q = np.minimum(np.maximum(q, self._q_min), self._q_max)
         self._fresh = False
-        self._reuse = None
+        self._forget()
 
     def set_stance(self, stance: str) -> None:
         if stance == self.stance:
@@ -248,7 +230,7 @@ class StanceIK(WalkingIK):
         self.stance = stance
         self.T_world_stance = T_new
         self._fresh = False
-        self._reuse = None
+        self._forget()
 
     def pose(self) -> Pose:
         self._refresh()
@@ -407,141 +389,28 @@ class StanceIK(WalkingIK):
         self.last_problem = full
         return UpdateInfo(build_time_s=t1 - t0, solve_time_s=_clock() - t1)
 
-    #: a reused step is taken only if ‖g‖² has shrunk at least this much since the full step, i.e.
-    #: if that step contracted the error well (the stale Jacobian is then still a good one)
-    REUSE_CONTRACTION = 0.25
-    #: ... and, with a tolerance, if its predicted residual is at most this fraction of it
-    REUSE_MARGIN = 0.1
-
-    def _reuse_pays(self, targets: Targets, norms_before: np.ndarray | None) -> bool:
-        """Whether a reused step should bring the checked errors well under the tolerance.
-
-        A full step took the error from ``e_before`` to ``e_now``; a simplified-Newton step then
-        contracts it by about the same ratio, to ``e_now² / e_before``. Without a tolerance or
-        the two errors (library use, dictionary checks) only the contraction test decides.
-        """
-        tol = self.tolerance_m
-        e_before = self._checked_error(norms_before)
-        if tol is None or not e_before:
-            return True
-        e_now = self._checked_error(self._seen_norms(targets))
-        return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
-
-    def _accept(self, q_new: np.ndarray, t0: float, t1: float, status: str = "ok") -> UpdateInfo:
-        """Take a fast path's posture (no problem object left behind) and time the update."""
-        self._q = q_new
-        self._fresh = False
-        self.last_problem = None
-        return UpdateInfo(t1 - t0, _clock() - t1, status)
-
-    def _with_pull(
-        self, factor: np.ndarray, dq: np.ndarray, pull: tuple[float, np.ndarray], *, bounded: bool = False
-    ) -> np.ndarray:
-        """The task step ``dq`` plus the posture pull's step in the tasks' damped null space
-        (:func:`~qpgait.ik.priorities.null_space_step`, with the task step's Cholesky ``factor``).
-        The pull's step is scaled to keep ``q + Δq`` inside the bounds (always when ``bounded``:
-        ``dq`` sits on some; else only if the sum leaves them, so that an unconstrained task step
-        inside the bounds stays the fast path's)."""
-        mu = self.stack.regularization
-        v = pull[1] - self._q
-        v -= dq  # (the level below minimises ‖Δq − v‖ over the null-space steps added to dq)
-        n = null_space_step(factor, mu, pull_gain(pull[0], mu), v)
-        out = dq + n
-        lo, hi = self._q_min - self._q, self._q_max - self._q
-        if bounded or not _inside(out, lo, hi, self._all_true):
-            out = dq + feasible_fraction(dq, n, lo, hi) * n
-        return out
-
     def _fast_update(self, targets: Targets) -> UpdateInfo:
-        """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
-
-        Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
-        QP's solution when ``q + Δq`` stays inside the limits); when that step crosses bounds,
-        the step with those bounds fixed, and while a bound stays active the step with the last
-        QP solution's active bounds fixed — each with up to three active-set corrections, and
-        taken only if it satisfies the KKT conditions
-        (:meth:`~qpgait.ik.qp.BoxFirstBackend.solve_on_active_set`); otherwise the wrapped backend
-        solves the full QP from the same Hessian.
-
-        With ``reuse_jacobian``, the update right after a full one, towards the *same* targets
-        object, first tries the simplified-Newton step ``Δq = H₀⁻¹ J₀ᵀW e``: the weighted
-        Jacobian ``J₀`` and the Cholesky factor of ``H₀`` of that full step, the error ``e``
-        measured at the current posture; no Jacobian, Hessian or factorisation is rebuilt. It is
-        taken if it stays inside the limits, the full step contracted the error well
-        (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step) and,
-        when the caller gave its tolerance (:meth:`set_tolerance`; the knot loop does), the
-        step is predicted to end under :attr:`REUSE_MARGIN` times it (:meth:`_reuse_pays`) —
-        else the full step, which converges quadratically, would need fewer updates. The update
-        after a reused one is a full one again (Newton and simplified steps alternate:
-        Shamanskii's method). The knot loop measures every update as usual.
-        """
+        """The plain ``qp`` update of a dense stack, fused (:meth:`FusedStep.update`)."""
         t0 = _clock()
         if not self._fresh:
             self._refresh()
-        builder, kin = self.builder, self.kin
         if self._filled_for is not targets:
-            builder.fill_errors(targets)
+            self.builder.fill_errors(targets)
             self._filled_for = targets
-        reuse = self._reuse
-        pull = self._pull
-        if reuse is not None:
-            self._reuse = None
-            reuse_targets, Jw_t, factor, g_prev, norms_before = reuse
-            if reuse_targets is targets and self._reuse_pays(targets, norms_before):
-                g = Jw_t @ builder._E
-                if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
-                    t1 = _clock()
-                    dq, info = _potrs(factor, g)
-                    q_new = self._q + dq
-                    if info == 0 and pull is not None:
-                        q_new = self._q + self._with_pull(factor, dq, pull)
-                    if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
-                        self.reused_updates += 1
-                        return self._accept(q_new, t0, t1, "reused")
-        S = kin.stacked(self.jacobian)
-        w, mu_diag, backend = self._fast
-        Sw, H, g = self._Sw, self._H, self._g
-        np.multiply(S, w, out=Sw)
-        Jw_t = Sw.T
-        np.dot(Jw_t, S, out=H)
-        np.add(H, mu_diag, out=H)
-        np.dot(builder._E, Sw, out=g)  # Jᵀ W e = −(gradient): H Δq = Jᵀ W e (the task level)
-        t1 = _clock()
-        q = self._q
-        dq_free = None
-        factor = None
-        if not backend._bound_active:
-            factor, dq, info = _posv(H, g)
-            if info == 0 and pull is not None:  # the regularisation level, in the null space
-                dq = self._with_pull(factor, dq, pull)
-            q_new = q + dq
-            if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
-                backend.fast_solves += 1
-                if self.reuse_jacobian:
-                    self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))
-                return self._accept(q_new, t0, t1)
-            if info != 0:
-                factor = None
-            dq_free = dq if info == 0 else None  # a bound becomes active: those it crosses first
-        # with a bound active: the step on the active bounds (KKT-checked), else daqp below
-        dq = backend.solve_active(H, g, self._q_min - q, self._q_max - q, dq_free)
-        problem = None
-        if dq is None:
-            problem = builder.dense_problem(S)
-            dq = backend.solve_from(problem, H, -g, try_active=False)
-        if pull is not None:
-            if factor is None:
-                factor, info = _potrf(H, lower=0)
-                factor = factor if info == 0 else None
-            if factor is not None:
-                dq = self._with_pull(factor, dq, pull, bounded=True)
-        q_new = q + dq
-        np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-        if problem is None:
-            return self._accept(q_new, t0, t1)
-        problem.pull = None if pull is None else (pull[0], pull[1] - q)
-        check_step(q_new)  # (the fast paths above never accept NaN: it fails their bound tests)
+        q_new, status, problem, t1 = self._fast.update(
+            targets, self._q, self._q_min, self._q_max, self._pull, self._seen_norms(targets)
+        )
+        if problem is None:  # a fused step: no problem object left behind
+            return self._accept(q_new, t0, t1, status)
+        check_step(q_new)  # (the fused steps never accept NaN: it fails their bound tests)
         self._q = q_new
         self._fresh = False
         self.last_problem = problem
         return UpdateInfo(t1 - t0, _clock() - t1)
+
+    def _accept(self, q_new: np.ndarray, t0: float, t1: float, status: str = "ok") -> UpdateInfo:
+        """Take a fused step's posture (no problem object left behind) and time the update."""
+        self._q = q_new
+        self._fresh = False
+        self.last_problem = None
+        return UpdateInfo(t1 - t0, _clock() - t1, status)

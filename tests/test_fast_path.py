@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from qpgait.ik import load_task_stack, make_solver
-from qpgait.ik.qp import BoxFirstBackend, DaqpBackend
 from qpgait.ik.fastpath import inside as _inside
+from qpgait.ik.qp import BoxFirstBackend, DaqpBackend
 from tests.conftest import robot_by_name
 from tests.test_ik import march_with_daqp, shifted_targets
 

@@ -1,10 +1,13 @@
-"""User tasks and constraints: the contract, a stance-rooted configuration, and built-ins.
+"""Tasks and constraints: the contract, a stance-rooted configuration, and built-ins.
 
-A **task** is a weighted least-squares term ``w ‖J Δq − e‖²`` of the update: it says its error
-``e`` (target minus current, [m] or [rad]) and its Jacobian ``J`` (rows × nv) at a
-:class:`Configuration` — the robot rooted at its stance foot, so ``J`` already holds the effect of
-the stance leg's joints on the point (the F-Jacobian). A **constraint** says ``G Δq ≤ h`` at a
-configuration (linearised there; re-linearised every update). Write a new one by subclassing::
+A **task** is a term of the update: it says its error ``e`` (target minus current, [m] or [rad])
+and its Jacobian ``J`` (rows × nv) at a :class:`Configuration` — the robot rooted at its stance
+foot, so ``J`` already holds the effect of the stance leg's joints on the point (the F-Jacobian)
+— and carries the rows it keeps (``mask``), a weight or per-row ``cost``, and a ``priority``:
+``soft`` (``w ‖J Δq − e‖²``), ``hard`` (``J Δq = e``) or, for a :class:`PostureTask`,
+``regularisation`` (in the null space of the others: :mod:`qpgait.ik.priorities`). A
+**constraint** says ``G Δq ≤ h`` at a configuration (linearised there; re-linearised every
+update; :class:`VelocityLimit` also takes the period ``dt``). Write a new one by subclassing::
 
     class HandHeight(Task):
         def __init__(self, z, weight=1.0):
@@ -18,9 +21,9 @@ configuration (linearised there; re-linearised every update). Write a new one by
             return cfg.frame_jacobian("l_hand")[2:3]
 
 and give it to the solver: ``make_solver("qp", robot, stack, tasks=[HandHeight(0.3)],
-constraints=[FrameBoxConstraint("r_hand", lo, hi)])``. The built-in stack keeps its fused fast
-path; an update with user tasks or constraints is one QP through qpsolvers (:meth:`to_problem`),
-with the joint limits as bounds.
+constraints=[FrameBoxConstraint("r_hand", lo, hi)])``, or to :func:`qpgait.ik.solve_ik`. The
+built-in stack keeps its fused fast path; an update with user tasks or constraints is one QP
+through the solver's own backend, with the joint limits as bounds.
 """
 
 from __future__ import annotations

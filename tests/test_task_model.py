@@ -307,3 +307,29 @@ def test_the_stacks_blocks_as_task_objects_take_the_walking_solvers_step(paper24
     v = solve_ik(cfg, tasks, 1.0, damping=stack.regularization)
     ik.update(targets)
     np.testing.assert_allclose(robot.q_home + v, ik.q, atol=1e-8)
+
+
+@pytest.mark.parametrize("name", ["paper24", "talos"])
+def test_the_fused_path_and_the_general_path_take_the_same_pulled_step(name):
+    """With a posture pull, plain `qp` (fused: the pull from the task step's factor) and
+    `qp:daqp` (general: regularisation_step) give the same posture, with bounds active too."""
+    from tests.test_ik import shifted_targets
+
+    robot = robot_by_name(name)
+    stack = load_task_stack("fjacobian")
+    s = robot.leg_length / 0.281
+    q_ref = np.clip(robot.q_home + 0.2, robot.q_min, robot.q_max)
+    near = shifted_targets(robot, dx=0.02 * s, dcom=0.01 * s)
+    far = shifted_targets(robot, dx=0.3 * s, dcom=0.1 * s)  # bounds active
+    for tg in (near, far):
+        fast = make_solver("qp", robot, stack, {"reuse_jacobian": False})
+        ref = make_solver("qp:daqp", robot, stack)
+        for ik in (fast, ref):
+            ik.start(robot.q_home, "left", np.eye(4))
+            ik.set_posture_pull(1e-2, q_ref)
+        for _ in range(6):
+            fast.update(tg)
+            ref.update(tg)
+            np.testing.assert_allclose(fast.q, ref.q, atol=1e-8)
+            fast.warm_start(ref.q)
+    assert fast.step.active_set_solves + fast.step.fallback_solves > 0  # (the far targets' bounds)

@@ -365,10 +365,15 @@ def test_python_dash_m_qpgait_is_the_command():
 
 
 def test_a_stalled_knot_says_so_in_the_verdict(tmp_path, capsys):
-    """Below what the shipped G1 stack can reach (its hands' residual floor), the verdict's first
-    failure reads "stalled at ... after N updates", not only the error left."""
-    status, s = run(tmp_path, SCENARIOS / "g1_walk.yaml", "--tolerance-mm", "0.005", "--max-steps", "1",
-                    "--no-figures")  # fmt: skip
+    """A checked task the robot cannot meet (G1's head point: no neck) stalls its knots; the
+    verdict's first failure reads "stalled at ... after N updates", not only the error left."""
+    text = (SCENARIOS / "g1_walk.yaml").read_text(encoding="utf-8")
+    head = "head: {weight: 1.0e-3, converge: false}"
+    checked = text.replace(head, head.replace("false", "true"))
+    assert checked != text
+    scenario = tmp_path / "g1_head_checked.yaml"
+    scenario.write_text(checked, encoding="utf-8")
+    status, s = run(tmp_path / "out", scenario, "--max-steps", "1", "--no-figures")
     line = capsys.readouterr().out.strip().splitlines()[-1]
     assert status == 1 and "stalled at" in line and "updates (the same error update after update" in line
     assert s["iterations_per_knot_max"] < 50

@@ -333,3 +333,21 @@ def test_the_fused_path_and_the_general_path_take_the_same_pulled_step(name):
             np.testing.assert_allclose(fast.q, ref.q, atol=1e-8)
             fast.warm_start(ref.q)
     assert fast.step.active_set_solves + fast.step.fallback_solves > 0  # (the far targets' bounds)
+
+
+def test_the_walking_solver_takes_the_limit_constraints_as_bounds(paper24):
+    """ConfigurationLimit given to the walking solver is its bounds (the same step as without);
+    a VelocityLimit, which needs a period, is refused with what to use instead."""
+    from qpgait.errors import ParameterError
+    from qpgait.ik.contract import ConfigurationLimit, VelocityLimit
+
+    robot, stack, targets = paper24
+    steps = []
+    for constraints in ((), (ConfigurationLimit(),)):
+        ik = make_solver("qp:daqp", robot, stack, tasks=[_Nothing(robot.nv)], constraints=constraints)
+        ik.start(robot.q_home, "left", np.eye(4))
+        ik.update(targets)
+        steps.append(ik.q.copy())
+    np.testing.assert_allclose(steps[1], steps[0], atol=1e-9)
+    with pytest.raises(ParameterError, match="set_motion_bounds"):
+        make_solver("qp", robot, stack, constraints=[VelocityLimit()])

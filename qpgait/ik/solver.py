@@ -95,6 +95,12 @@ class StanceIK(WalkingIK):
                     f"got {con!r}; must be a constraint (qpgait.ik.contract.Constraint: compute)",
                     field=f"constraints[{i}]",
                 )
+            if getattr(con, "takes_dt", False):
+                raise ParameterError(
+                    f"got {con!r}; a walking solver has no period dt: bound joint velocities with "
+                    "set_motion_bounds (the knot loop's joint_velocity_limits), or use solve_ik",
+                    field=f"constraints[{i}]",
+                )
         names = [t.name for t in self.extra_tasks]
         clash = sorted({n for n in names if names.count(n) > 1 or n in stack.tasks or n in stack.frames})
         if clash:
@@ -366,7 +372,13 @@ class StanceIK(WalkingIK):
             slices[task.name] = slice(m, m + et.size)
             m += et.size
         G, h = [], []
+        lb, ub = problem.lb, problem.ub
         for c in self.constraints:
+            bounds = getattr(c, "bounds", None)
+            if bounds is not None:  # a box on Δq (ConfigurationLimit): simple bounds
+                lo, hi = bounds(cfg)
+                lb, ub = np.maximum(lb, lo), np.minimum(ub, hi)
+                continue
             Gc, hc = constraint_rows(c, cfg, nv)
             G.append(Gc)
             h.append(hc)
@@ -374,7 +386,7 @@ class StanceIK(WalkingIK):
         # by the backend the solver was built with (qp:proxsuite is proxsuite here too)
         full = IKProblem(
             q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=np.vstack(J_eq),
-            e_eq=np.concatenate(e_eq), lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=slices,
+            e_eq=np.concatenate(e_eq), lb=lb, ub=ub, mu=problem.mu, slices=slices,
             hard=tuple(hard), h_block=problem.h_block, pull=combine_pulls(pulls),
             G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
         )  # fmt: skip

@@ -2,6 +2,7 @@
 pseudo-inverse family, and placo/pink as peers. Usable on its own (no walking needed)."""
 
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.blocks import BlockTask, stack_tasks
 from qpgait.ik.pinv import METHODS, PinvStep, rdls_damping
 from qpgait.ik.problem import IKProblem, ProblemBuilder, copy_problem
 from qpgait.ik.qp import (
@@ -13,12 +14,14 @@ from qpgait.ik.qp import (
     qp_backend_names,
 )
 from qpgait.ik.registry import available_solvers, make_solver
+from qpgait.ik.solve import compile_tasks, solve_ik
 from qpgait.ik.solver import StanceIK
 from qpgait.ik.stack import TaskSpec, TaskStack, load_task_stack, parse_task_stack
 from qpgait.ik.targets import Targets
 
 __all__ = [
     "METHODS",
+    "BlockTask",
     "DaqpBackend",
     "IKProblem",
     "PinvStep",
@@ -34,6 +37,7 @@ __all__ = [
     "UpdateInfo",
     "WalkingIK",
     "available_solvers",
+    "compile_tasks",
     "copy_problem",
     "load_task_stack",
     "make_backend",
@@ -41,4 +45,6 @@ __all__ = [
     "parse_task_stack",
     "qp_backend_names",
     "rdls_damping",
+    "solve_ik",
+    "stack_tasks",
 ]

@@ -22,6 +22,7 @@ import pinocchio as pin
 
 from qpgait.errors import ParameterError, UnknownNameError
 from qpgait.ik.base import block_names
+from qpgait.ik.contract import FrameTask
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, kernels
@@ -45,8 +46,10 @@ class IKProblem:
         h_block: (rows, cols) of J whose manipulability drives RDLS damping — the stance leg's
             base-orientation and CoM rows × its joints (6×6), the singularity that matters in
             walking (straight knee); None = the whole J.
-        pull: a posture pull ``(w, dq_ref)``: ``w ‖Δq − dq_ref‖²`` added to the cost (QP mode),
-            or None.
+        pull: a posture pull ``(w, dq_ref)`` of the regularisation level (QP mode), or None: a
+            step towards ``dq_ref`` in the null space of the tasks after they are solved
+            (:mod:`qpgait.ik.priorities`), never a term of :meth:`hessian`'s cost.
+        G, h: user inequalities ``G Δq ≤ h``, (k, nv) and (k,), or None (every backend takes them).
     """
 
     q: np.ndarray
@@ -62,38 +65,41 @@ class IKProblem:
     hard: tuple[str, ...]
     h_block: tuple[np.ndarray, np.ndarray] | None = None
     pull: tuple[float, np.ndarray] | None = None
+    G: np.ndarray | None = None
+    h: np.ndarray | None = None
 
     def hessian(self) -> tuple[np.ndarray, np.ndarray]:
         """``(H, g)`` of ``½ xᵀHx + gᵀx`` (the factor 2 dropped: same minimiser)."""
         Jw = self.J * self.w[:, None]
         H = Jw.T @ self.J
         g = -(Jw.T @ self.e)
-        diag = self.mu + (self.pull[0] if self.pull is not None else 0.0)
-        if diag:
-            H.ravel()[:: H.shape[0] + 1] += diag  # H is a fresh C-contiguous array: a view
-        if self.pull is not None:  # w ‖Δq − dq_ref‖²
-            g -= self.pull[0] * self.pull[1]
+        if self.mu:
+            H.ravel()[:: H.shape[0] + 1] += self.mu  # H is a fresh C-contiguous array: a view
         return H, g
 
     def to_problem(self, G: np.ndarray | None = None, h: np.ndarray | None = None):
         """This update as a ``qpsolvers.Problem`` (``½ xᵀPx + qᵀx``, ``G x ≤ h``, ``A x = b``,
-        ``lb ≤ x ≤ ub``), with optional extra inequalities ``G Δq ≤ h``."""
+        ``lb ≤ x ≤ ub``): the problem's own inequalities (:attr:`G`, :attr:`h`), or ``G``, ``h``
+        given here."""
         import qpsolvers
 
         P, g = self.hessian()
         p = self.J_eq.shape[0]
+        if G is None and self.G is not None and self.G.shape[0]:
+            G, h = self.G, self.h
         return qpsolvers.Problem(
             P, g, G, h, self.J_eq if p else None, self.e_eq if p else None, self.lb.copy(), self.ub.copy()
         )
 
+    def n_inequalities(self) -> int:
+        """Number of rows of :attr:`G` (0 without inequalities)."""
+        return 0 if self.G is None else self.G.shape[0]
+
     def objective(self, dq: np.ndarray) -> float:
-        """Value of Σ w ‖J Δq − e‖² + μ ‖Δq‖² (+ the posture pull) at ``dq``."""
+        """Value of the task level's Σ w ‖J Δq − e‖² + μ ‖Δq‖² at ``dq`` (the posture pull, a
+        lower level, is not part of it)."""
         r = self.J @ dq - self.e
-        extra = 0.0
-        if self.pull is not None:
-            d = dq - self.pull[1]
-            extra = self.pull[0] * float(d @ d)
-        return float(self.w @ (r * r) + self.mu * dq @ dq) + extra
+        return float(self.w @ (r * r) + self.mu * dq @ dq)
 
 
 _log3 = pin.log3
@@ -144,6 +150,7 @@ class ProblemBuilder:
         self._rows = {name: self._row_index(name, spec) for name, spec in self.tasks}
         # general frame tasks: (name, spec, frame id, rows of the 6-row frame Jacobian they use)
         self.frame_tasks = []
+        self._frame_task: dict[str, FrameTask] = {}
         for name, spec in stack.frames.items():
             if not self.robot.model.existFrame(spec.frame):
                 raise UnknownNameError(
@@ -154,6 +161,7 @@ class ProblemBuilder:
             ]
             rows = base_rows if spec.mask is None else base_rows[np.asarray(spec.mask, dtype=int)]
             self.frame_tasks.append((name, spec, frame_id(self.robot.model, spec.frame), rows))
+            self._frame_task[name] = FrameTask.from_spec(name, spec)  # (one frame task, also a user's)
             self._rows[name] = np.arange(len(rows))
         self._frame_err: dict[str, np.ndarray] = {}
         self._frame_kinds = {name: spec.type for name, spec, _fid, _rows in self.frame_tasks}
@@ -381,6 +389,20 @@ class ProblemBuilder:
         return self._E
 
     @property
+    def errors_array(self) -> np.ndarray:
+        """The error array :meth:`fill_errors` writes (laid out like the stacked Jacobian's rows;
+        the same array object for the builder's life)."""
+        return self._E
+
+    @property
+    def row_weights(self) -> np.ndarray:
+        """Per-row weights of the dense layout (0 on blocks the stack does not use); dense
+        stacks only."""
+        if not self.dense:
+            raise AttributeError("row_weights: only a dense stack has the stacked layout's weights")
+        return self._w_full
+
+    @property
     def block_names(self) -> tuple[str, ...]:
         """Names of the 3-row blocks of :meth:`fill_errors` (``swing_foot_rot`` = its orientation)."""
         return self._block_names
@@ -429,14 +451,7 @@ class ProblemBuilder:
             target = targets.frames.get(name)
             if target is None:
                 continue
-            T = kin.frame_pose(fid)
-            target = np.asarray(target, dtype=float)
-            if spec.type == "position":
-                err = target - T[:3, 3]
-            elif spec.type == "orientation":
-                err = _log3(target[:3, :3] @ T[:3, :3].T)
-            else:
-                err = np.concatenate([target[:3, 3] - T[:3, 3], _log3(target[:3, :3] @ T[:3, :3].T)])
+            err = self._frame_task[name].error_at(kin.frame_pose(fid), np.asarray(target, dtype=float))
             if spec.mask is not None:
                 err = err[np.asarray(spec.mask, dtype=int)]
             out[name] = err
@@ -558,4 +573,6 @@ def copy_problem(problem: IKProblem) -> IKProblem:
         hard=problem.hard,
         h_block=problem.h_block,
         pull=None if problem.pull is None else (problem.pull[0], problem.pull[1].copy()),
+        G=None if problem.G is None else problem.G.copy(),
+        h=None if problem.h is None else problem.h.copy(),
     )

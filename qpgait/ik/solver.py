@@ -5,28 +5,26 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.linalg.lapack import dposv as _posv
-from scipy.linalg.lapack import dpotrs as _potrs
 
 from qpgait.errors import ParameterError
 from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
+from qpgait.ik.contract import Configuration, Task, constraint_rows
+from qpgait.ik.convergence import ConvergenceCheck
+from qpgait.ik.fastpath import FusedStep
 from qpgait.ik.pinv import PinvStep
+from qpgait.ik.priorities import (
+    combine_pulls,
+    regularisation_step,
+)
 from qpgait.ik.problem import IKProblem, ProblemBuilder
-from qpgait.ik.qp import BoxFirstBackend, QPBackend
+from qpgait.ik.qp import QPBackend
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.kinematics import StanceKinematics, other_side
 from qpgait.robot import Robot
 
 _clock = time.perf_counter
-
-
-def _inside(q: np.ndarray, lo: np.ndarray, hi: np.ndarray, all_true: bytes) -> bool:
-    """Whether ``lo <= q <= hi`` everywhere (False where q is NaN); ``all_true`` is
-    ``np.ones(q.size, bool).tobytes()``. Comparing the boolean arrays' bytes with it is a few
-    times cheaper than two ``.all()`` reductions (a per-update cost on the fast path)."""
-    return (q >= lo).tobytes() == all_true and (q <= hi).tobytes() == all_true
 
 
 class StanceIK(WalkingIK):
@@ -97,39 +95,31 @@ class StanceIK(WalkingIK):
                     f"got {con!r}; must be a constraint (qpgait.ik.contract.Constraint: compute)",
                     field=f"constraints[{i}]",
                 )
+            if getattr(con, "takes_dt", False):
+                raise ParameterError(
+                    f"got {con!r}; a walking solver has no period dt: bound joint velocities with "
+                    "set_motion_bounds (the knot loop's joint_velocity_limits), or use solve_ik",
+                    field=f"constraints[{i}]",
+                )
         names = [t.name for t in self.extra_tasks]
         clash = sorted({n for n in names if names.count(n) > 1 or n in stack.tasks or n in stack.frames})
         if clash:
             raise ParameterError(
                 f"got {clash}; task names must be unique, also against the stack's", field="tasks"
             )
-        self._fast = None
-        if (
-            isinstance(step, BoxFirstBackend)
-            and self.builder.dense
-            and self.project
-            and step_limit is None
-            and not self.extra_tasks
-            and not self.constraints
-        ):
-            w = self.builder._w_full[:, None]
-            self._fast = (w, stack.regularization * np.eye(robot.nv), step)
-            m, nv = w.shape[0], robot.nv
-            # the fused step's arrays, rewritten by every full step: W S, Jᵀ W J + μ I, Jᵀ W e
-            self._Sw, self._H, self._g = np.zeros((m, nv)), np.zeros((nv, nv)), np.zeros(nv)
-            self._all_true = np.ones(nv, dtype=bool).tobytes()
+        # the checked position blocks of error_norms (the knot loop's check: qpgait.ik.convergence)
+        check = ConvergenceCheck(stack, 1.0, 1.0, self.extra_tasks)
+        checked = check.position_blocks(self.builder.block_names)
+        # the fused fast path (plain qp on a dense stack), one object: qpgait.ik.fastpath
+        self._fast: FusedStep | None = None
+        if FusedStep.eligible(step, self.builder, project=self.project, step_limit=step_limit,
+                              tasks=self.extra_tasks, constraints=self.constraints):  # fmt: skip
+            self._fast = FusedStep(self.kin, self.builder, step, jacobian=self.jacobian,
+                                   mu=stack.regularization, reuse_jacobian=reuse_jacobian,
+                                   checked_positions=checked)  # fmt: skip
         self.reuse_jacobian = bool(reuse_jacobian) and self._fast is not None
-        # (targets, (WJ)ᵀ, Cholesky factor, g, block norms before) of the last full step
-        self._reuse: tuple | None = None
-        self.reused_updates = 0
         self.tolerance_m: float | None = None  # the knot loop's acceptable error, if it said
         self._seen: tuple[Targets, np.ndarray] | None = None  # last error_norms at this posture
-        angular = ("base_orientation", "swing_foot_rot")
-        self._checked_positions = [
-            i
-            for i, n in enumerate(self.builder._block_names)
-            if n in stack.tasks and stack.tasks[n].converge and n not in angular
-        ]
         self._q = robot.q_home.copy()
         self.stance = "left"
         self.T_world_stance = np.eye(4)
@@ -179,21 +169,27 @@ class StanceIK(WalkingIK):
                 f"got {tolerance_m!r}; must be a number > 0 [m], or None", field="tolerance_m"
             )
         self.tolerance_m = tolerance_m
+        if self._fast is not None:
+            self._fast.tolerance_m = tolerance_m
+
+    @property
+    def reused_updates(self) -> int:
+        """Updates that reused an earlier update's Jacobian and factorisation (fused path)."""
+        return 0 if self._fast is None else self._fast.reused_updates
+
+    def _forget(self) -> None:
+        """The posture, stance or pull changed: the fused path's reusable step is stale."""
+        if self._fast is not None:
+            self._fast.forget()
 
     def _seen_norms(self, targets: Targets) -> np.ndarray | None:
         """The block norms of the last :meth:`error_norms` here, if for ``targets`` at this posture."""
         seen = self._seen
         return seen[1] if seen is not None and seen[0] is targets else None
 
-    def _checked_error(self, norms: np.ndarray | None) -> float | None:
-        """Largest checked position error [m] among block ``norms`` (None without norms)."""
-        if norms is None or not self._checked_positions:
-            return None
-        return max(norms.item(i) for i in self._checked_positions)
-
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
         q0, stance, T_world_stance = check_start(self.robot.nq, q0, stance, T_world_stance)
-        self._reuse = None
+        self._forget()
         self._q = q0
         self.stance = stance
         self.T_world_stance = T_world_stance
@@ -202,18 +198,19 @@ class StanceIK(WalkingIK):
             self.step.reset()
 
     def set_posture_pull(self, weight: float, q_ref: np.ndarray | None = None) -> None:
-        """A light pull of every joint towards ``q_ref`` [rad] (default home): ``w ‖q + Δq − q_ref‖²``
-        added to every update's cost (``weight`` w ≥ 0; 0 removes it). Redundant joints then keep
-        to the home posture instead of drifting in the null space of the tasks, and a task that
-        cannot be met does not drive the others' joints onto their limits. QP mode only; with the
-        stack's weights (10⁰–10³) a weight of 1e-4 moves the tasks' solution by ~10⁻⁶ of theirs."""
+        """A pull of every joint towards ``q_ref`` [rad] (default home), ``w ‖q + Δq − q_ref‖²``, at
+        the regularisation level (``weight`` w ≥ 0; 0 removes it): after the tasks' step, a step
+        in their null space (:mod:`qpgait.ik.priorities`), so redundant joints keep to the
+        reference instead of drifting, and the tasks are not biased by it whatever ``w``. Each
+        update moves the null-space part of the distance by ``w / (w + μ)`` (μ the stack's
+        regularization). QP mode only."""
         if not (np.isfinite(weight) and weight >= 0):
             raise ParameterError(f"got {weight!r}; must be a finite number >= 0", field="weight")
         ref = self.robot.q_home if q_ref is None else np.asarray(q_ref, dtype=float)
         if ref.shape != self._q.shape or not np.all(np.isfinite(ref)):
             raise ParameterError(f"got shape {ref.shape}; must be ({self._q.size},), finite", field="q_ref")
         self._pull = (float(weight), ref.copy()) if weight > 0 else None
-        self._reuse = None
+        self._forget()
 
     def warm_start(self, q: np.ndarray) -> None:
         """Continue from posture ``q`` [rad] (an initial guess for the next target), same stance
@@ -223,7 +220,7 @@ class StanceIK(WalkingIK):
             raise ParameterError(f"got shape {q.shape}; must be ({self._q.size},), finite", field="q")
         self._q = np.minimum(np.maximum(q, self._q_min), self._q_max)
         self._fresh = False
-        self._reuse = None
+        self._forget()
 
     def set_stance(self, stance: str) -> None:
         if stance == self.stance:
@@ -239,7 +236,7 @@ class StanceIK(WalkingIK):
         self.stance = stance
         self.T_world_stance = T_new
         self._fresh = False
-        self._reuse = None
+        self._forget()
 
     def pose(self) -> Pose:
         self._refresh()
@@ -268,7 +265,7 @@ class StanceIK(WalkingIK):
             self._errors = self.builder.errors(targets)
             if self.extra_tasks:
                 cfg = self.configuration()
-                self._errors = {**self._errors, **{t.name: np.asarray(t.compute_error(cfg), dtype=float)
+                self._errors = {**self._errors, **{t.name: Task.error(t, cfg)
                                                    for t in self.extra_tasks}}  # fmt: skip
             self._errors_for = targets
             self._filled_for = targets
@@ -277,8 +274,6 @@ class StanceIK(WalkingIK):
     def configuration(self):
         """The current posture as tasks and constraints see it (a
         :class:`~qpgait.ik.contract.Configuration`)."""
-        from qpgait.ik.contract import Configuration
-
         self._refresh()
         return Configuration(self.robot, self.kin, self.jacobian)
 
@@ -337,6 +332,8 @@ class StanceIK(WalkingIK):
         if self.extra_tasks or self.constraints:
             return self._contract_update(problem, t0, t1)
         dq = self.step.solve(problem) if self._is_qp else self.step(problem)
+        if problem.pull is not None:  # the regularisation level, in the tasks' null space
+            dq = regularisation_step(problem, dq, *problem.pull)
         q = self._q + dq
         if self.project or self._motion_bounded:  # onto the limits (and the motion bounds)
             np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
@@ -349,158 +346,83 @@ class StanceIK(WalkingIK):
 
     def _contract_update(self, problem: IKProblem, t0: float, t1: float) -> UpdateInfo:
         """One QP with the user's tasks (extra soft rows) and constraints (``G Δq ≤ h``)."""
-        from qpgait.errors import SolverError
-
         cfg = self.configuration()
+        nv = self.robot.nv
         J, e, w = [problem.J], [problem.e], [problem.w]
+        J_eq, e_eq = [problem.J_eq], [problem.e_eq]
+        slices, m, p = dict(problem.slices), problem.J.shape[0], problem.J_eq.shape[0]
+        hard = list(problem.hard)
+        pulls = [] if problem.pull is None else [problem.pull]  # the regularisation level
         for task in self.extra_tasks:
-            Jt = np.atleast_2d(np.asarray(task.compute_jacobian(cfg), dtype=float))
-            et = np.atleast_1d(np.asarray(task.compute_error(cfg), dtype=float))
-            if Jt.shape != (et.size, self.robot.nv):
-                raise SolverError(
-                    f"task {task.name!r}: error {et.shape} / Jacobian {Jt.shape}; must be (m,) / (m, nv)"
-                )
-            if not (np.isfinite(Jt).all() and np.isfinite(et).all()):
-                what = "error" if not np.isfinite(et).all() else "Jacobian"
-                raise SolverError(f"task {task.name!r}: its {what} has NaN or infinite entries")
+            Jt, et = Task.rows(task, cfg, nv)  # (the kept rows, checked)
+            priority = getattr(task, "priority", "soft")
+            if priority == "regularisation":  # a PostureTask (unmasked): q_ref − q
+                pulls.append((task.weight, et))
+                continue
+            if priority == "hard":  # the hard level: J Δq = e
+                J_eq.append(Jt)
+                e_eq.append(et)
+                slices[task.name] = slice(p, p + et.size)
+                hard.append(task.name)
+                p += et.size
+                continue
             J.append(Jt)
             e.append(et)
-            w.append(np.full(et.size, task.weight))
-        full = IKProblem(
-            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=problem.J_eq,
-            e_eq=problem.e_eq, lb=problem.lb, ub=problem.ub, mu=problem.mu, slices=problem.slices,
-            hard=problem.hard, h_block=problem.h_block,
-        )  # fmt: skip
+            w.append(Task.row_weights(task, et.size))
+            slices[task.name] = slice(m, m + et.size)
+            m += et.size
         G, h = [], []
+        lb, ub = problem.lb, problem.ub
         for c in self.constraints:
-            Gc, hc = c.compute(cfg)
-            G.append(np.atleast_2d(np.asarray(Gc, dtype=float)))
-            h.append(np.atleast_1d(np.asarray(hc, dtype=float)))
-        qp = full.to_problem(np.vstack(G) if G else None, np.concatenate(h) if h else None)
-        solver = getattr(getattr(self.step, "fallback", self.step), "solver", None) or "daqp"
-        if solver not in ("daqp", "proxsuite", "osqp", "quadprog", "clarabel", "highs", "piqp", "scs"):
-            solver = "daqp"
-        import qpsolvers
-
-        sol = qpsolvers.solve_problem(qp, solver=solver)
-        if sol.x is None or not sol.found:
-            raise SolverError(f"the QP with user tasks/constraints has no solution ({solver})")
-        q = self._q + np.asarray(sol.x)
+            bounds = getattr(c, "bounds", None)
+            if bounds is not None:  # a box on Δq (ConfigurationLimit): simple bounds
+                lo, hi = bounds(cfg)
+                lb, ub = np.maximum(lb, lo), np.minimum(ub, hi)
+                continue
+            Gc, hc = constraint_rows(c, cfg, nv)
+            G.append(Gc)
+            h.append(hc)
+        # the stack's rows, the user's, the same posture pull and the user's inequalities, solved
+        # by the backend the solver was built with (qp:proxsuite is proxsuite here too)
+        full = IKProblem(
+            q=problem.q, J=np.vstack(J), e=np.concatenate(e), w=np.concatenate(w), J_eq=np.vstack(J_eq),
+            e_eq=np.concatenate(e_eq), lb=lb, ub=ub, mu=problem.mu, slices=slices,
+            hard=tuple(hard), h_block=problem.h_block, pull=combine_pulls(pulls),
+            G=np.vstack(G) if G else None, h=np.concatenate(h) if h else None,
+        )  # fmt: skip
+        dq = np.asarray(self.step.solve(full))
+        if full.pull is not None:
+            dq = regularisation_step(full, dq, *full.pull)
+        q = self._q + dq
         np.minimum(np.maximum(q, self._q_min, out=q), self._q_max, out=q)
+        check_step(q)
         self._q = q
         self._fresh = False
         self.last_problem = full
         return UpdateInfo(build_time_s=t1 - t0, solve_time_s=_clock() - t1)
 
-    #: a reused step is taken only if ‖g‖² has shrunk at least this much since the full step, i.e.
-    #: if that step contracted the error well (the stale Jacobian is then still a good one)
-    REUSE_CONTRACTION = 0.25
-    #: ... and, with a tolerance, if its predicted residual is at most this fraction of it
-    REUSE_MARGIN = 0.1
-
-    def _reuse_pays(self, targets: Targets, norms_before: np.ndarray | None) -> bool:
-        """Whether a reused step should bring the checked errors well under the tolerance.
-
-        A full step took the error from ``e_before`` to ``e_now``; a simplified-Newton step then
-        contracts it by about the same ratio, to ``e_now² / e_before``. Without a tolerance or
-        the two errors (library use, dictionary checks) only the contraction test decides.
-        """
-        tol = self.tolerance_m
-        e_before = self._checked_error(norms_before)
-        if tol is None or not e_before:
-            return True
-        e_now = self._checked_error(self._seen_norms(targets))
-        return e_now is None or e_now * e_now <= self.REUSE_MARGIN * tol * e_before
-
-    def _accept(self, q_new: np.ndarray, t0: float, t1: float, status: str = "ok") -> UpdateInfo:
-        """Take a fast path's posture (no problem object left behind) and time the update."""
-        self._q = q_new
-        self._fresh = False
-        self.last_problem = None
-        return UpdateInfo(t1 - t0, _clock() - t1, status)
-
     def _fast_update(self, targets: Targets) -> UpdateInfo:
-        """The plain ``qp`` update of a dense stack, fused: one unconstrained Cholesky step.
-
-        Same minimiser as :class:`~qpgait.ik.qp.BoxFirstBackend` (the unconstrained step *is* the
-        QP's solution when ``q + Δq`` stays inside the limits); when that step crosses bounds,
-        the step with those bounds fixed, and while a bound stays active the step with the last
-        QP solution's active bounds fixed — each with up to three active-set corrections, and
-        taken only if it satisfies the KKT conditions
-        (:meth:`~qpgait.ik.qp.BoxFirstBackend.solve_on_active_set`); otherwise the wrapped backend
-        solves the full QP from the same Hessian.
-
-        With ``reuse_jacobian``, the update right after a full one, towards the *same* targets
-        object, first tries the simplified-Newton step ``Δq = H₀⁻¹ J₀ᵀW e``: the weighted
-        Jacobian ``J₀`` and the Cholesky factor of ``H₀`` of that full step, the error ``e``
-        measured at the current posture; no Jacobian, Hessian or factorisation is rebuilt. It is
-        taken if it stays inside the limits, the full step contracted the error well
-        (``‖J₀ᵀW e‖²`` at most :attr:`REUSE_CONTRACTION` times its value at the full step) and,
-        when the caller gave its tolerance (:meth:`set_tolerance`; the knot loop does), the
-        step is predicted to end under :attr:`REUSE_MARGIN` times it (:meth:`_reuse_pays`) —
-        else the full step, which converges quadratically, would need fewer updates. The update
-        after a reused one is a full one again (Newton and simplified steps alternate:
-        Shamanskii's method). The knot loop measures every update as usual.
-        """
+        """The plain ``qp`` update of a dense stack, fused (:meth:`FusedStep.update`)."""
         t0 = _clock()
         if not self._fresh:
             self._refresh()
-        builder, kin = self.builder, self.kin
         if self._filled_for is not targets:
-            builder.fill_errors(targets)
+            self.builder.fill_errors(targets)
             self._filled_for = targets
-        reuse = self._reuse
-        if reuse is not None:
-            self._reuse = None
-            reuse_targets, Jw_t, factor, g_prev, norms_before = reuse
-            if reuse_targets is targets and self._reuse_pays(targets, norms_before):
-                g = Jw_t @ builder._E
-                if self._pull is not None:
-                    g += self._pull[0] * (self._pull[1] - self._q)
-                if g @ g <= self.REUSE_CONTRACTION * (g_prev @ g_prev):
-                    t1 = _clock()
-                    dq, info = _potrs(factor, g)
-                    q_new = self._q + dq
-                    if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
-                        self.reused_updates += 1
-                        return self._accept(q_new, t0, t1, "reused")
-        S = kin.stacked(self.jacobian)
-        w, mu_diag, backend = self._fast
-        Sw, H, g = self._Sw, self._H, self._g
-        np.multiply(S, w, out=Sw)
-        Jw_t = Sw.T
-        np.dot(Jw_t, S, out=H)
-        np.add(H, mu_diag, out=H)
-        np.dot(builder._E, Sw, out=g)  # Jᵀ W e = −(gradient): H Δq = Jᵀ W e
-        pull = self._pull
-        if pull is not None:  # w ‖q + Δq − q_ref‖²: w I in H, w (q_ref − q) in g
-            H.ravel()[:: H.shape[0] + 1] += pull[0]
-            g += pull[0] * (pull[1] - self._q)
-        t1 = _clock()
-        q = self._q
-        dq_free = None
-        if not backend._bound_active:
-            factor, dq, info = _posv(H, g)
-            q_new = q + dq
-            if info == 0 and _inside(q_new, self._q_min, self._q_max, self._all_true):
-                backend.fast_solves += 1
-                if self.reuse_jacobian:
-                    self._reuse = (targets, Jw_t, factor, g, self._seen_norms(targets))
-                return self._accept(q_new, t0, t1)
-            dq_free = dq if info == 0 else None  # a bound becomes active: those it crosses first
-        # with a bound active: the step on the active bounds (KKT-checked), else daqp below
-        dq = backend.solve_active(H, g, self._q_min - q, self._q_max - q, dq_free)
-        if dq is not None:
-            q_new = q + dq
-            np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-            return self._accept(q_new, t0, t1)
-        problem = builder.dense_problem(S)
-        problem.pull = None if pull is None else (pull[0], pull[1] - q)
-        dq = backend.solve_from(problem, H, -g, try_active=False)
-        q_new = q + dq
-        np.minimum(np.maximum(q_new, self._q_min, out=q_new), self._q_max, out=q_new)
-        check_step(q_new)  # (the fast paths above never accept NaN: it fails their bound tests)
+        q_new, status, problem, t1 = self._fast.update(
+            targets, self._q, self._q_min, self._q_max, self._pull, self._seen_norms(targets)
+        )
+        if problem is None:  # a fused step: no problem object left behind
+            return self._accept(q_new, t0, t1, status)
+        check_step(q_new)  # (the fused steps never accept NaN: it fails their bound tests)
         self._q = q_new
         self._fresh = False
         self.last_problem = problem
         return UpdateInfo(t1 - t0, _clock() - t1)
+
+    def _accept(self, q_new: np.ndarray, t0: float, t1: float, status: str = "ok") -> UpdateInfo:
+        """Take a fused step's posture (no problem object left behind) and time the update."""
+        self._q = q_new
+        self._fresh = False
+        self.last_problem = None
+        return UpdateInfo(t1 - t0, _clock() - t1, status)

@@ -236,6 +236,12 @@ def test_cli_view(runs, tmp_path, capsys):
     assert out.is_file() and str(out) in capsys.readouterr().out
     assert main(["view", str(tmp_path / "missing")]) == 2
     assert "run directory not found" in capsys.readouterr().err
+    # a scenario given for a run directory: named as such, not blamed on an -o nobody gave
+    scenario = SCENARIOS / "paper24.yaml"
+    assert main(["view", str(scenario)]) == 2
+    err = capsys.readouterr().err
+    assert "not a run directory" in err and f"qpgait run {scenario}" in err and "-o" not in err
+    assert not (SCENARIOS / "paper24.yaml" / "walk.html").exists()
 
 
 # ------------------------------------------------------------------------------ mesh helpers
@@ -395,15 +401,23 @@ def test_robot_without_visuals_draws_its_skeleton(browser, runs, tmp_path):
     assert variance > 1e-3 and share > 0.003, f"skeleton covers {share:.2%}"
 
 
-def test_page_shows_the_mujoco_replay_beside_the_plan(browser, runs, tmp_path):
-    """With a sim.csv (qpgait simulate) the page animates the replayed robot as a skeleton, its
-    own toggle 'simulated'; hiding the planned robot leaves it drawn."""
+@pytest.fixture(scope="module")
+def simulated(runs, tmp_path_factory) -> Path:
+    """The paper24 run with its MuJoCo replay (sim.csv), whose clip starts before the walk (the
+    settle) and ends after it (the hold)."""
     pytest.importorskip("mujoco", reason="the replay needs mujoco")
     from qpgait.sim import SimSettings, simulate_run, write_sim_outputs
 
-    run = tmp_path / "simulated"
+    run = tmp_path_factory.mktemp("sim") / "simulated"
     shutil.copytree(runs["paper24"], run)
-    write_sim_outputs(simulate_run(run, SimSettings(settle=0.2, hold=0.2)), run, figures=False)
+    write_sim_outputs(simulate_run(run, SimSettings(settle=0.3, hold=0.6)), run, figures=False)
+    return run
+
+
+def test_page_shows_the_mujoco_replay_beside_the_plan(browser, simulated, tmp_path):
+    """With a sim.csv (qpgait simulate) the page animates the replayed robot as a skeleton, its
+    own toggle 'simulated'; hiding the planned robot leaves it drawn."""
+    run = simulated
     data = load_run(run)
     assert data.sim_times is not None and data.sim_q.shape[1] == 24 and data.sim_base.shape[1:] == (4, 4)
     page = write_html(run)
@@ -414,3 +428,35 @@ def test_page_shows_the_mujoco_replay_beside_the_plan(browser, runs, tmp_path):
     nothing, req2 = _render(browser, f"{url}#t=1.0&hide=robot,simulated", tmp_path / "nothing.png")
     assert not req1 + req2
     assert (np.abs(only_sim - nothing).max(axis=2) > 0.08).mean() > 0.002  # the skeleton is drawn
+
+
+def _pelvis_gap_js() -> str:
+    """JavaScript: [clock (s), distance (m) between the planned and the replayed base]."""
+    return """(function () {
+      var a = viewer.scene_tree.find(["qpgait", "robot", "universe"]).object;
+      var b = viewer.scene_tree.find(["qpgait", "sim_robot", "universe"]).object;
+      viewer.scene.updateMatrixWorld(true);
+      var p = a.matrixWorld.elements, q = b.matrixWorld.elements;
+      var d = Math.hypot(p[12] - q[12], p[13] - q[13], p[14] - q[14]);
+      return [viewer.animator.actions[0].time, d];
+    })()"""
+
+
+def test_replayed_skeleton_stays_with_the_robot_while_playing(browser, simulated):
+    """Playing for several loops, the MuJoCo skeleton's base stays within 1 cm of the planned
+    robot's (they were 0.9 s apart after one loop when each node looped its own clip)."""
+    data = load_run(simulated)
+    assert data.sim_times[0] < data.times[0] - 0.2 and data.sim_times[-1] > data.times[-1] + 0.5
+    tab = browser.open(write_html(simulated).resolve().as_uri() + "#speed=2")
+    tab.wait_for(_READY)
+    duration = float(data.times[-1])
+    clock, gap = [], []
+    while len(clock) < 400 and int(np.sum(np.diff(clock) < 0)) < 3:  # until it looped three times
+        t, d = tab.evaluate(_pelvis_gap_js())
+        clock.append(t)
+        gap.append(d)
+        browser.pump(0.05)
+    wraps = int(np.sum(np.diff(clock) < 0))
+    assert wraps >= 3, f"the animation looped {wraps} times in {len(clock)} samples"
+    walking = np.ptp(clock) > 0.8 * duration  # the samples cover the walk, not only the standing
+    assert walking and max(gap) < 0.01, f"skeleton {max(gap) * 1e3:.1f} mm from the robot's base"

@@ -11,7 +11,9 @@ from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
 def _cmd_view(args: argparse.Namespace) -> int:
     from qpgait.outdir import check_output_file
     from qpgait.viewer import write_html
+    from qpgait.viewer.run import check_run_dir
 
+    check_run_dir(args.run_dir)  # a scenario file given for a run directory: say so, not "-o: ..."
     target = Path(args.output) if args.output is not None else Path(args.run_dir) / HTML_NAME
     if target.is_dir():
         target = target / HTML_NAME

@@ -85,16 +85,33 @@ class RunData:
         return int(self.q.shape[0])
 
 
+def check_run_dir(run_dir: str | Path) -> Path:
+    """``run_dir`` as a Path if it is a directory holding ``summary.json``.
+
+    Raises:
+        InputError: it is missing, a file (a scenario YAML, say: run it first) or a directory
+            without ``summary.json``.
+    """
+    run_dir = Path(run_dir)
+    src = str(run_dir)
+    if run_dir.is_file():
+        hint = f"; run it first: qpgait run {src}" if run_dir.suffix in (".yaml", ".yml") else ""
+        raise InputError(f"is a file, not a run directory (one written by 'qpgait run'){hint}", source=src)
+    if not run_dir.is_dir():
+        raise InputError("run directory not found", source=src)
+    if not (run_dir / "summary.json").is_file():
+        raise InputError("summary.json not found (is this a qpgait run directory?)", source=src)
+    return run_dir
+
+
 def load_run(run_dir: str | Path) -> RunData:
     """Read a run directory written by ``qpgait run``.
 
     Raises:
         InputError: the directory, ``summary.json`` or ``joints.csv`` is missing or malformed.
     """
-    run_dir = Path(run_dir)
+    run_dir = check_run_dir(run_dir)
     src = str(run_dir)
-    if not run_dir.is_dir():
-        raise InputError("run directory not found", source=src)
     summary = _read_json(run_dir / "summary.json", required=True)
     if not isinstance(summary, dict):
         raise InputError("summary.json must hold a mapping", source=src)

@@ -255,8 +255,18 @@ def _animation(
     poses: dict[str, tuple[np.ndarray, np.ndarray]] | None = None,
 ) -> float:
     """One clip per animated node, key frames at the knot times (``poses``: other nodes with their
-    own times and 4×4 poses, e.g. the MuJoCo replay); returns the clip duration."""
+    own times and 4×4 poses, e.g. the MuJoCo replay); returns the clip duration [s].
+
+    Every clip gets the walk's duration: three.js loops each node on its own clip, so a node whose
+    keys span another interval (the replay's settle before the walk and hold after it) would drift
+    by the difference on every loop. Keys of ``poses`` outside the walk's interval are dropped
+    (one kept on each side, so the boundary poses interpolate as before)."""
     times = f32(motion.times)
+    duration = float(motion.times[-1]) if len(motion.times) else 0.0
+
+    def clip(tracks: list[dict]) -> dict:
+        return {"fps": 1, "name": "default", "duration": duration, "tracks": tracks}
+
     animations = []
     for j, name in enumerate(joint_names):
         T = motion.T_joint[:, j]
@@ -269,20 +279,21 @@ def _animation(
                 "values": f32(_quaternions(T[:, :3, :3])),
             },
         ]
-        animations.append(
-            {"path": f"/qpgait/robot/{name}", "clip": {"fps": 1, "name": "default", "tracks": tracks}}
-        )
+        animations.append({"path": f"/qpgait/robot/{name}", "clip": clip(tracks)})
     for path, (t_pose, T) in (poses or {}).items():
+        lo = max(int(np.searchsorted(t_pose, 0.0, side="right")) - 1, 0)
+        hi = min(int(np.searchsorted(t_pose, duration, side="left")) + 1, len(t_pose))
+        t_pose, T = t_pose[lo:hi], T[lo:hi]
         tracks = [
             {"name": ".position", "type": "vector3", "times": f32(t_pose), "values": f32(T[:, :3, 3])},
             {"name": ".quaternion", "type": "quaternion", "times": f32(t_pose),
              "values": f32(_quaternions(T[:, :3, :3]))},
         ]  # fmt: skip
-        animations.append({"path": path, "clip": {"fps": 1, "name": "default", "tracks": tracks}})
+        animations.append({"path": path, "clip": clip(tracks)})
     for path, P in markers.items():
         n = min(len(P), len(motion.times))
         tr = [{"name": ".position", "type": "vector3", "times": f32(motion.times[:n]), "values": f32(P[:n])}]
-        animations.append({"path": path, "clip": {"fps": 1, "name": "default", "tracks": tr}})
+        animations.append({"path": path, "clip": clip(tr)})
     scene.commands.append(
         {
             "type": "set_animation",
@@ -291,7 +302,7 @@ def _animation(
             "path": "",
         }
     )
-    return float(motion.times[-1]) if len(motion.times) else 0.0
+    return duration
 
 
 def _ground_and_camera(

@@ -140,10 +140,13 @@ def test_a_walk_that_tips_fails_and_names_its_steps(tmp_path, capsys):
     out = tmp_path / "out"
     status = main(["run", str(sc), "--chapter", "--out", str(out), "--quiet", "--no-figures"])
     s = json.loads((out / "summary.json").read_text())
-    line = capsys.readouterr().out.strip().splitlines()[-1]
+    printed = capsys.readouterr().out.strip().splitlines()
+    k = next(i for i, x in enumerate(printed) if x.startswith("FAILED: "))
+    line, details = printed[k], printed[k + 1 :]
     assert status == 1 and s["balanced"] is False and s["ok"] is False and s["failed_knots"] == []
-    assert s["tipping_steps"] and "TIPS" in line and "not balanced" in line
-    assert f"in steps {', '.join(map(str, s['tipping_steps']))}" in line
+    assert s["tipping_steps"] and "(TIPS)" in line and "not balanced" in line
+    steps = f"in steps {', '.join(map(str, s['tipping_steps']))}"
+    assert steps not in line and any(d.startswith("  TIPS: ") and steps in d for d in details)
     assert (out / "balance.csv").is_file() and (out / "knots.csv").is_file()
     status = main(["run", str(sc), "--out", str(tmp_path / "fixed"), "--quiet", "--no-figures"])
     s = json.loads((tmp_path / "fixed" / "summary.json").read_text())

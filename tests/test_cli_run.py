@@ -24,6 +24,15 @@ def run(tmp: Path, scenario: str | Path, *extra: str) -> tuple[int, dict | None]
     return status, json.loads(summary.read_text()) if summary.is_file() else None
 
 
+def verdict_of(stdout: str) -> tuple[str, list[str]]:
+    """(the verdict's head line, its indented detail lines) from ``qpgait run``'s stdout."""
+    lines = stdout.rstrip().splitlines()
+    k = len(lines) - 1
+    while k > 0 and lines[k].startswith("  "):
+        k -= 1
+    return lines[k], [line.strip() for line in lines[k + 1 :]]
+
+
 @pytest.fixture(scope="module")
 def paper24_qp(tmp_path_factory) -> tuple[int, dict, Path]:
     out = tmp_path_factory.mktemp("paper24_qp")
@@ -198,7 +207,11 @@ def test_paper24_stdout_table_and_verdict(tmp_path, capsys):
     assert status == 0
     cap = capsys.readouterr()
     lines = cap.out.strip().splitlines()
-    assert lines[-1].startswith("OK: paper24") and str(tmp_path) in lines[-1]
+    head, details = verdict_of(cap.out)
+    assert head.startswith("OK: paper24") and head.endswith(f"results in {tmp_path}")
+    assert details[0].startswith("IK: ") and details[1].startswith("balance: multibody ZMP within")
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["verdict"] == head and summary["verdict_details"] == details
     assert any(line.split()[:1] == ["1"] for line in lines) and any(line.startswith(" all") for line in lines)
     assert "step 2/2" in cap.err  # progress on stderr
 
@@ -269,7 +282,7 @@ def test_unreachable_walk_runs_to_the_end(tmp_path, capsys):
     assert len(s["failed_knots"]) > 10 and s["iterations_per_knot_max"] == 5
     for name in DATA_FILES:
         assert (tmp_path / "out" / name).is_file()
-    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("FAILED")
+    assert verdict_of(capsys.readouterr().out)[0].startswith("FAILED")
 
 
 def test_strict_stops_early_but_writes(tmp_path, capsys):
@@ -307,7 +320,7 @@ def test_ctrl_c_writes_partial_results(tmp_path, monkeypatch, capsys):
     assert s["stopped"] == "interrupted" and 0 < s["knots_solved"] < s["knots"]
     with (tmp_path / "joints.csv").open() as fh:
         assert len(list(csv.reader(fh))) == 1 + s["knots_solved"]
-    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("INTERRUPTED")
+    assert verdict_of(capsys.readouterr().out)[0].startswith("INTERRUPTED")
 
 
 def test_html_flag(tmp_path, capsys):
@@ -369,6 +382,11 @@ def test_a_stalled_knot_says_so_in_the_verdict(tmp_path, capsys):
     failure reads "stalled at ... after N updates", not only the error left."""
     status, s = run(tmp_path, SCENARIOS / "g1_walk.yaml", "--tolerance-mm", "0.005", "--max-steps", "1",
                     "--no-figures")  # fmt: skip
-    line = capsys.readouterr().out.strip().splitlines()[-1]
-    assert status == 1 and "stalled at" in line and "updates (the same error update after update" in line
+    head, details = verdict_of(capsys.readouterr().out)
+    assert status == 1 and head.startswith("FAILED: g1_walk")
+    assert "stalled" not in head.replace(str(tmp_path), "")
+    assert len(head) - len(str(tmp_path)) < 150  # the reason is on a line of its own
+    first = next(d for d in details if d.startswith("first failed knot: "))
+    assert "stalled at" in first and "updates (the same error update after update" in first
+    assert s["verdict"] == head and first in s["verdict_details"]
     assert s["iterations_per_knot_max"] < 50

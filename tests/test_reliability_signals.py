@@ -85,7 +85,8 @@ def test_signal_in_the_middle_of_the_walk(tmp_path, long_scenario, sig):
         proc.kill()
     # "walk" unless a loaded machine delays the signal past the knot loop (then "writing")
     assert check_outcome(sig, proc.returncode, seen + rest, out) in ("walk", "writing"), seen + rest
-    assert stdout.strip().splitlines()[-1].startswith(STOPPED[sig].upper())
+    verdict = [line for line in stdout.splitlines() if not line.startswith("  ")][-1]  # (details below it)
+    assert verdict.startswith(STOPPED[sig].upper())
 
 
 def wait_for_handlers(proc: subprocess.Popen, timeout: float = 20.0) -> None:

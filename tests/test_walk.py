@@ -287,8 +287,16 @@ def test_default_stack_on_talos_chatters_and_is_reported():
     fields = base.model_dump(exclude={"tasks", "balance"})
     fields.update(tasks="fjacobian", balance=no_balance.model_dump())
     chapter_stack = Scenario.model_validate(fields)
-    found = execute(prepare_run(chapter_stack, max_steps=3)).chattering_joints()
+    setup = prepare_run(chapter_stack, max_steps=3)
+    result = execute(setup)
+    found = result.chattering_joints()
     assert "head_1_joint" in found and sum(found.values()) > 50
+    # the verdict's first line stays short; the warning (with its advice) is a line of its own
+    from qpgait.scenario.verdict import verdict_lines
+
+    head, details = verdict_lines(setup, result, "OUT")
+    assert head.endswith("; 1 warning below; results in OUT") and len(head) < 150
+    assert [d for d in details if d.startswith("WARNING: ")][0].count("chatter") == 2
     shipped = base.model_copy(update={"balance": no_balance})
     assert execute(prepare_run(shipped, max_steps=3)).chattering_joints() == {}
 

@@ -22,8 +22,9 @@ from qpgait.errors import InputError
 from qpgait.interrupts import SignalGuard
 from qpgait.outdir import OutputDir, default_run_dir
 from qpgait.scenario.build import JACOBIANS, RunSetup, _load_stack, execute, prepare_run
-from qpgait.scenario.outputs import RunWriter, distance_walked
+from qpgait.scenario.outputs import RunWriter
 from qpgait.scenario.schema import load_scenario
+from qpgait.scenario.verdict import verdict
 from qpgait.walk import KnotRecord, WalkResult
 
 EXIT_OK, EXIT_FAILED, EXIT_INTERRUPTED = 0, 1, 130
@@ -129,87 +130,6 @@ def step_table(result: WalkResult) -> str:
         f"{'all':>4} {tot[0]:>6} {tot[1]:>6} {tot[2]:>8} {tot[2] / n:>8.2f} {tot[3] * 1e3:>12.2f} {tot[4]:>6}"
     )
     return "\n".join(rows)
-
-
-def verdict(setup: RunSetup, result: WalkResult, out_dir: Path) -> str:
-    """One line: OK / FAILED / STOPPED / INTERRUPTED / TERMINATED with the run's main figures."""
-    s = result.summary()
-    tol_mm = setup.settings.tolerance_m * 1e3
-    dx, dy = distance_walked(setup.plan, result)
-    reused = f", {s['iterations_reused']} reusing a Jacobian" if s["iterations_reused"] else ""
-    figures = (
-        f"{s['iterations_total']} updates ({s['iterations_per_moving_knot']:.2f} per moving knot{reused}), "
-        f"IK {s['compute_time_s'] * 1e3:.1f} ms, walked ({dx:+.3f}, {dy:+.3f}) m"
-    )
-    what = f"{setup.name} ({result.robot}, {result.solver}, {result.jacobian})"
-    failed = result.failed_knots
-    if result.stopped in ("interrupted", "terminated"):
-        head = f"{result.stopped.upper()}: {what}: {len(result.knots)} of {result.n_planned} knots solved"
-    elif result.stopped:
-        head = f"STOPPED: {what}: {result.stopped}; {len(result.knots)} of {result.n_planned} knots solved"
-    elif failed:
-        first = next(k for k in result.knots if k.index == failed[0])
-        why = (first.failure or "").split("; ", 1)
-        detail = f": {why[1]}" if len(why) > 1 else ""
-        if why[0].startswith("stalled"):  # (the reason itself says what happened)
-            detail = f": {why[0]}" + (f"; {why[1]}" if len(why) > 1 else "")
-        head = (
-            f"FAILED: {what}: {len(failed)} of {result.n_planned} knots above {tol_mm:g} mm "
-            f"(first: knot {failed[0]}, step {first.step}{detail})"
-        )
-    elif result.tipping_steps:
-        head = f"FAILED: {what}: all {result.n_planned} knots within {tol_mm:g} mm, but not balanced"
-    else:
-        head = f"OK: {what}: all {result.n_planned} knots within {tol_mm:g} mm"
-    bal = result.balance
-    if bal is not None:
-        from qpgait.dynamics.outputs import balance_verdict
-
-        err = bal.get("zmp_error_max_m")
-        passes = max(0, len(result.second_stage) - 1)
-        stage = f" after {passes} second-stage passes" if passes else ""
-        lifted = bal.get("unsupported_samples") or 0
-        if lifted:  # the ZMP of a motion the floor cannot hold up means nothing: say that instead
-            t_lift = bal["unsupported_first_time_s"]
-            figures += (
-                f", but the planned motion would leave the floor: from t = {t_lift:.2f} s the ground "
-                f"would have to pull ({lifted} samples; vertical reaction down to "
-                f"{100 * bal['support_ratio_min']:.0f} % of the weight): no ZMP there"
-            )
-        else:
-            if err is not None:
-                figures += f", multibody ZMP within {1e3 * err:.1f} mm of the reference{stage}"
-            figures += f", margin {1e3 * bal['zmp_margin_min_m']:.1f} mm"
-        if result.second_stage_note:
-            figures += f" ({result.second_stage_note})"
-        word = balance_verdict(bal, bal.get("thin_margin_m", 0.0))
-        if word:
-            figures += f" ({word})"
-    if bal is not None and (bal.get("torque_limit_ratio_max") or 0.0) > 1.0:
-        figures += (
-            f"; WARNING: the planned motion needs {bal['torque_limit_ratio_max']:.2f}x the effort limit of "
-            f"{bal.get('torque_limit_joint', 'a joint')} (the URDF's): a robot, and the MuJoCo replay, "
-            "cannot follow it there (slower steps, or a lighter task on that joint)"
-        )
-    chatter = s.get("chattering_joints") or {}
-    if chatter:
-        worst = ", ".join(f"{name} {n}" for name, n in list(chatter.items())[:3])
-        if "humanoid" in setup.tasks_source:  # already the light stack: what else to change
-            advice = (
-                "raise the regularization (`tasks: {base: humanoid, regularization: 1.0e-3}`) or "
-                "lighten those joints' tasks; if knots fail on a joint limit, that limit is the first cause"
-            )
-        else:
-            advice = (
-                "try `tasks: humanoid`, or a larger regularization (`tasks: {base: ..., "
-                "regularization: 1.0e-3}`)"
-            )
-        figures += (
-            f"; WARNING: {len(chatter)} joints chatter from knot to knot ({worst} knots; "
-            "summary.json: chattering_joints): a task the robot can hardly move along (its weight "
-            f"too large for it) - {advice}"
-        )
-    return f"{head}; {figures}; results in {out_dir}"
 
 
 def _out_dir(args: argparse.Namespace, scenario) -> tuple[Path, str]:

@@ -456,7 +456,10 @@ class RunWriter:
 
     def write_summary(self) -> Path:
         """``summary.json``, written last, listing the files beside it."""
+        from qpgait.scenario.verdict import verdict_lines
+
         doc = summary_document(self.setup, self.result)
+        doc["verdict"], doc["verdict_details"] = verdict_lines(self.setup, self.result, self.out.path)
         doc["figures"] = self.figures
         doc["signal"] = self.signal
         doc["files"] = dict(self.files)

@@ -390,3 +390,28 @@ def test_a_stalled_knot_says_so_in_the_verdict(tmp_path, capsys):
     assert "stalled at" in first and "updates (the same error update after update" in first
     assert s["verdict"] == head and first in s["verdict_details"]
     assert s["iterations_per_knot_max"] < 50
+
+
+def test_every_command_prints_its_paths_the_same_way(tmp_path, monkeypatch, capsys):
+    """run, view and stream print result paths by one rule: relative to the current directory
+    when inside it (the default runs/... directories), absolute otherwise (run printed absolute
+    paths, simulate, view and stream relative ones)."""
+    from qpgait.display import display_path
+
+    scenario = SCENARIOS / "paper24.yaml"
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    assert main(["run", str(scenario), "--max-steps", "1", "--no-figures", "--quiet"]) == 0
+    assert verdict_of(capsys.readouterr().out)[0].endswith("; results in runs/paper24-qp-fjacobian")
+    assert main(["view", "runs/paper24-qp-fjacobian", "--max-triangles", "2000"]) == 0
+    assert capsys.readouterr().out.startswith("wrote runs/paper24-qp-fjacobian/walk.html (")
+    cmds = work / "c.yaml"
+    cmds.write_text("events:\n  - {t: 0.0, start: true, vx: -0.05}\n  - {t: 0.6, stop: true}\n")
+    assert main(["stream", str(scenario), "--commands", "c.yaml", "--no-figures"]) == 0
+    assert capsys.readouterr().out.rstrip().endswith("; results in runs/paper24-stream")
+    outside = tmp_path / "elsewhere"  # outside the current directory: absolute, whatever was typed
+    quick = ["--max-steps", "1", "--no-figures", "--quiet"]
+    assert main(["run", str(scenario), *quick, "--out", "../elsewhere"]) == 0
+    assert verdict_of(capsys.readouterr().out)[0].endswith(f"; results in {outside}")
+    assert display_path(work) == "." and display_path("a/../b") == "b"

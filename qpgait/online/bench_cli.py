@@ -13,6 +13,7 @@ import math
 import sys
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 
 ONLINE_FILES = ("online_bench.json", "online_bench.md")
@@ -122,5 +123,6 @@ def cmd_bench_online(args: argparse.Namespace) -> int:
         value = "–" if t["value"] is None else f"{t['value']:.3g}"
         items.append(f"{t['target']} {value} (≤ {t['limit']:g}: {met})")
     print("targets: " + "; ".join(items))
-    print(f"wrote {out.path / 'online_bench.json'} and {out.path / 'online_bench.md'}")
+    json_path, md_path = (display_path(out.path / name) for name in ("online_bench.json", "online_bench.md"))
+    print(f"wrote {json_path} and {md_path}")
     return 0

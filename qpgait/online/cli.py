@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 
 STREAM_FILES = ("stream.csv", "latency.json", "stream.png")
@@ -103,7 +104,7 @@ def cmd_stream(args: argparse.Namespace) -> int:
         f"{setup.robot.name}: {len(outputs)} ticks of {1e3 * walker.dt:.1f} ms ({outputs[-1].t:.2f} s), "
         f"{len(walker.log_steps)} steps; tick p50 {1e6 * t['p50_s']:.0f} us, p99 {1e6 * t['p99_s']:.0f} us, "
         f"max {1e6 * t['max_s']:.0f} us; replan p50 {1e6 * (r['p50_s'] or 0.0):.0f} us "
-        f"({r['count']}); worst IK error {1e3 * worst:.3f} mm; results in {out_path}"
+        f"({r['count']}); worst IK error {1e3 * worst:.3f} mm; results in {display_path(out_path)}"
     )
     miss = ik_miss({"ik_error_max_m": worst, "ik_tolerance_m": walker.settings.tolerance_m})
     if miss:

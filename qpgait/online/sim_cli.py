@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.online.cli import ik_miss
 from qpgait.sim.cli import fall_head
@@ -113,7 +114,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
              f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm", ik_miss(o)]  # fmt: skip
     return (
         f"{head}: {m['robot']} online in MuJoCo {m['versions']['mujoco']}: "
-        f"{', '.join(p for p in parts if p)}; {cost + '; ' if cost else ''}results in {out}"
+        f"{', '.join(p for p in parts if p)}; {cost + '; ' if cost else ''}results in {display_path(out)}"
     )
 
 

@@ -14,6 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.outdir import OutputDir, safe_component
 
@@ -214,7 +215,8 @@ def _compare_into(out: OutputDir, args: argparse.Namespace, methods, sweep, tole
         out.clear(["comparison.json", "report.md", "report.html"], patterns=["figures/*.png"])
         paths = write_comparison(comparison, out.path)
     _print_rows(comparison.data)
-    print(f"wrote {paths['json']}, {paths['markdown']}, {paths['html']} "
+    print(f"wrote {display_path(paths['json'])}, {display_path(paths['markdown'])}, "
+          f"{display_path(paths['html'])} "
           f"and {sum(k.startswith('figure:') for k in paths)} figures")
     return 0 if any(r["iterations_total"] is not None for r in comparison.data["rows"]) else 1
 
@@ -334,7 +336,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
         items = [f"{t['target']} {'–' if t['value'] is None else format(t['value'], '.3g')} "
                  f"(≤ {t['limit']:g}: {verdict[t['met']]})" for t in data["online"]["targets"]]
         print("online targets: " + "; ".join(items))
-    print(f"wrote {out / 'bench.json'} and {out / 'bench.md'}")
+    print(f"wrote {display_path(out / 'bench.json')} and {display_path(out / 'bench.md')}")
     return 0
 
 
@@ -445,6 +447,7 @@ def cmd_bench_scaling(args: argparse.Namespace) -> int:
                                for i, (c, w) in enumerate(zip(cells, widths))).rstrip())
     for line in fit_lines(data):
         print(line)
-    print(f"wrote {out.path / 'scaling.json'}, {out.path / 'scaling.csv'} and {out.path / 'scaling.png'}")
+    print(f"wrote {display_path(out.path / 'scaling.json')}, {display_path(out.path / 'scaling.csv')} "
+          f"and {display_path(out.path / 'scaling.png')}")
     timed = any(p.get("time_per_update_s") for r in data["robots"] for p in r["solvers"].values())
     return 0 if timed else 1

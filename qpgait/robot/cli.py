@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 
 __all__ = ["add_commands"]
@@ -97,7 +98,7 @@ def _cmd_init(argv: list[str]) -> int:
     tmp.replace(out)
     robot = build_robot(draft0.spec().model_copy(update={"urdf": draft0.doc["urdf"]}), out.resolve())
     print(
-        f"wrote {out}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "
+        f"wrote {display_path(out)}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "
         f"leg {robot.leg_length * 1000:.0f} mm"
     )
     # the checks of `qpgait robot check` on what was written: a draft is only a start

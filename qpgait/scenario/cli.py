@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import TextIO
 
 from qpgait import interrupts
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.interrupts import SignalGuard
 from qpgait.outdir import OutputDir, default_run_dir
@@ -310,5 +311,5 @@ def _write_html(out_dir: Path) -> Path | None:
     except InputError as exc:  # e.g. meshcat missing: the run's results stand
         print(f"qpgait: --html: {exc}", file=sys.stderr)
         return None
-    print(f"viewer: {path}")
+    print(f"viewer: {display_path(path)}")
     return path

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.scenario.build import RunSetup
 from qpgait.scenario.outputs import distance_walked
 from qpgait.walk import WalkResult
@@ -123,7 +124,7 @@ def verdict_lines(setup: RunSetup, result: WalkResult, out_dir: Path | str) -> t
         head += f" ({short})"
     if warnings:
         head += f"; {len(warnings)} warning{'s' if len(warnings) > 1 else ''} below"
-    return f"{head}; results in {out_dir}", details
+    return f"{head}; results in {display_path(out_dir)}", details
 
 
 def verdict(setup: RunSetup, result: WalkResult, out_dir: Path | str) -> str:

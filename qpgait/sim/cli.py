@@ -17,6 +17,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.sim.model import MAX_DURATION, TIMESTEP_RANGE
 
@@ -182,7 +183,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
         )
     return (
         f"{head}: {m['robot']} in MuJoCo {m['versions']['mujoco']}: {walk}, {tilt}, "
-        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm{partial}; results in {out}"
+        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm{partial}; results in {display_path(out)}"
     )
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 from typing import TextIO
 
 from qpgait import interrupts
+from qpgait.display import display_path
 from qpgait.errors import InputError
 
 EXIT_OK, EXIT_NONE_FEASIBLE = 0, 1
@@ -145,7 +146,7 @@ def _verdict(spec, outcome, report: dict, out: Path) -> str:
         )
     return (
         f"sweep {spec.name}: {len(spec.points)} points ({statuses}), {counts['feasible']} feasible; "
-        f"{run}{kept}; {tail}; results in {out}"
+        f"{run}{kept}; {tail}; results in {display_path(out)}"
     )
 
 

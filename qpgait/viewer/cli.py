@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
 
 
@@ -20,7 +21,7 @@ def _cmd_view(args: argparse.Namespace) -> int:
     check_output_file(target, what="viewer page", label="-o")  # before any work
     path = write_html(args.run_dir, target, max_triangles=args.max_triangles)
     size = path.stat().st_size / 1e6
-    print(f"wrote {path} ({size:.1f} MB): open it in a web browser (works offline)")
+    print(f"wrote {display_path(path)} ({size:.1f} MB): open it in a web browser (works offline)")
     return 0
 
 

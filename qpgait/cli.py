@@ -103,7 +103,9 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _main(argv: Sequence[str] | None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # argparse's own message, with the nearest option of the command for each typo
+        _unrecognized(parser, args, extra)
     level = logging.WARNING - 10 * min(args.verbose, 2)
     logging.basicConfig(level=level, format="%(levelname)s %(name)s: %(message)s")
     if not getattr(args, "func", None):
@@ -125,6 +127,27 @@ def _main(argv: Sequence[str] | None) -> int:
         what = "out of memory" if isinstance(exc, MemoryError) else "input nested too deeply"
         print(f"qpgait: error: {what} ({type(exc).__name__}); the input is too large", file=sys.stderr)
         return 2
+
+
+def _unrecognized(parser: argparse.ArgumentParser, args: argparse.Namespace, extra: list[str]) -> None:
+    """Exit (status 2) naming the unrecognized arguments and, for a mistyped option, the nearest
+    option of the command (``--solvr``: did you mean ``--solver``?)."""
+    import difflib
+
+    command = parser
+    for action in parser._actions:  # the subcommand's own parser, for its options and its usage
+        if isinstance(action, argparse._SubParsersAction) and getattr(args, "command", None):
+            command = action.choices.get(args.command, parser)
+    options = [o[2:] for o in command._option_string_actions if o.startswith("--")]
+    hints = []
+    for word in extra:
+        name = word.split("=", 1)[0]
+        if name.startswith("--"):
+            near = difflib.get_close_matches(name[2:], options, n=1, cutoff=0.6)
+            if near:
+                hints.append(f"{name}: did you mean --{near[0]}?")
+    hint = f" ({'; '.join(hints)})" if hints else ""
+    command.error(f"unrecognized arguments: {' '.join(extra)}{hint}")
 
 
 def _one_line(text: str, limit: int = 2000) -> str:

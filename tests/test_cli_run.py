@@ -415,3 +415,39 @@ def test_every_command_prints_its_paths_the_same_way(tmp_path, monkeypatch, caps
     assert main(["run", str(scenario), *quick, "--out", "../elsewhere"]) == 0
     assert verdict_of(capsys.readouterr().out)[0].endswith(f"; results in {outside}")
     assert display_path(work) == "." and display_path("a/../b") == "b"
+
+
+def _help(capsys, *command: str) -> str:
+    with pytest.raises(SystemExit) as exc:
+        main([*command, "--help"])
+    assert exc.value.code == 0
+    return " ".join(capsys.readouterr().out.split())  # argparse's line wrapping undone
+
+
+def test_help_says_what_the_commands_do(capsys):
+    """The exit statuses run really has, the defaults that stream and simulate really use."""
+    run_help = _help(capsys, "run")
+    for status in ("0 every knot", "1 some knots failed", "not balanced", "2 bad input", "3 an internal",
+                   "130 interrupted", "143 terminated"):  # fmt: skip
+        assert status in run_help, status
+    stream_help = _help(capsys, "stream")
+    assert "--mode {tick,knots}" in stream_help and "knots (the default)" in stream_help
+    assert "default: RUN; with --online: runs/<scenario>-sim-online" in _help(capsys, "simulate")
+
+
+def test_typos_are_named_with_the_nearest_name(capsys):
+    """A mistyped robot subcommand is named (not its argument), a mistyped option gets the nearest one."""
+    assert main(["robot", "chek", "g1"]) == 2
+    err = capsys.readouterr().err
+    assert "'chek' is not a subcommand" in err and "did you mean 'qpgait robot check'?" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["run", str(SCENARIOS / "paper24.yaml"), "--solvr", "qp"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("qpgait run: error: unrecognized arguments: --solvr qp")
+    assert len(err.splitlines()) == 1
+    assert "--solvr: did you mean --solver?" in err and "(usage: qpgait run -h)" in err
+    with pytest.raises(SystemExit):
+        main(["view", "x", "--max-triangls=5", "--zzz"])
+    err = capsys.readouterr().err
+    assert "--max-triangls: did you mean --max-triangles?" in err and "--zzz:" not in err

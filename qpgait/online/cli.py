@@ -55,7 +55,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--mode",
         choices=("tick", "knots"),
         default="knots",
-        help="tick: one IK update per control period; knots: IK knots, interpolated",
+        help="knots (the default): IK knots solved in time slices, interpolated; tick: one IK update "
+        "per control period",
     )
     p.add_argument("--out", metavar="DIR", help="output directory (default runs/<scenario>-stream)")
     p.add_argument("--no-figures", action="store_true", help="do not draw stream.png")

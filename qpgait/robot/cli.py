@@ -138,9 +138,13 @@ def _cmd_robot(args: argparse.Namespace) -> int:
     if words and words[0] == "check":
         return _cmd_check(words[1:])
     if len(words) > 1:
+        import difflib
+
+        near = difflib.get_close_matches(words[0], ["init", "check"], n=1, cutoff=0.6)
+        hint = f"; did you mean 'qpgait robot {near[0]}'?" if near else ""
         raise InputError(
-            f"qpgait robot: unexpected arguments {' '.join(words[1:])!r} "
-            "(robot NAME | init URDF | check SPEC)"
+            f"qpgait robot: {words[0]!r} is not a subcommand (init, check) and a robot NAME comes "
+            f"alone: unexpected {' '.join(words[1:])!r}{hint} (robot NAME | init URDF | check SPEC)"
         )
     return _cmd_summary(words[0] if words else "paper24")
 

@@ -1,8 +1,9 @@
 """``qpgait run SCENARIO``: plan, walk, print a per-step table and a verdict, write the results.
 
-Exit status: 0 every knot met the tolerance; 1 some knots failed (results written); 2 bad input
-(handled by :func:`qpgait.cli.main`), including an unusable output directory; 130 / 143 stopped by
-SIGINT (Ctrl-C) / SIGTERM (what was solved is written, marked stopped).
+Exit status: 0 every knot met the tolerance and the walk is balanced; 1 some knots failed,
+``--strict`` stopped the walk or the walk is not balanced (results written); 2 bad input (handled by
+:func:`qpgait.cli.main`), including an unusable output directory; 3 an internal failure; 130 / 143
+stopped by SIGINT (Ctrl-C) / SIGTERM (what was solved is written, marked stopped).
 
 The output directory is checked, created and locked before anything is planned; a previous run's
 files there are removed before the new ones are written, each file is renamed into place when
@@ -38,7 +39,10 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="run a scenario: plan the gait, solve its IK, write results and figures",
         description="Plan the scenario's gait, solve every knot's IK, print a per-step table and "
         "a verdict, and write summary.json, knots.csv, joints.csv, plan.json and figures. "
-        "Exit status: 0 all knots met the tolerance, 1 some failed, 2 bad input, 130 interrupted.",
+        "Exit status: 0 every knot met the tolerance and the walk is balanced; 1 some knots failed, "
+        "--strict stopped the walk, or the walk is not balanced (results written); 2 bad input; 3 an "
+        "internal failure (qpgait's, not the input's); 130 interrupted (Ctrl-C), 143 terminated "
+        "(SIGTERM): what was solved is written.",
     )
     p.add_argument("scenario", help="scenario YAML file (e.g. scenarios/paper24.yaml)")
     p.add_argument("--solver", help="IK solver overriding the scenario's (qp, qp:<backend>, rdls, ...)")

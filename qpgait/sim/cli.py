@@ -36,7 +36,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         '2 bad input or MuJoCo not installed (pip install "qpgait[sim]"), 3 an internal failure.',
     )
     p.add_argument("run_dir", metavar="RUN", help="run directory written by 'qpgait run'")
-    p.add_argument("--out", metavar="DIR", help="output directory (default: RUN)")
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        help="output directory (default: RUN; with --online: runs/<scenario>-sim-online)",
+    )
     p.add_argument(
         "--settle",
         type=float,

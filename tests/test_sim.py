@@ -525,3 +525,6 @@ def test_verdict_says_marginal_partial_and_whether_a_shorter_step_can_help():
          "run_stopped": "strict: knot 95 failed"}  # fmt: skip
     line = verdict_line(m, Path("out"))
     assert "the run stopped after 96 of 506 knots (strict: knot 95 failed): only those were replayed" in line
+    # the share walked to one decimal, as sim.json has it (0.9952 printed as 100 % beside 0.403 of 0.405 m)
+    m.update(distance_ratio=0.9952, distance_planned_m=[0.405, 0.0])
+    assert "walked 0.403 of 0.405 m (99.5 %)" in verdict_line(m, Path("out"))

@@ -97,7 +97,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
     planned = (px * px + py * py) ** 0.5
     ratio = m["distance_ratio"]
     walk = (
-        f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.0f} %)"
+        f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.1f} %)"
         if ratio is not None
         else "no displacement planned"
     )

@@ -167,7 +167,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
     planned = (px * px + py * py) ** 0.5
     if ratio is not None:
         walk = (
-            f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.0f} %), "
+            f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.1f} %), "
             f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm"
         )
     else:

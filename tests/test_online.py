@@ -246,6 +246,26 @@ def test_stream_cli(tmp_path, capsys):
     assert main(["stream", SCENARIO, "--commands", str(tmp_path / "nope.yaml"), "--out", str(out)]) == 2
 
 
+def test_docs_paper24_stream_figures(tmp_path, capsys):
+    """docs/online.md's paper24 stream: its tick and replan counts, and why its raw p99 is a
+    replan's time (the replans are nearly 1 % of the ticks)."""
+    import re
+    from pathlib import Path
+
+    from qpgait.cli import main
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "online.md").read_text()
+    found = re.search(r"\((\d+) ticks, (\d+) steps, (\d+) replans\)", text)
+    ticks, steps, replans = map(int, found.groups())
+    cmds = "examples/online/paper24_walk_turn_stop.yaml"
+    out = tmp_path / "s"
+    assert main(["stream", SCENARIO, "--commands", cmds, "--out", str(out), "--no-figures"]) == 0
+    lat = json.loads((out / "latency.json").read_text())
+    assert (lat["tick"]["count"], lat["replan"]["count"]) == (ticks, replans)
+    assert f", {steps} steps;" in capsys.readouterr().out
+    assert 0.008 < replans / ticks < 0.01  # nearly all of the slowest 1 %
+
+
 @pytest.mark.parametrize("mode", ["knots", "tick"])
 def test_smooth_start_from_rest(mode):
     """The standing posture is the IK's own solution (the first period does not step by a

@@ -244,6 +244,18 @@ def test_cli_view(runs, tmp_path, capsys):
     assert not (SCENARIOS / "paper24.yaml" / "walk.html").exists()
 
 
+def test_docs_size_table_names_the_default_paper24_walk():
+    """docs/viewer.md's paper24 row: the knots of the default plan (and of --chapter's)."""
+    from qpgait.scenario import load_scenario, prepare_run
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "viewer.md").read_text()
+    row = next(line for line in text.splitlines() if line.startswith("| `paper24.yaml`"))
+    default, chapter = map(int, re.search(r"(\d+) knots; (\d+) with `--chapter`", row).groups())
+    scenario = load_scenario(SCENARIOS / "paper24.yaml")
+    assert len(prepare_run(scenario).plan.knots) == default
+    assert len(prepare_run(scenario, chapter=True).plan.knots) == chapter
+
+
 # ------------------------------------------------------------------------------ mesh helpers
 def test_decimate_meets_the_budget_and_keeps_the_shape():
     from qpgait.viewer.mesh import triangles_of

@@ -49,7 +49,12 @@ def test_installed_wheel_runs_a_copied_scenario(wheel, tmp_path):
         timeout=300,
     )
     assert res.returncode == 0, res.stderr[-2000:]
-    assert (site / "qpgait" / "data" / "tasks" / "fjacobian.yaml").is_file()
+    # the top-level tasks/ folder, packaged (the one copy in the repository)
+    packaged = site / "qpgait" / "data" / "tasks"
+    stacks = sorted(p.name for p in (ROOT / "tasks").glob("*.yaml"))
+    assert stacks and sorted(p.name for p in packaged.glob("*.yaml")) == stacks
+    for name in stacks:
+        assert (packaged / name).read_bytes() == (ROOT / "tasks" / name).read_bytes()
     assert (site / "qpgait" / "robot" / "data" / "paper24.urdf").is_file()
     work = tmp_path / "elsewhere"
     work.mkdir()
@@ -72,3 +77,19 @@ def test_installed_wheel_runs_a_copied_scenario(wheel, tmp_path):
     assert res.returncode == 0, res.stdout[-1000:] + res.stderr[-2000:]
     summary = json.loads((work / "out" / "summary.json").read_text())
     assert summary["ok"] is True and summary["tasks"] == "fjacobian"
+
+
+def test_the_checkout_reads_the_top_level_task_stacks(tmp_path):
+    """A source checkout (and ``pip install -e``, which imports the package from it) reads the
+    task stacks from the top-level tasks/ folder: the one copy, none inside the package."""
+    assert not (ROOT / "qpgait" / "data" / "tasks").exists()
+    code = (
+        "import sys; from qpgait.ik.stack import TASKS_DIR, load_task_stack; "
+        "print(TASKS_DIR); print(load_task_stack('humanoid').jacobian)"
+    )
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    res = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True,
+                         text=True, timeout=120)  # fmt: skip
+    assert res.returncode == 0, res.stderr[-2000:]
+    tasks_dir, jacobian = res.stdout.split()
+    assert Path(tasks_dir) == ROOT / "tasks" and jacobian == "fjacobian"

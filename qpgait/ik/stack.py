@@ -1,6 +1,6 @@
 """Task stacks as data: which row blocks, their weights, priorities, masks and the Jacobian kind.
 
-A stack is read from YAML (the package's ``qpgait/data/tasks/`` ships ``fjacobian.yaml`` and
+A stack is read from YAML (the top-level ``tasks/`` folder, packaged with qpgait, ships ``fjacobian.yaml`` and
 ``conventional.yaml``, the chapter's comparison)::
 
     jacobian: fjacobian        # or conventional
@@ -40,8 +40,19 @@ TASK_ROWS = {
     "head": 3,
 }
 ANGULAR_TASKS = ("base_orientation",)
-TASKS_DIR = Path(__file__).resolve().parents[1] / "data" / "tasks"
-"""The shipped task stacks (inside the package, so an installed wheel has them)."""
+
+
+def _tasks_dir() -> Path:
+    """The shipped task stacks: ``qpgait/data/tasks/`` in an installed wheel (copied there from the
+    top-level ``tasks/`` at build time), else the checkout's ``tasks/`` (a source tree, ``pip
+    install -e``)."""
+    package = Path(__file__).resolve().parents[1]
+    installed = package / "data" / "tasks"
+    return installed if installed.is_dir() else package.parent / "tasks"
+
+
+TASKS_DIR = _tasks_dir()
+"""The shipped task stacks (the top-level ``tasks/`` folder; inside the package in a wheel)."""
 
 
 class TaskSpec(BaseModel):

@@ -21,7 +21,7 @@ __all__ = ["check_frames", "check_stack_doc", "shipped_stacks", "stack_file", "w
 
 
 def shipped_stacks() -> list[str]:
-    """Names of the task stacks shipped in the package (``qpgait/data/tasks/``)."""
+    """Names of the shipped task stacks (the top-level ``tasks/`` folder, packaged with qpgait)."""
     return sorted(p.stem for p in TASKS_DIR.glob("*.yaml"))
 
 

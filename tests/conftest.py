@@ -33,14 +33,23 @@ def talos() -> qpgait.Robot:
 
 def pytest_configure(config) -> None:
     config.addinivalue_line("markers", "slow: long-running test, run with QPGAIT_SLOW=1")
+    config.addinivalue_line(
+        "markers",
+        "heavy: needs Ray, MuJoCo, Chromium, a wheel build or signals to subprocesses; "
+        "run with QPGAIT_FULL=1 (.ci/run does)",
+    )
 
 
 def pytest_collection_modifyitems(config, items) -> None:
     import os
 
-    if os.environ.get("QPGAIT_SLOW"):
-        return
-    skip = pytest.mark.skip(reason="slow: set QPGAIT_SLOW=1 to run")
+    skips = {}
+    if not os.environ.get("QPGAIT_SLOW"):
+        skips["slow"] = pytest.mark.skip(reason="slow: set QPGAIT_SLOW=1 to run")
+    if not os.environ.get("QPGAIT_FULL"):
+        why = "heavy (Ray, MuJoCo, Chromium, a wheel build, signals): set QPGAIT_FULL=1 to run"
+        skips["heavy"] = pytest.mark.skip(reason=why)
     for item in items:
-        if "slow" in item.keywords:
-            item.add_marker(skip)
+        for marker, skip in skips.items():
+            if marker in item.keywords:
+                item.add_marker(skip)

@@ -180,6 +180,7 @@ def test_default_walks_meet_the_balance_goals(accepted_run):
     assert s["velocity_limit_ratio_max"] <= 1.0
 
 
+@pytest.mark.heavy  # MuJoCo: skipped unless QPGAIT_FULL=1 (.ci/run)
 def test_default_walks_stay_upright_in_mujoco(accepted_run, tmp_path):
     pytest.importorskip("mujoco", reason="the replay needs mujoco (pip install 'qpgait[sim]')")
     from qpgait.sim import simulate_run

@@ -11,6 +11,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.heavy  # MuJoCo: skipped by default, run with QPGAIT_FULL=1 (.ci/run)
+
+
 mujoco = pytest.importorskip("mujoco", reason='qpgait simulate needs MuJoCo (pip install "qpgait[sim]")')
 
 from qpgait.cli import main  # noqa: E402

@@ -16,6 +16,9 @@ import pytest
 
 from tests.test_reliability_outputs import assert_consistent
 
+pytestmark = pytest.mark.heavy  # signals to subprocesses: skipped unless QPGAIT_FULL=1 (.ci/run)
+
+
 ROOT = Path(__file__).resolve().parents[1]
 EXIT = {signal.SIGINT: 130, signal.SIGTERM: 143}
 STOPPED = {signal.SIGINT: "interrupted", signal.SIGTERM: "terminated"}

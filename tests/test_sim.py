@@ -21,6 +21,9 @@ import qpgait
 from qpgait.errors import InputError, ParameterError
 from tests.conftest import ROBOTS, robot_by_name
 
+pytestmark = pytest.mark.heavy  # MuJoCo: skipped by default, run with QPGAIT_FULL=1 (.ci/run)
+
+
 mujoco = pytest.importorskip("mujoco", reason='qpgait simulate needs MuJoCo (pip install "qpgait[sim]")')
 
 from qpgait.cli import main  # noqa: E402

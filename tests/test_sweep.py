@@ -43,6 +43,7 @@ def _have(module: str) -> bool:
 
 
 needs_ray = pytest.mark.skipif(not (_have("ray") and _have("pyarrow")), reason=SWEEP_MISSING)
+heavy = pytest.mark.heavy  # a local Ray: skipped unless QPGAIT_FULL=1 (.ci/run)
 needs_pyarrow = pytest.mark.skipif(not _have("pyarrow"), reason=SWEEP_MISSING)
 
 
@@ -168,6 +169,7 @@ def swept(ray_cluster, tmp_path_factory):
     }
 
 
+@heavy
 @needs_ray
 def test_twelve_points_on_two_cpus_with_a_worker_killed(swept):
     spec, outcome = swept["spec"], swept["outcome"]
@@ -198,6 +200,7 @@ def test_twelve_points_on_two_cpus_with_a_worker_killed(swept):
     assert cache["hits"]["robot"] >= 12 - 2 * cache["workers"]
 
 
+@heavy
 @needs_ray
 def test_table_csv_and_parquet(swept):
     import pyarrow.parquet as pq
@@ -217,6 +220,7 @@ def test_table_csv_and_parquet(swept):
     assert doc["sessions"][-1]["points_run"] == 12 and doc["sessions"][-1]["points_per_s"] > 0
 
 
+@heavy
 @needs_ray
 def test_report_pareto_and_best(swept):
     spec, out, report = swept["spec"], swept["outcome"].out_dir, swept["report"]
@@ -241,6 +245,7 @@ def test_report_pareto_and_best(swept):
     assert spec.name in text
 
 
+@heavy
 @needs_ray
 def test_best_point_yaml_runs_with_qpgait_run(swept, tmp_path, capsys):
     out, best = swept["outcome"].out_dir, swept["report"]["best"]
@@ -258,6 +263,7 @@ def test_best_point_yaml_runs_with_qpgait_run(swept, tmp_path, capsys):
     assert summary["iterations_per_moving_knot"] == pytest.approx(best["iterations_per_moving_knot"])
 
 
+@heavy
 @needs_ray
 def test_report_only_and_a_directory_holding_results(swept, capsys):
     """--report-only rewrites the report from the table; without --resume or --overwrite a
@@ -274,6 +280,7 @@ def test_report_only_and_a_directory_holding_results(swept, capsys):
     assert (out / "results.csv").read_bytes() == before
 
 
+@heavy
 @needs_ray
 def test_driver_interrupted_then_resumed(ray_cluster, tmp_path):
     """SIGINT to a real driver process: exit 130, one line, the finished rows kept; --resume runs
@@ -329,6 +336,7 @@ def test_driver_interrupted_then_resumed(ray_cluster, tmp_path):
     assert (out / "best.yaml").is_file()
 
 
+@heavy
 @needs_ray
 def test_a_point_over_its_timeout_is_a_row(ray_cluster, tmp_path):
     """60-step walks (several seconds each) with a 1 s timeout: stopped (their worker ended), recorded."""

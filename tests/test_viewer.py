@@ -301,6 +301,8 @@ def test_page_is_self_contained(pages, name):
 
 
 # ------------------------------------------------------------------------------ headless Chromium
+heavy = pytest.mark.heavy  # Chromium (and MuJoCo for the replay): skipped unless QPGAIT_FULL=1 (.ci/run)
+
 def _chromium() -> str | None:
     for exe in (os.environ.get("QPGAIT_CHROMIUM"), "chromium", "chromium-browser", "google-chrome"):
         if exe and shutil.which(exe):
@@ -345,6 +347,7 @@ def _robot_share(browser: Chromium, page: Path, tmp_path: Path, t: float) -> tup
     return float(diff.mean()), float(shown.mean(axis=2).var()), png
 
 
+@heavy
 def test_page_requests_are_seen(browser, tmp_path):
     """Control: a page that fetches is caught, by URL, and only the page's own requests are listed
     (the browser's background traffic reaches the trap proxy, never this list)."""
@@ -364,6 +367,7 @@ def test_page_requests_are_seen(browser, tmp_path):
     assert tab.requests() == []
 
 
+@heavy
 def test_controls_play_and_seek(browser, pages):
     """The page starts playing; ``#t=`` pauses at that time (read back from the rendered DOM)."""
     url = pages["paper24"].resolve().as_uri()
@@ -384,6 +388,7 @@ def test_controls_play_and_seek(browser, pages):
     assert label.search(dom["paused"]).group(1) == "0.500" and "Play</button>" in dom["paused"]
 
 
+@heavy
 @pytest.mark.parametrize("name", ["paper24", "talos", "g1"])
 def test_robot_is_drawn(browser, pages, runs, tmp_path, name):
     share, variance, _ = _robot_share(
@@ -393,6 +398,7 @@ def test_robot_is_drawn(browser, pages, runs, tmp_path, name):
     assert share > 0.02, f"the robot covers only {share:.2%} of the picture"
 
 
+@heavy
 def test_robot_without_visuals_draws_its_skeleton(browser, runs, tmp_path):
     """A URDF without <visual> elements: the robot is drawn as links between joint origins."""
     data = Path(qpgait.robot.__file__).parent / "data"
@@ -426,6 +432,7 @@ def simulated(runs, tmp_path_factory) -> Path:
     return run
 
 
+@heavy
 def test_page_shows_the_mujoco_replay_beside_the_plan(browser, simulated, tmp_path):
     """With a sim.csv (qpgait simulate) the page animates the replayed robot as a skeleton, its
     own toggle 'simulated'; hiding the planned robot leaves it drawn."""
@@ -454,6 +461,7 @@ def _pelvis_gap_js() -> str:
     })()"""
 
 
+@heavy
 def test_replayed_skeleton_stays_with_the_robot_while_playing(browser, simulated):
     """Playing for several loops, the MuJoCo skeleton's base stays within 1 cm of the planned
     robot's (they were 0.9 s apart after one loop when each node looped its own clip)."""

@@ -40,6 +40,7 @@ def wheel(tmp_path_factory) -> Path:
     return whl
 
 
+@pytest.mark.heavy  # a wheel build: skipped unless QPGAIT_FULL=1 (.ci/run)
 def test_installed_wheel_runs_a_copied_scenario(wheel, tmp_path):
     site = tmp_path / "site"
     res = subprocess.run(

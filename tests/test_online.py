@@ -246,6 +246,33 @@ def test_stream_cli(tmp_path, capsys):
     assert main(["stream", SCENARIO, "--commands", str(tmp_path / "nope.yaml"), "--out", str(out)]) == 2
 
 
+def test_stream_figure_colours_and_units(tmp_path, monkeypatch):
+    """stream.png: left footholds blue and right red as in every qpgait figure, the CoM in neither
+    colour, the tick time in µs with the replanning ticks marked."""
+    import matplotlib
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_hex
+
+    from qpgait.cli import main
+    from qpgait.gait.figures import SIDE_COLORS
+
+    drawn = []
+    close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig=None: (drawn.append(fig), close(fig)))
+    cmds = tmp_path / "c.yaml"
+    cmds.write_text("events:\n  - {t: 0.0, start: true, vx: -0.05}\n  - {t: 1.3, stop: true}\n")
+    assert main(["stream", SCENARIO, "--commands", str(cmds), "--out", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "stream.png").is_file()
+    (fig,) = [f for f in drawn if isinstance(f, matplotlib.figure.Figure)]
+    top, ticks = fig.axes
+    colours = {line.get_label(): to_hex(line.get_color()) for line in top.get_lines()}
+    for side in ("left", "right"):
+        assert colours[f"{side} footholds"] == SIDE_COLORS[side]
+    assert colours["CoM target"] not in SIDE_COLORS.values()
+    assert ticks.get_ylabel() == "tick wall time [µs]"
+    assert any(line.get_label().startswith("replanning ticks (") for line in ticks.get_lines())
+
+
 def test_docs_paper24_stream_figures(tmp_path, capsys):
     """docs/online.md's paper24 stream: its tick and replan counts, and why its raw p99 is a
     replan's time (the replans are nearly 1 % of the ticks)."""

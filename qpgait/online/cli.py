@@ -169,32 +169,45 @@ def stream_csv(joint_names, rows) -> str:
 
 
 def stream_figure(path: Path, walker, rows) -> None:
-    """``stream.png``: the CoM target and footholds from above; tick time along the stream."""
+    """``stream.png``: the CoM target and the footholds from above (left blue, right red, as in
+    every qpgait figure); the tick wall time along the stream [µs], replanning ticks marked."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from qpgait.gait.figures import FIGURE_STYLE, SIDE_COLORS
+
     t = np.array([o.t for o, _, _ in rows])
     com = np.array([c for _, c, _ in rows])
-    fig, (a0, a1) = plt.subplots(1, 2, figsize=(11, 4.2))
-    a0.plot(1e3 * com[:, 0], 1e3 * com[:, 1], lw=1, label="CoM target")
-    for _, step in walker.log_steps:
-        f = step.swing_to
-        a0.plot(1e3 * f.x, 1e3 * f.y, "s", ms=4, color="tab:red" if f.side == "right" else "tab:green")
-    a0.set(xlabel="x [mm]", ylabel="y [mm]", title="CoM target and footholds (red right, green left)")
-    a0.axis("equal")
-    a0.legend(loc="best")
-    a1.plot(t, 1e6 * np.array([o.elapsed_s for o, _, _ in rows]), lw=0.6)
-    a1.set(
-        xlabel="t [s]",
-        ylabel="tick [us]",
-        title=f"per-tick wall time ({walker.robot.name}, dt {1e3 * walker.dt:.1f} ms)",
-    )
-    a1.set_yscale("log")
-    fig.tight_layout()
-    from qpgait.outdir import atomic_path
+    tick_us = 1e6 * np.array([o.elapsed_s for o, _, _ in rows])
+    replanned = np.array([bool(o.replanned) for o, _, _ in rows], dtype=bool)
+    with plt.rc_context(FIGURE_STYLE):
+        fig, (a0, a1) = plt.subplots(1, 2, figsize=(11, 4.2))
+        a0.plot(1e3 * com[:, 0], 1e3 * com[:, 1], lw=1, color="0.25", label="CoM target")
+        for side in ("left", "right"):
+            feet = [step.swing_to for _, step in walker.log_steps if step.swing_to.side == side]
+            if feet:
+                a0.plot([1e3 * f.x for f in feet], [1e3 * f.y for f in feet], "s", ms=4, ls="none",
+                        color=SIDE_COLORS[side], label=f"{side} footholds")  # fmt: skip
+        a0.set(xlabel="x [mm]", ylabel="y [mm]", title="CoM target and footholds")
+        a0.axis("equal")
+        a0.legend(loc="best")
+        a1.plot(t, tick_us, lw=0.6, color="0.35", label="tick")
+        if replanned.any():
+            a1.plot(t[replanned], tick_us[replanned], "o", ms=3, color="tab:orange",
+                    label=f"replanning ticks ({int(replanned.sum())})")  # fmt: skip
+            a1.legend(loc="upper right")
+        a1.set(
+            xlabel="t [s]",
+            ylabel="tick wall time [µs]",
+            title=f"per-tick wall time ({walker.robot.name}, dt {1e3 * walker.dt:.1f} ms)",
+        )
+        a1.set_yscale("log")
+        a1.set_ylim(top=30 * max(float(tick_us.max()), 1.0))  # room for the legend above the ticks
+        fig.tight_layout()
+        from qpgait.outdir import atomic_path
 
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=110, format="png")
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110, format="png")
     plt.close(fig)

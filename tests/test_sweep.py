@@ -507,3 +507,68 @@ def test_an_axis_into_the_default_stack_keeps_the_whole_stack():
     doc = materialize_paths({"robot": {"name": "paper24"}, "tasks": "auto"}, ["tasks.regularization"],
                             Path("."), "s.yaml")  # fmt: skip
     assert doc["tasks"]["tasks"]["head"]["weight"] == 1.0  # the chapter's stack on paper24
+
+
+# ------------------------------------------------------------------------------ the report's figures
+def _figure_rows(spec) -> list[dict]:
+    """Rows like a sweep's: the fastest gait (-0.07 m, 25 mm lift) fails its knots; every walk
+    takes one update per moving knot (a metric of one value)."""
+    rows = []
+    for p in spec.points:
+        step, lift = p.params["gait.step_length"], p.params["gait.lift"]
+        fails = step == -0.07 and lift == 0.025
+        rows.append({
+            "index": p.index, "point_id": p.point_id, "status": "ok", **p.params,
+            "ok": not fails, "feasible": not fails, "failed_knots": 12 if fails else 0,
+            "iterations_per_moving_knot": 1.0, "speed_m_s": -step / 0.42 + (0.05 if fails else 0.0),
+            "zmp_margin_single_support_min_m": -0.01 if fails else 0.0297 + 1e-4 * p.params["balance.passes"],
+        })  # fmt: skip
+    return rows
+
+
+def test_report_figures_show_the_best_feasible_point_and_drop_constants(tmp_path, monkeypatch):
+    """heatmaps: the objective's cells are the feasible points' (an infeasible faster gait only in
+    brackets, hatched), the best cell outlined, a constant metric named instead of drawn;
+    parallel: a colour bar, no axis of one value; pareto: the legend below the plot, no entry for
+    markers it does not draw."""
+    from matplotlib.patches import Rectangle
+
+    import qpgait.sweep.report as report
+
+    doc = sweep_doc(pareto=["speed_m_s", "zmp_margin_single_support_min_m"])
+    spec = parse_sweep(doc, "t.yaml", tmp_path / "t.yaml")
+    rows = _figure_rows(spec)
+    figs = {}
+    monkeypatch.setattr(report, "_save", lambda fig, path: figs.setdefault(path.name, fig) and path)
+    best = max((r for r in rows if r["feasible"]), key=lambda r: r["speed_m_s"])
+    front = [best]
+    assert report.plot_heatmaps(spec, rows, tmp_path / "heatmaps.png", best) is not None
+    assert report.plot_parallel(spec, rows, best, tmp_path / "parallel.png") is not None
+    assert report.plot_pareto(spec, rows, front, best, tmp_path / "pareto.png") is not None
+
+    heat = figs["heatmaps.png"]
+    panels = {ax.get_title().split(" (")[0]: ax for ax in heat.axes if ax.get_title()}
+    assert "iterations_per_moving_knot" not in panels
+    assert "iterations_per_moving_knot = 1" in heat._suptitle.get_text()
+    speed = panels["speed_m_s"]
+    texts = [t.get_text() for t in speed.texts]
+    fastest_infeasible = max(r["speed_m_s"] for r in rows if not r["feasible"])
+    assert f"{best['speed_m_s']:.3g}" in texts and f"({fastest_infeasible:.3g})" in texts
+    assert f"{fastest_infeasible:.3g}" not in texts  # never shown as a feasible cell's value
+    outlined = [p for p in speed.patches if isinstance(p, Rectangle) and p.get_lw() > 2]
+    assert len(outlined) == 1 and outlined[0].get_xy() == (-0.5, -0.5)  # cell (0, 0): -0.07 m, 15 mm lift
+    assert sum(isinstance(p, Rectangle) and p.get_hatch() == "//" for p in speed.patches) == 1
+
+    par = figs["parallel.png"]
+    main_ax = par.axes[0]
+    labels = [t.get_text() for t in main_ax.get_xticklabels()]
+    assert "iterations_per_moving_knot" not in labels and "failed_knots" in labels
+    assert any(ax.get_ylabel() == "speed_m_s (feasible points)" for ax in par.axes[1:])  # the colour bar
+
+    ax = figs["pareto.png"].axes[0]
+    legend = ax.get_legend()
+    entries = [t.get_text() for t in legend.get_texts()]
+    assert not any(e.startswith("infeasible") for e in entries)  # every infeasible point is off the scale
+    assert any(e.startswith("off the scale, at its edge (2") for e in entries)
+    figs["pareto.png"].canvas.draw()
+    assert legend.get_window_extent().y1 < ax.get_window_extent().y0  # below the plot, covering nothing

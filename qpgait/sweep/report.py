@@ -4,10 +4,12 @@
 
 * ``heatmaps.png`` — each key metric over the first two axes that vary (one cell per pair of
   values; more than 12 values, or sampled axes, are cut into 8 bins), the best value over the other
-  axes in each cell (the fraction of points for a boolean); with one axis, each metric against it;
+  axes among the cell's feasible points (the fraction of all its points for a boolean), the best
+  point's cell outlined; with one axis, each metric against it; a metric of one value everywhere
+  is named, not drawn;
 * ``parallel.png`` — parallel coordinates: every point that ran as a line through its axes and key
-  metrics (each scaled to its range), feasible points coloured by the objective, the others grey,
-  the best point in red;
+  metrics (each scaled to its range), feasible points coloured by the objective (colour bar), the
+  others grey, the best point in red; an axis of one value is named, not drawn;
 * ``pareto.png`` and ``pareto.csv`` — the two Pareto metrics of every point that ran, and the
   front of the feasible points (those no other feasible point beats on both);
 * ``best.yaml`` — the best feasible point as a scenario that runs as is (``qpgait run best.yaml``):
@@ -93,6 +95,17 @@ def _scaled_rows(rows: list[dict]) -> list[dict]:
     return good if len(good) >= 2 else rows
 
 
+def _constant(rows: list[dict], names: list[str]) -> dict[str, float]:
+    """The names whose value is the same (and a number) for every row: {name: value}. A panel or
+    an axis of one value draws nothing; the figures name these instead."""
+    out = {}
+    for name in names:
+        vals = {_num(r.get(name)) for r in rows}
+        if len(vals) == 1 and not math.isnan(next(iter(vals))):
+            out[name] = next(iter(vals))
+    return out
+
+
 def _aggregate(vals: list[float], metric: str) -> float:
     vals = [v for v in vals if not math.isnan(v)]
     if not vals:
@@ -120,68 +133,128 @@ def _save(fig, path: Path) -> Path:
     return path
 
 
-def plot_heatmaps(spec: SweepSpec, rows: list[dict], path: Path) -> Path | None:
-    """``heatmaps.png`` (see the module docstring); None when no axis varies."""
+def _heat_cells(
+    ran: list[dict], metric: str, i0: list[int], i1: list[int], shape: tuple[int, int]
+) -> tuple[np.ndarray, np.ndarray]:
+    """(the metric per cell, whether the cell has no feasible point). A numeric metric is its best
+    (or mean) over the cell's feasible points, over all its points when none is; a boolean one the
+    fraction of all its points."""
+    m = METRICS[metric]
+    vals = [_num(r.get(metric)) for r in ran]
+    feasible = [bool(r.get("feasible")) for r in ran]
+    img = np.full(shape, np.nan)
+    none_feasible = np.zeros(shape, dtype=bool)
+    for c1, c0 in np.ndindex(*shape):
+        members = [j for j in range(len(ran)) if i0[j] == c0 and i1[j] == c1]
+        if not members:
+            continue
+        chosen = members
+        if m.dtype != "bool":
+            chosen = [j for j in members if feasible[j]] or members
+            none_feasible[c1, c0] = not any(feasible[j] for j in members)
+        img[c1, c0] = _aggregate([vals[j] for j in chosen], metric)
+    return img, none_feasible
+
+
+def plot_heatmaps(spec: SweepSpec, rows: list[dict], path: Path, best: dict | None = None) -> Path | None:
+    """``heatmaps.png`` (see the module docstring); None when no axis varies.
+
+    A numeric metric's cell is its best (or mean) over the cell's feasible points, so that the
+    objective's best cell is the best feasible point's (outlined in red); a cell without a
+    feasible point is grey and hatched, its value (of all its points) in brackets. A boolean
+    metric is the fraction of all the cell's points. A metric whose cells all show one value gets
+    no panel: the title names it."""
+    from matplotlib import colormaps
+    from matplotlib.patches import Rectangle
+
     ran = [r for r in rows if r["status"] == "ok"]
     axes = _varying_axes(spec, ran)
     metrics = [m for m in _key_metrics(spec) if any(not math.isnan(_num(r.get(m))) for r in ran)]
     if not ran or not axes or not metrics:
         return None
-    n = len(metrics)
-    ncols = min(3, n)
-    nrows = math.ceil(n / ncols)
-    fig, grid = _figure(nrows, ncols, (4.6 * ncols, 3.6 * nrows))
     a0 = axes[0]
     lab0, i0 = _cells([r.get(a0) for r in ran], spec.param_types.get(a0) != "str")
     a1 = axes[1] if len(axes) > 1 else None
+    lab1, i1 = [""], [0] * len(ran)
     if a1 is not None:
         lab1, i1 = _cells([r.get(a1) for r in ran], spec.param_types.get(a1) != "str")
+    cells = {m: _heat_cells(ran, m, i0, i1, (len(lab1), len(lab0))) for m in metrics}
+    constant: dict[str, float] = {}
+    for metric, (img, _) in cells.items():
+        shown = {float(v) for v in img[np.isfinite(img)]}
+        if len(shown) == 1:
+            constant[metric] = shown.pop()
+    metrics = [m for m in metrics if m not in constant]
+    if not metrics:
+        return None
+    n = len(metrics)
+    ncols = min(3, n)
+    nrows = math.ceil(n / ncols)
+    fig, grid = _figure(nrows, ncols, (4.6 * ncols, 3.6 * nrows + 0.3))
+    b = next((k for k, r in enumerate(ran) if best is not None and r["point_id"] == best["point_id"]), None)
+    over = " over the other axes" if len(axes) > (2 if a1 else 1) else ""
+    hatched_any = False
     for k, metric in enumerate(metrics):
         ax = grid[k // ncols][k % ncols]
-        vals = [_num(r.get(metric)) for r in ran]
         m = METRICS[metric]
-        what = "fraction" if m.dtype == "bool" else ("best" if m.goal else "mean")
+        img, none_feasible = cells[metric]
+        if none_feasible.all():  # nothing feasible anywhere: colour what there is
+            none_feasible = np.zeros_like(none_feasible)
+        hatched_any |= bool(none_feasible.any())
+        if m.dtype == "bool":
+            what = "fraction of the points"
+        else:
+            what = f"{'best' if m.goal else 'mean'} of the feasible points"
         if a1 is None:
-            cells = [[v for v, i in zip(vals, i0) if i == c] for c in range(len(lab0))]
-            y = [_aggregate(c, metric) for c in cells]
-            ax.plot(range(len(lab0)), y, "o-", color="C0")
+            y = img[0]
+            ax.plot(range(len(lab0)), np.where(none_feasible[0], np.nan, y), "o-", color="C0")
+            hatched = np.flatnonzero(none_feasible[0])
+            if hatched.size:
+                ax.plot(hatched, y[hatched], "x", color="0.4", ms=8, ls="none",
+                        label="no feasible point: all points")  # fmt: skip
+                ax.legend(loc="best")
+            if b is not None:
+                ax.plot([i0[b]], [y[i0[b]]], "o", ms=11, mfc="none", mec="C3", mew=2)
             ax.set_xticks(range(len(lab0)), lab0, rotation=45, ha="right", fontsize=7)
             ax.set_xlabel(a0)
             ax.set_ylabel(metric, fontsize=8)
         else:
-            img = np.full((len(lab1), len(lab0)), np.nan)
-            for c0 in range(len(lab0)):
-                for c1 in range(len(lab1)):
-                    cell = [v for v, p, q in zip(vals, i0, i1) if p == c0 and q == c1]
-                    img[c1, c0] = _aggregate(cell, metric)
-            cmap = "viridis" if m.goal != "min" else "viridis_r"
-            im = ax.imshow(img, origin="lower", aspect="auto", cmap=cmap)
+            cmap = colormaps["viridis" if m.goal != "min" else "viridis_r"].with_extremes(bad="0.86")
+            im = ax.imshow(np.ma.masked_where(none_feasible | np.isnan(img), img), origin="lower",
+                           aspect="auto", cmap=cmap)  # fmt: skip
             fig.colorbar(im, ax=ax, shrink=0.85)
             ax.set_xticks(range(len(lab0)), lab0, rotation=45, ha="right", fontsize=7)
             ax.set_yticks(range(len(lab1)), lab1, fontsize=7)
             ax.set_xlabel(a0)
             ax.set_ylabel(a1)
-            for c0 in range(len(lab0)):
-                for c1 in range(len(lab1)):
-                    if not math.isnan(img[c1, c0]) and len(lab0) * len(lab1) <= 64:
-                        shade = im.norm(img[c1, c0])
-                        shade = 0.5 if np.ma.is_masked(shade) else float(shade)
-                        light = shade > 0.6 if m.goal != "min" else shade < 0.4
-                        ax.text(
-                            c0,
-                            c1,
-                            f"{img[c1, c0]:.3g}",
-                            ha="center",
-                            va="center",
-                            fontsize=6,
-                            color="k" if light else "w",
-                        )
-        ax.set_title(
-            f"{metric} ({what}{' over the other axes' if len(axes) > (2 if a1 else 1) else ''})", fontsize=8
-        )
+            for c1, c0 in np.ndindex(*img.shape):
+                if none_feasible[c1, c0]:
+                    cell = Rectangle((c0 - 0.5, c1 - 0.5), 1, 1, fill=False, hatch="//", ec="0.6", lw=0)
+                    ax.add_patch(cell)
+                if math.isnan(img[c1, c0]) or len(lab0) * len(lab1) > 64:
+                    continue
+                if none_feasible[c1, c0]:
+                    text, colour = f"({img[c1, c0]:.3g})", "0.25"
+                else:
+                    shade = im.norm(img[c1, c0])
+                    shade = 0.5 if np.ma.is_masked(shade) else float(shade)
+                    light = shade > 0.6 if m.goal != "min" else shade < 0.4
+                    text, colour = f"{img[c1, c0]:.3g}", "k" if light else "w"
+                ax.text(c0, c1, text, ha="center", va="center", fontsize=6, color=colour)
+            if b is not None:
+                ax.add_patch(Rectangle((i0[b] - 0.5, i1[b] - 0.5), 1, 1, fill=False, ec="C3", lw=2.5))
+        ax.set_title(f"{metric} ({what}{over})", fontsize=8)
     for k in range(n, nrows * ncols):
         grid[k // ncols][k % ncols].set_visible(False)
-    fig.suptitle(f"sweep {spec.name}: {len(ran)} points", fontsize=10)
+    notes = [f"sweep {spec.name}: {len(ran)} points"]
+    if b is not None:
+        notes.append(f"red: the best feasible point ({best['index']})")
+    if hatched_any:
+        notes.append("grey, hatched: no feasible point in the cell (in brackets: its points' value)")
+    title = "; ".join(notes)
+    if constant:
+        title += "\nthe same in every cell: " + ", ".join(f"{k} = {v:.4g}" for k, v in constant.items())
+    fig.suptitle(title, fontsize=9)
     return _save(fig, path)
 
 
@@ -193,12 +266,21 @@ def plot_parallel(spec: SweepSpec, rows: list[dict], best: dict | None, path: Pa
     ]
     if not ran or len(cols) < 2:
         return None
+    # an axis of one value for every point draws nothing: named in the title instead (e.g.
+    # failed_knots = 0 where every walk was solved)
+    constant = _constant(ran, cols)
+    cols = [c for c in cols if c not in constant]
+    if len(cols) < 2:
+        return None
     data = np.array([[_num(r.get(c)) for c in cols] for r in ran], dtype=float)
     ref = np.array([[_num(r.get(c)) for c in cols] for r in _scaled_rows(ran)], dtype=float)
     with np.errstate(all="ignore"):
         lo, hi = np.nanmin(ref, axis=0), np.nanmax(ref, axis=0)
-    lo = np.where(np.isfinite(lo), lo, np.nanmin(data, axis=0))
-    hi = np.where(np.isfinite(hi), hi, np.nanmax(data, axis=0))
+    with np.errstate(all="ignore"):
+        dlo, dhi = np.nanmin(data, axis=0), np.nanmax(data, axis=0)
+    # one value over the solved walks (failed_knots 0, ok 1) but not over all: the whole range
+    degenerate = ~np.isfinite(lo) | ~np.isfinite(hi) | (hi <= lo)
+    lo, hi = np.where(degenerate, dlo, lo), np.where(degenerate, dhi, hi)
     span = np.where(hi > lo, hi - lo, 1.0)
     z = np.clip((data - lo) / span, -0.08, 1.08)  # beyond the scale: drawn at its edge
     fig, grid = _figure(1, 1, (max(7.0, 1.3 * len(cols)), 4.8))
@@ -233,11 +315,19 @@ def plot_parallel(spec: SweepSpec, rows: list[dict], best: dict | None, path: Pa
     ax.set_xticks(x, cols, rotation=30, ha="right", fontsize=7)
     ax.set_yticks([])
     ax.set_ylim(-0.12, 1.1)
-    ax.set_title(
-        f"sweep {spec.name}: colour = {obj} ({spec.objective.goal}) of the feasible points, "
-        "grey = infeasible",
-        fontsize=8,
-    )
+    if feas.any():  # the colour scale of the objective (its better end at the top)
+        from matplotlib.cm import ScalarMappable
+        from matplotlib.colors import Normalize
+
+        scale = cmap if spec.objective.goal == "max" else cmap.reversed()
+        bar = fig.colorbar(ScalarMappable(Normalize(omin, omax), scale), ax=ax, shrink=0.9, pad=0.01)
+        bar.set_label(f"{obj} (feasible points)", fontsize=7)
+    goal = spec.objective.goal
+    title = f"sweep {spec.name}: colour = {obj} ({goal}) of the feasible points, grey = infeasible"
+    if constant:
+        same = ", ".join(f"{k} = {v:.4g}" for k, v in constant.items())
+        title += f"\nthe same for every point: {same}"
+    ax.set_title(title, fontsize=8)
     return _save(fig, path)
 
 
@@ -263,8 +353,9 @@ def plot_pareto(
         pad = 0.06 * (hi - lo) if hi > lo else max(abs(hi), 1e-9) * 0.05
         limits.append((lo - pad, hi + pad))
     clipped = [r for r in ran if not all(a <= _num(r[m]) <= b for m, (a, b) in zip((mx, my), limits))]
-    feas = [r for r in ran if r.get("feasible")]
-    infeas = [r for r in ran if not r.get("feasible")]
+    inside = [r for r in ran if r not in clipped]  # each point drawn once: inside, or at the edge
+    feas = [r for r in inside if r.get("feasible")]
+    infeas = [r for r in inside if not r.get("feasible")]
     if infeas:
         ax.plot(
             [_num(r[mx]) for r in infeas],
@@ -309,14 +400,17 @@ def plot_pareto(
             color="0.4",
             ms=7,
             mfc="none",
-            label=f"off the scale, at its edge ({len(clipped)})",
+            label=f"off the scale, at its edge ({len(clipped)}: "
+            f"{sum(bool(r.get('feasible')) for r in clipped)} feasible)",
+            clip_on=False,
         )
     ax.set_xlim(*limits[0])
     ax.set_ylim(*limits[1])
     gx, gy = METRICS[mx].goal, METRICS[my].goal
     ax.set_xlabel(f"{mx} ({'higher' if gx == 'max' else 'lower'} is better)")
     ax.set_ylabel(f"{my} ({'higher' if gy == 'max' else 'lower'} is better)")
-    ax.legend(fontsize=7)
+    # below the axes: a legend inside would cover the markers at the scale's edges
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False)
     ax.set_title(f"sweep {spec.name}", fontsize=9)
     return _save(fig, path)
 
@@ -461,7 +555,7 @@ def write_report(
         from qpgait.gait.figures import FIGURE_STYLE
 
         for name, draw in (
-            ("heatmaps.png", lambda p: plot_heatmaps(spec, rows, p)),
+            ("heatmaps.png", lambda p: plot_heatmaps(spec, rows, p, best)),
             ("parallel.png", lambda p: plot_parallel(spec, rows, best, p)),
             ("pareto.png", lambda p: plot_pareto(spec, rows, front, best, p)),
         ):

@@ -172,3 +172,40 @@ def test_cli_compare_bad_input(tmp_path, capsys, extra, message):
     assert main(["compare", str(PAPER24), "--out", str(tmp_path), "--quiet", *extra]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and message in err[0]
+
+
+def test_per_step_and_time_per_update_figures_stay_readable(tmp_path, monkeypatch):
+    """21 methods: every method gets its own labelled row of cells (as lines they shared colours
+    and hid each other); the time-per-update figures are written past the whisker's end."""
+    import qpgait.report.compare_figures as cf
+
+    figs = {}
+
+    def keep(fig, path, **_):
+        figs[path.name] = fig
+        return path
+
+    monkeypatch.setattr(cf, "_save", keep)
+    solvers = ["qp", "qp:daqp", "qp:proxsuite", "qp:osqp", "qp:quadprog", "pinv", "dls", "rdls", "wln"]
+    solvers.append("rwln")
+    methods = [(s, j) for s in solvers for j in ("fjacobian", "conventional")]
+    rows = [
+        {"solver": s, "jacobian": j, "iterations_total": 100, "iterations_per_step": [28, 28 + k, 27],
+         "time_per_update_s": 4e-5 * (1 + k), "time_per_update_p95_s": 9e-5 * (1 + k)}
+        for k, (s, j) in enumerate(methods)
+    ]  # fmt: skip
+    rows.append({"solver": "placo", "jacobian": "floating", "iterations_total": 90,
+                 "iterations_per_step": [28, 29, 27], "time_per_update_s": 1e-4,
+                 "time_per_update_p95_s": 2e-4})  # fmt: skip
+    cf.plot_per_step(rows, "iterations_per_step", "qp", tmp_path / "fig10.png", ylabel="updates", title="t")
+    every = figs["fig10.png"].axes[1]
+    assert not every.get_lines() and len(every.get_images()) == 1
+    labels = [t.get_text() for t in every.get_yticklabels()]
+    assert len(labels) == len(set(labels)) == 21 and labels[-1] == "placo floating"
+    assert {t.get_text() for t in every.texts} >= {"28", "27", "47"}  # every value written
+    cf.plot_time_per_update(rows, tmp_path / "tpu.png")
+    ax = figs["tpu.png"].axes[0]
+    for text, r in zip(ax.texts, rows):
+        assert text.get_position()[0] > 1e6 * r["time_per_update_p95_s"]  # right of the whisker's end
+        median, p95 = 1e6 * r["time_per_update_s"], 1e6 * r["time_per_update_p95_s"]
+        assert text.get_text() == f"{median:.0f} (p95 {p95:.0f})"

@@ -58,7 +58,9 @@ def _ran(rows: list[dict]) -> list[dict]:
 
 def plot_per_step(rows: list[dict], key: str, primary: str | None, path: Path, *,
                   ylabel: str, title: str, human_line: bool = False, log_y: bool = False) -> Path:
-    """Per-step values of the primary pair as bars (left) and of every method (right, log scale).
+    """Per-step values of the primary pair as bars (left) and of every method as a table of
+    coloured cells (right: one row per method, one column per step, the value written in each,
+    colour on a log scale). Some twenty methods as lines shared colours and hid each other.
 
     Args:
         rows: comparison rows with ``key`` a per-step list (``compute_time_per_step_s`` [s] or
@@ -66,10 +68,14 @@ def plot_per_step(rows: list[dict], key: str, primary: str | None, path: Path, *
         primary: solver whose F-Jacobian / conventional pair gets the bar panel, or None.
         human_line: draw the chapter's 0.55 s/step human reference.
     """
+    from matplotlib.colors import LogNorm
+
     plt = _plt()
     rows = _ran(rows)
-    colours = _colours([r["solver"] for r in rows])
-    fig, (ax0, ax1) = plt.subplots(1, 2, figsize=(12, 4.4), gridspec_kw={"width_ratios": [1, 1.4]})
+    n_steps = max((len(r[key]) for r in rows), default=0)
+    fig, (ax0, ax1) = plt.subplots(
+        1, 2, figsize=(12, max(4.4, 0.24 * len(rows) + 1.6)), gridspec_kw={"width_ratios": [1, 1.4]}
+    )
     pair = [r for r in rows if r["solver"] == primary and r["jacobian"] in ("fjacobian", "conventional")]
     for i, r in enumerate(sorted(pair, key=lambda r: r["jacobian"] != "fjacobian")):
         v = np.asarray(r[key], dtype=float)
@@ -77,24 +83,38 @@ def plot_per_step(rows: list[dict], key: str, primary: str | None, path: Path, *
         ax0.bar(x, v, width=0.38, label=f"{r['solver']} {r['jacobian']}",
                 color="tab:blue" if r["jacobian"] == "fjacobian" else "tab:orange")
     ax0.set_title(f"{title}: {primary or '-'}", fontsize=10)
-    for r in rows:
-        v = np.asarray(r[key], dtype=float)
-        ax1.plot(np.arange(1, len(v) + 1), v, _STYLE.get(r["jacobian"], "-"),
-                 marker=_MARK.get(r["jacobian"], "o"), ms=3, color=colours[r["solver"]],
-                 label=f"{r['solver']} {r['jacobian']}")
-    ax1.set_title(f"{title}: every method (log scale)", fontsize=10)
-    ax1.set_yscale("log")
-    for ax in (ax0, ax1):
-        if human_line:
-            ax.axhline(HUMAN_STEP_S, color="red", lw=2, label="human step 0.55 s")
-        if log_y:
-            ax.set_yscale("log")
-        ax.set_xlabel("step")
-        ax.set_ylabel(ylabel)
-        ax.grid(alpha=0.3)
+    if human_line:
+        ax0.axhline(HUMAN_STEP_S, color="red", lw=2, label="human step 0.55 s")
+    if log_y:
+        ax0.set_yscale("log")
+    ax0.set_xlabel("step")
+    ax0.set_ylabel(ylabel)
+    ax0.set_xticks(np.arange(1, n_steps + 1))
+    ax0.grid(alpha=0.3)
     ax0.margins(y=0.25)  # headroom for the legend above the bars
     ax0.legend(fontsize=8, loc="upper right", ncol=2)
-    ax1.legend(fontsize=7, ncol=2, loc="center left", bbox_to_anchor=(1.0, 0.5))
+
+    table = np.full((len(rows), n_steps), np.nan)
+    for i, r in enumerate(rows):
+        v = np.asarray(r[key], dtype=float)
+        table[i, : len(v)] = v
+    positive = table[np.isfinite(table) & (table > 0)]
+    if positive.size:
+        norm = LogNorm(float(positive.min()), max(float(positive.max()), float(positive.min()) * 1.01))
+        im = ax1.imshow(np.ma.masked_invalid(np.where(table > 0, table, np.nan)), aspect="auto",
+                        cmap="viridis", norm=norm)  # fmt: skip
+        bar = fig.colorbar(im, ax=ax1, shrink=0.9, pad=0.01)
+        bar.set_label(ylabel + (" (the human step: 0.55 s)" if human_line else ""), fontsize=8)
+        if len(rows) * n_steps <= 400:
+            for (i, j), v in np.ndenumerate(table):
+                if np.isfinite(v):
+                    light = v > 0 and norm(v) > 0.6
+                    ax1.text(j, i, f"{v:.3g}", ha="center", va="center", fontsize=6,
+                             color="k" if light else "w")  # fmt: skip
+    ax1.set_yticks(range(len(rows)), [f"{r['solver']} {r['jacobian']}" for r in rows], fontsize=7)
+    ax1.set_xticks(range(n_steps), [str(k) for k in range(1, n_steps + 1)])
+    ax1.set_xlabel("step")
+    ax1.set_title(f"{title}: every method", fontsize=10)
     return _save(fig, path)
 
 
@@ -202,22 +222,26 @@ def plot_sweep(sweep: dict[str, Any], path: Path) -> Path:
 
 
 def plot_time_per_update(rows: list[dict], path: Path) -> Path:
-    """Median full update per method [µs] with its 95th percentile (whisker), log scale."""
+    """Median full update per method [µs] with its 95th percentile (whisker), log scale; each bar's
+    figures written after its whisker's end (written at the bar's end, the whiskers struck them
+    through)."""
     plt = _plt()
     rows = [r for r in _ran(rows) if r.get("time_per_update_s")]
     fig, ax = plt.subplots(figsize=(8, 0.32 * len(rows) + 1.4))
     labels = [f"{r['solver']} {r['jacobian']}" for r in rows]
     med = np.array([r["time_per_update_s"] for r in rows]) * 1e6
-    p95 = np.array([r["time_per_update_p95_s"] for r in rows]) * 1e6
+    p95 = np.array([r.get("time_per_update_p95_s") or r["time_per_update_s"] for r in rows]) * 1e6
     colours = ["tab:blue" if r["jacobian"] == "fjacobian" else "tab:orange"
                if r["jacobian"] == "conventional" else "tab:green" for r in rows]
     y = np.arange(len(rows))
     ax.barh(y, med, color=colours, xerr=[np.zeros_like(med), np.maximum(p95 - med, 0)], capsize=3)
-    for yi, v in zip(y, med):
-        ax.text(v * 1.05, yi, f"{v:.0f}", va="center", fontsize=7)
+    for yi, v, top in zip(y, med, p95):
+        ax.text(max(v, top) * 1.12, yi, f"{v:.0f} (p95 {top:.0f})", va="center", fontsize=7)
     ax.set_yticks(y, labels, fontsize=8)
     ax.invert_yaxis()
     ax.set_xscale("log")
+    if len(rows):
+        ax.set_xlim(right=float(np.max(np.maximum(med, p95))) * 6)  # room for the figures
     ax.set_xlabel("full update [µs] (median; whisker: 95th percentile)")
     ax.set_title("time per update by solver (blue F-Jacobian, orange conventional, green floating base)",
                  fontsize=9)

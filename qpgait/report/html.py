@@ -146,8 +146,9 @@ def _environment(doc: Document, env: dict[str, Any]) -> None:
 
 # ------------------------------------------------------------------------------ compare report
 _FIGURES = (
-    ("fig09", "Compute time per step (chapter Fig. 9), with the 0.55 s human-step line; log scale."),
-    ("fig10", "IK updates per step (chapter Fig. 10)."),
+    ("fig09", "Compute time per step (chapter Fig. 9): the primary pair with the 0.55 s human-step "
+     "line (log scale), and every method per step (a cell each, log colour scale)."),
+    ("fig10", "IK updates per step (chapter Fig. 10): the primary pair, and every method per step."),
     ("fig11_12", "Solved left-ankle trajectory with and without F-Jacobian (chapter Figs. 11–12): "
                  "the ankle after every update (dots) and the accepted knots (rings)."),
     ("fig13_14", "Position error after each update, conventional vs F-Jacobian (chapter Figs. 13–14)."),

@@ -292,7 +292,7 @@ def _run_into(out: OutputDir, scenario, args: argparse.Namespace, guard: SignalG
         print(
             f"qpgait: {interrupts.STOPPED.get(stopped_by, 'interrupted')} ({stopped_by.name}): "
             f"{len(result.knots)} of {result.n_planned} knots solved, "
-            f"written to {out.path} (summary.json: \"stopped\": \"{result.stopped}\")",
+            f"written to {display_path(out.path)} (summary.json: \"stopped\": \"{result.stopped}\")",
             file=sys.stderr,
         )
         return interrupts.EXIT_STATUS.get(stopped_by, EXIT_INTERRUPTED)

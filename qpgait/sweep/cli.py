@@ -206,7 +206,8 @@ def cmd_sweep(args: argparse.Namespace) -> int:
     report = write_report(spec, outcome.rows, outcome.out_dir, sessions=sessions, figures=figures)
     print(_verdict(spec, outcome, report, outcome.out_dir))
     if report["best"] is not None:
-        print(f"best point: {outcome.out_dir / 'best.yaml'} (qpgait run {outcome.out_dir / 'best.yaml'})")
+        best_yaml = display_path(outcome.out_dir / "best.yaml")
+        print(f"best point: {best_yaml} (qpgait run {best_yaml})")
     return EXIT_OK if report["best"] is not None else EXIT_NONE_FEASIBLE
 
 
@@ -234,7 +235,7 @@ def _report_only(spec, out: Path, figures: bool) -> int:
         report = write_report(spec, rows, d.path, sessions=previous.get("sessions", []), figures=figures)
     best = report["best"]
     print(
-        f"sweep {spec.name}: report of {len(rows)} of {len(spec.points)} points in {out}"
+        f"sweep {spec.name}: report of {len(rows)} of {len(spec.points)} points in {display_path(out)}"
         + (f"; best: point {best['index']}" if best else "; no feasible point")
     )
     return EXIT_OK if best is not None else EXIT_NONE_FEASIBLE

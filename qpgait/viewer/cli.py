@@ -14,7 +14,8 @@ def _cmd_view(args: argparse.Namespace) -> int:
     from qpgait.viewer import write_html
     from qpgait.viewer.run import check_run_dir
 
-    check_run_dir(args.run_dir)  # a scenario file given for a run directory: say so, not "-o: ..."
+    # a scenario file given for a run directory: say so, not "-o: ..." (the rest after the -o check)
+    check_run_dir(args.run_dir, summary=False)
     target = Path(args.output) if args.output is not None else Path(args.run_dir) / HTML_NAME
     if target.is_dir():
         target = target / HTML_NAME

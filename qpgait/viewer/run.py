@@ -85,8 +85,8 @@ class RunData:
         return int(self.q.shape[0])
 
 
-def check_run_dir(run_dir: str | Path) -> Path:
-    """``run_dir`` as a Path if it is a directory holding ``summary.json``.
+def check_run_dir(run_dir: str | Path, *, summary: bool = True) -> Path:
+    """``run_dir`` as a Path if it is a directory (holding ``summary.json``, if ``summary``).
 
     Raises:
         InputError: it is missing, a file (a scenario YAML, say: run it first) or a directory
@@ -99,7 +99,7 @@ def check_run_dir(run_dir: str | Path) -> Path:
         raise InputError(f"is a file, not a run directory (one written by 'qpgait run'){hint}", source=src)
     if not run_dir.is_dir():
         raise InputError("run directory not found", source=src)
-    if not (run_dir / "summary.json").is_file():
+    if summary and not (run_dir / "summary.json").is_file():
         raise InputError("summary.json not found (is this a qpgait run directory?)", source=src)
     return run_dir
 

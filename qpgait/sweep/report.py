@@ -250,7 +250,11 @@ def plot_heatmaps(spec: SweepSpec, rows: list[dict], path: Path, best: dict | No
     if b is not None:
         notes.append(f"red: the best feasible point ({best['index']})")
     if hatched_any:
-        notes.append("grey, hatched: no feasible point in the cell (in brackets: its points' value)")
+        notes.append(
+            "grey, hatched: no feasible point in the cell (in brackets: its points' value)"
+            if a1 is not None
+            else "x: no feasible point there (the value of its points)"
+        )
     title = "; ".join(notes)
     if constant:
         title += "\nthe same in every cell: " + ", ".join(f"{k} = {v:.4g}" for k, v in constant.items())

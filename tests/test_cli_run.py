@@ -24,6 +24,15 @@ def run(tmp: Path, scenario: str | Path, *extra: str) -> tuple[int, dict | None]
     return status, json.loads(summary.read_text()) if summary.is_file() else None
 
 
+def verdict_of(stdout: str) -> tuple[str, list[str]]:
+    """(the verdict's head line, its indented detail lines) from ``qpgait run``'s stdout."""
+    lines = stdout.rstrip().splitlines()
+    k = len(lines) - 1
+    while k > 0 and lines[k].startswith("  "):
+        k -= 1
+    return lines[k], [line.strip() for line in lines[k + 1 :]]
+
+
 @pytest.fixture(scope="module")
 def paper24_qp(tmp_path_factory) -> tuple[int, dict, Path]:
     out = tmp_path_factory.mktemp("paper24_qp")
@@ -198,7 +207,11 @@ def test_paper24_stdout_table_and_verdict(tmp_path, capsys):
     assert status == 0
     cap = capsys.readouterr()
     lines = cap.out.strip().splitlines()
-    assert lines[-1].startswith("OK: paper24") and str(tmp_path) in lines[-1]
+    head, details = verdict_of(cap.out)
+    assert head.startswith("OK: paper24") and head.endswith(f"results in {tmp_path}")
+    assert details[0].startswith("IK: ") and details[1].startswith("balance: multibody ZMP within")
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["verdict"] == head and summary["verdict_details"] == details
     assert any(line.split()[:1] == ["1"] for line in lines) and any(line.startswith(" all") for line in lines)
     assert "step 2/2" in cap.err  # progress on stderr
 
@@ -269,7 +282,7 @@ def test_unreachable_walk_runs_to_the_end(tmp_path, capsys):
     assert len(s["failed_knots"]) > 10 and s["iterations_per_knot_max"] == 5
     for name in DATA_FILES:
         assert (tmp_path / "out" / name).is_file()
-    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("FAILED")
+    assert verdict_of(capsys.readouterr().out)[0].startswith("FAILED")
 
 
 def test_strict_stops_early_but_writes(tmp_path, capsys):
@@ -307,7 +320,7 @@ def test_ctrl_c_writes_partial_results(tmp_path, monkeypatch, capsys):
     assert s["stopped"] == "interrupted" and 0 < s["knots_solved"] < s["knots"]
     with (tmp_path / "joints.csv").open() as fh:
         assert len(list(csv.reader(fh))) == 1 + s["knots_solved"]
-    assert capsys.readouterr().out.strip().splitlines()[-1].startswith("INTERRUPTED")
+    assert verdict_of(capsys.readouterr().out)[0].startswith("INTERRUPTED")
 
 
 def test_html_flag(tmp_path, capsys):
@@ -366,14 +379,81 @@ def test_python_dash_m_qpgait_is_the_command():
 
 def test_a_stalled_knot_says_so_in_the_verdict(tmp_path, capsys):
     """A checked task the robot cannot meet (G1's head point: no neck) stalls its knots; the
-    verdict's first failure reads "stalled at ... after N updates", not only the error left."""
+    verdict's first failure reads "stalled at ... after N updates", not only the error left, on a
+    line of its own below the short head line."""
     text = (SCENARIOS / "g1_walk.yaml").read_text(encoding="utf-8")
-    head = "head: {weight: 1.0e-3, converge: false}"
-    checked = text.replace(head, head.replace("false", "true"))
+    head_task = "head: {weight: 1.0e-3, converge: false}"
+    checked = text.replace(head_task, head_task.replace("false", "true"))
     assert checked != text
     scenario = tmp_path / "g1_head_checked.yaml"
     scenario.write_text(checked, encoding="utf-8")
     status, s = run(tmp_path / "out", scenario, "--max-steps", "1", "--no-figures")
-    line = capsys.readouterr().out.strip().splitlines()[-1]
-    assert status == 1 and "stalled at" in line and "updates (the same error update after update" in line
+    head, details = verdict_of(capsys.readouterr().out)
+    assert status == 1 and head.startswith("FAILED: ")
+    assert "stalled" not in head.replace(str(tmp_path), "")
+    assert len(head) - len(str(tmp_path)) < 150  # the reason is on a line of its own
+    first = next(d for d in details if d.startswith("first failed knot: "))
+    assert "stalled at" in first and "updates (the same error update after update" in first
+    assert s["verdict"] == head and first in s["verdict_details"]
     assert s["iterations_per_knot_max"] < 50
+
+
+def test_every_command_prints_its_paths_the_same_way(tmp_path, monkeypatch, capsys):
+    """run, view and stream print result paths by one rule: relative to the current directory
+    when inside it (the default runs/... directories), absolute otherwise (run printed absolute
+    paths, simulate, view and stream relative ones)."""
+    from qpgait.display import display_path
+
+    scenario = SCENARIOS / "paper24.yaml"
+    work = tmp_path / "work"
+    work.mkdir()
+    monkeypatch.chdir(work)
+    assert main(["run", str(scenario), "--max-steps", "1", "--no-figures", "--quiet"]) == 0
+    assert verdict_of(capsys.readouterr().out)[0].endswith("; results in runs/paper24-qp-fjacobian")
+    assert main(["view", "runs/paper24-qp-fjacobian", "--max-triangles", "2000"]) == 0
+    assert capsys.readouterr().out.startswith("wrote runs/paper24-qp-fjacobian/walk.html (")
+    cmds = work / "c.yaml"
+    cmds.write_text("events:\n  - {t: 0.0, start: true, vx: -0.05}\n  - {t: 0.6, stop: true}\n")
+    assert main(["stream", str(scenario), "--commands", "c.yaml", "--no-figures"]) == 0
+    assert capsys.readouterr().out.rstrip().endswith("; results in runs/paper24-stream")
+    outside = tmp_path / "elsewhere"  # outside the current directory: absolute, whatever was typed
+    quick = ["--max-steps", "1", "--no-figures", "--quiet"]
+    assert main(["run", str(scenario), *quick, "--out", "../elsewhere"]) == 0
+    assert verdict_of(capsys.readouterr().out)[0].endswith(f"; results in {outside}")
+    assert display_path(work) == "." and display_path("a/../b") == "b"
+
+
+def _help(capsys, *command: str) -> str:
+    with pytest.raises(SystemExit) as exc:
+        main([*command, "--help"])
+    assert exc.value.code == 0
+    return " ".join(capsys.readouterr().out.split())  # argparse's line wrapping undone
+
+
+def test_help_says_what_the_commands_do(capsys):
+    """The exit statuses run really has, the defaults that stream and simulate really use."""
+    run_help = _help(capsys, "run")
+    for status in ("0 every knot", "1 some knots failed", "not balanced", "2 bad input", "3 an internal",
+                   "130 interrupted", "143 terminated"):  # fmt: skip
+        assert status in run_help, status
+    stream_help = _help(capsys, "stream")
+    assert "--mode {tick,knots}" in stream_help and "knots (the default)" in stream_help
+    assert "default: RUN; with --online: runs/<scenario>-sim-online" in _help(capsys, "simulate")
+
+
+def test_typos_are_named_with_the_nearest_name(capsys):
+    """A mistyped robot subcommand is named (not its argument), a mistyped option gets the nearest one."""
+    assert main(["robot", "chek", "g1"]) == 2
+    err = capsys.readouterr().err
+    assert "'chek' is not a subcommand" in err and "did you mean 'qpgait robot check'?" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["run", str(SCENARIOS / "paper24.yaml"), "--solvr", "qp"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("qpgait run: error: unrecognized arguments: --solvr qp")
+    assert len(err.splitlines()) == 1
+    assert "--solvr: did you mean --solver?" in err and "(usage: qpgait run -h)" in err
+    with pytest.raises(SystemExit):
+        main(["view", "x", "--max-triangls=5", "--zzz"])
+    err = capsys.readouterr().err
+    assert "--max-triangls: did you mean --max-triangles?" in err and "--zzz:" not in err

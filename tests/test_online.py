@@ -246,6 +246,53 @@ def test_stream_cli(tmp_path, capsys):
     assert main(["stream", SCENARIO, "--commands", str(tmp_path / "nope.yaml"), "--out", str(out)]) == 2
 
 
+def test_stream_figure_colours_and_units(tmp_path, monkeypatch):
+    """stream.png: left footholds blue and right red as in every qpgait figure, the CoM in neither
+    colour, the tick time in µs with the replanning ticks marked."""
+    import matplotlib
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import to_hex
+
+    from qpgait.cli import main
+    from qpgait.gait.figures import SIDE_COLORS
+
+    drawn = []
+    close = plt.close
+    monkeypatch.setattr(plt, "close", lambda fig=None: (drawn.append(fig), close(fig)))
+    cmds = tmp_path / "c.yaml"
+    cmds.write_text("events:\n  - {t: 0.0, start: true, vx: -0.05}\n  - {t: 1.3, stop: true}\n")
+    assert main(["stream", SCENARIO, "--commands", str(cmds), "--out", str(tmp_path / "out")]) == 0
+    assert (tmp_path / "out" / "stream.png").is_file()
+    (fig,) = [f for f in drawn if isinstance(f, matplotlib.figure.Figure)]
+    top, ticks = fig.axes
+    colours = {line.get_label(): to_hex(line.get_color()) for line in top.get_lines()}
+    for side in ("left", "right"):
+        assert colours[f"{side} footholds"] == SIDE_COLORS[side]
+    assert colours["CoM target"] not in SIDE_COLORS.values()
+    assert ticks.get_ylabel() == "tick wall time [µs]"
+    assert any(line.get_label().startswith("replanning ticks (") for line in ticks.get_lines())
+
+
+def test_docs_paper24_stream_figures(tmp_path, capsys):
+    """docs/online.md's paper24 stream: its tick and replan counts, and why its raw p99 is a
+    replan's time (the replans are nearly 1 % of the ticks)."""
+    import re
+    from pathlib import Path
+
+    from qpgait.cli import main
+
+    text = (Path(__file__).resolve().parents[1] / "docs" / "online.md").read_text()
+    found = re.search(r"\((\d+) ticks, (\d+) steps, (\d+) replans\)", text)
+    ticks, steps, replans = map(int, found.groups())
+    cmds = "examples/online/paper24_walk_turn_stop.yaml"
+    out = tmp_path / "s"
+    assert main(["stream", SCENARIO, "--commands", cmds, "--out", str(out), "--no-figures"]) == 0
+    lat = json.loads((out / "latency.json").read_text())
+    assert (lat["tick"]["count"], lat["replan"]["count"]) == (ticks, replans)
+    assert f", {steps} steps;" in capsys.readouterr().out
+    assert 0.008 < replans / ticks < 0.01  # nearly all of the slowest 1 %
+
+
 @pytest.mark.parametrize("mode", ["knots", "tick"])
 def test_smooth_start_from_rest(mode):
     """The standing posture is the IK's own solution (the first period does not step by a

@@ -11,6 +11,7 @@ import argparse
 import os
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.outdir import atomic_write_text, safe_component, write_error
 
@@ -106,7 +107,7 @@ def _cmd_init(argv: list[str]) -> int:
         raise write_error(exc, where=out, kept=f"{out} was not changed") from None
     robot = build_robot(draft0.spec().model_copy(update={"urdf": draft0.doc["urdf"]}), out.resolve())
     print(
-        f"wrote {out}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "
+        f"wrote {display_path(out)}: {robot.name}, {robot.nq} DOF, {robot.mass:.2f} kg, "
         f"leg {robot.leg_length * 1000:.0f} mm"
     )
     # the checks of `qpgait robot check` on what was written: a draft is only a start
@@ -146,9 +147,13 @@ def _cmd_robot(args: argparse.Namespace) -> int:
     if words and words[0] == "check":
         return _cmd_check(words[1:])
     if len(words) > 1:
+        import difflib
+
+        near = difflib.get_close_matches(words[0], ["init", "check"], n=1, cutoff=0.6)
+        hint = f"; did you mean 'qpgait robot {near[0]}'?" if near else ""
         raise InputError(
-            f"qpgait robot: unexpected arguments {' '.join(words[1:])!r} "
-            "(robot NAME | init URDF | check SPEC)"
+            f"qpgait robot: {words[0]!r} is not a subcommand (init, check) and a robot NAME comes "
+            f"alone: unexpected {' '.join(words[1:])!r}{hint} (robot NAME | init URDF | check SPEC)"
         )
     return _cmd_summary(words[0] if words else "paper24")
 

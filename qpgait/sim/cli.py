@@ -18,6 +18,7 @@ import argparse
 import os
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.errors import InputError
 from qpgait.sim.model import MAX_DURATION, TIMESTEP_RANGE
 
@@ -36,7 +37,11 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         '2 bad input or MuJoCo not installed (pip install "qpgait[sim]"), 3 an internal failure.',
     )
     p.add_argument("run_dir", metavar="RUN", help="run directory written by 'qpgait run'")
-    p.add_argument("--out", metavar="DIR", help="output directory (default: RUN)")
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        help="output directory (default: RUN; with --online: runs/<scenario>-sim-online)",
+    )
     p.add_argument(
         "--settle",
         type=float,
@@ -162,7 +167,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
     planned = (px * px + py * py) ** 0.5
     if ratio is not None:
         walk = (
-            f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.0f} %), "
+            f"walked {ratio * planned:.3f} of {planned:.3f} m ({100 * ratio:.1f} %), "
             f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm"
         )
     else:
@@ -182,7 +187,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
         )
     return (
         f"{head}: {m['robot']} in MuJoCo {m['versions']['mujoco']}: {walk}, {tilt}, "
-        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm{partial}; results in {out}"
+        f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm{partial}; results in {display_path(out)}"
     )
 
 

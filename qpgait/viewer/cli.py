@@ -5,13 +5,17 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from qpgait.display import display_path
 from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
 
 
 def _cmd_view(args: argparse.Namespace) -> int:
     from qpgait.outdir import WRITE_ERRNOS, check_output_file, write_error
     from qpgait.viewer import write_html
+    from qpgait.viewer.run import check_run_dir
 
+    # a scenario file given for a run directory: say so, not "-o: ..." (the rest after the -o check)
+    check_run_dir(args.run_dir, summary=False)
     target = Path(args.output) if args.output is not None else Path(args.run_dir) / HTML_NAME
     if target.is_dir():
         target = target / HTML_NAME
@@ -23,7 +27,7 @@ def _cmd_view(args: argparse.Namespace) -> int:
             raise
         raise write_error(exc, where=target, kept=f"{target} was not changed") from None
     size = path.stat().st_size / 1e6
-    print(f"wrote {path} ({size:.1f} MB): open it in a web browser (works offline)")
+    print(f"wrote {display_path(path)} ({size:.1f} MB): open it in a web browser (works offline)")
     return 0
 
 

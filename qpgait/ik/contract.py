@@ -124,11 +124,42 @@ class Constraint(ABC):
     """A linear inequality ``G Δq ≤ h`` of the update, at the current configuration."""
 
     def __init__(self, name: str) -> None:
+        if not isinstance(name, str) or not name:
+            raise ParameterError(f"got {name!r}; must be a non-empty string", field="name")
         self.name = name
 
     @abstractmethod
     def compute(self, cfg: Configuration) -> tuple[np.ndarray, np.ndarray]:
         """``(G, h)``: (k, nv) and (k,)."""
+
+
+def checked_rows(
+    owner: str, names: tuple[str, str], nv: int, matrix, vector
+) -> tuple[np.ndarray, np.ndarray]:
+    """A task's ``(J, e)`` or a constraint's ``(G, h)`` as float arrays (m, nv) and (m,), checked.
+
+    Args:
+        owner: who returned them, for the message (``constraint 'hand_box'``).
+        names: the two arrays' names (``("G", "h")``).
+        nv: the robot's velocity dimension.
+
+    Raises:
+        ParameterError: not numbers, shapes that disagree (or not ``nv`` columns), NaN or infinity.
+    """
+    try:
+        M = np.atleast_2d(np.asarray(matrix, dtype=float))
+        v = np.atleast_1d(np.asarray(vector, dtype=float))
+    except (TypeError, ValueError):
+        raise ParameterError(f"{names[0]} and {names[1]} must be arrays of numbers", field=owner) from None
+    if M.ndim != 2 or v.ndim != 1 or M.shape != (v.size, nv):
+        raise ParameterError(
+            f"{names[0]} has shape {M.shape} and {names[1]} {v.shape}; must be (m, nv={nv}) and (m,)",
+            field=owner,
+        )
+    for name, a in zip(names, (M, v)):
+        if not np.isfinite(a).all():
+            raise ParameterError(f"{name} has NaN or infinite entries; must be finite", field=owner)
+    return M, v
 
 
 # ------------------------------------------------------------------------------ built-ins
@@ -196,6 +227,8 @@ class MinDistanceConstraint(Constraint):
     def __init__(self, frame_a: str, frame_b: str, distance: float, name: str = "") -> None:
         super().__init__(name or f"{frame_a}_{frame_b}_distance")
         check_finite("distance", distance)
+        if distance <= 0:
+            raise ParameterError(f"got {distance!r} m; must be > 0 (a distance)", field="distance")
         self.frame_a, self.frame_b, self.distance = frame_a, frame_b, float(distance)
 
     def compute(self, cfg: Configuration) -> tuple[np.ndarray, np.ndarray]:

@@ -350,19 +350,14 @@ class StanceIK(WalkingIK):
     def _contract_update(self, problem: IKProblem, t0: float, t1: float) -> UpdateInfo:
         """One QP with the user's tasks (extra soft rows) and constraints (``G Δq ≤ h``)."""
         from qpgait.errors import SolverError
+        from qpgait.ik.contract import checked_rows
 
         cfg = self.configuration()
         J, e, w = [problem.J], [problem.e], [problem.w]
+        nv = self.robot.nv
         for task in self.extra_tasks:
-            Jt = np.atleast_2d(np.asarray(task.compute_jacobian(cfg), dtype=float))
-            et = np.atleast_1d(np.asarray(task.compute_error(cfg), dtype=float))
-            if Jt.shape != (et.size, self.robot.nv):
-                raise SolverError(
-                    f"task {task.name!r}: error {et.shape} / Jacobian {Jt.shape}; must be (m,) / (m, nv)"
-                )
-            if not (np.isfinite(Jt).all() and np.isfinite(et).all()):
-                what = "error" if not np.isfinite(et).all() else "Jacobian"
-                raise SolverError(f"task {task.name!r}: its {what} has NaN or infinite entries")
+            Jt, et = checked_rows(f"task {task.name!r}", ("Jacobian", "error"), nv,
+                                  task.compute_jacobian(cfg), task.compute_error(cfg))
             J.append(Jt)
             e.append(et)
             w.append(np.full(et.size, task.weight))
@@ -373,9 +368,9 @@ class StanceIK(WalkingIK):
         )  # fmt: skip
         G, h = [], []
         for c in self.constraints:
-            Gc, hc = c.compute(cfg)
-            G.append(np.atleast_2d(np.asarray(Gc, dtype=float)))
-            h.append(np.atleast_1d(np.asarray(hc, dtype=float)))
+            Gc, hc = checked_rows(f"constraint {c.name!r}", ("G", "h"), nv, *c.compute(cfg))
+            G.append(Gc)
+            h.append(hc)
         qp = full.to_problem(np.vstack(G) if G else None, np.concatenate(h) if h else None)
         solver = getattr(getattr(self.step, "fallback", self.step), "solver", None) or "daqp"
         if solver not in ("daqp", "proxsuite", "osqp", "quadprog", "clarabel", "highs", "piqp", "scs"):

@@ -10,6 +10,7 @@ from types import MappingProxyType
 import numpy as np
 
 from qpgait.errors import ParameterError
+from qpgait.kinematics.stance import POINT_KEYS
 
 _NO_FRAMES: Mapping[str, np.ndarray] = MappingProxyType({})
 _SHAPES = {"R_world_base": (3, 3), "T_world_swing": (4, 4), "p_world_com": (3,), "q_posture": None}
@@ -27,8 +28,14 @@ def _frozen(name: str, value, shape: tuple[int, ...] | None) -> np.ndarray:
         raise ParameterError(f"got shape {a.shape}; must be {shape}", field=name)
     if shape is None and a.ndim != 1:
         raise ParameterError(f"got shape {a.shape}; must be a vector (nq,)", field=name)
-    a.setflags(write=False)
-    return a
+    return _locked(a)
+
+
+def _locked(a: np.ndarray) -> np.ndarray:
+    """A read-only view of ``a`` (made read-only too): numpy refuses to make the view writeable
+    again (``flags.writeable = True``) while its base is read-only, as it would for ``a`` itself."""
+    a.flags.writeable = False
+    return a.view()
 
 
 #: how far from orthonormal (‖RᵀR − I‖, max entry) a rotation target may be: round-off, not a mistake
@@ -74,9 +81,9 @@ class Targets:
             orientation or 4×4 pose, as the task's ``type``.
 
     Raises:
-        ParameterError: a target of the wrong shape or not numbers, or a rotation that is not one
-            (non-finite targets are refused by the solver's update, which leaves the posture
-            unchanged).
+        ParameterError: a target of the wrong shape or not numbers, a rotation that is not one,
+            or a ``points`` key other than ``left_hand``, ``right_hand``, ``head`` (non-finite
+            targets are refused by the solver's update, which leaves the posture unchanged).
     """
 
     R_world_base: np.ndarray | None = None
@@ -99,6 +106,12 @@ class Targets:
             table = getattr(self, name)
             if not isinstance(table, Mapping):
                 raise ParameterError(f"got {type(table).__name__}; must be a mapping of arrays", field=name)
+            if name == "points":
+                unknown = [k for k in table if k not in POINT_KEYS]
+                if unknown:
+                    raise ParameterError(
+                        f"got key {unknown[0]!r}; must be one of {', '.join(POINT_KEYS)}", field=name
+                    )
             copied = {
                 str(k): _frozen(f"{name}.{k}", v, (3,) if name == "points" else np.shape(v))
                 for k, v in table.items()
@@ -131,12 +144,9 @@ class Targets:
             ("p_world_com", p_world_com),
             ("q_posture", q_posture),
         ):
-            if value is not None:
-                value.flags.writeable = False
-            object.__setattr__(obj, name, value)
-        for table in (points, frames or {}):
-            for v in table.values():
-                v.flags.writeable = False
+            object.__setattr__(obj, name, None if value is None else _locked(value))
+        points = {k: _locked(v) for k, v in points.items()}
+        frames = {k: _locked(v) for k, v in (frames or {}).items()}
         object.__setattr__(obj, "points", MappingProxyType(points))
         object.__setattr__(obj, "frames", MappingProxyType(frames) if frames else _NO_FRAMES)
         return obj

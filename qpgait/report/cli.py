@@ -9,11 +9,11 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
-import math
 import sys
 from pathlib import Path
 from typing import Any
 
+from qpgait import limits
 from qpgait.errors import InputError
 from qpgait.outdir import OutputDir, safe_component
 
@@ -126,7 +126,7 @@ def _progress(args: argparse.Namespace):
 
 
 def _mm_list(text: str, field: str) -> list[float]:
-    """Comma-separated lengths in mm → metres, each finite and > 0."""
+    """Comma-separated tolerances in mm → metres, each inside the scenario field's bounds."""
     out = []
     for item in (s.strip() for s in text.split(",")):
         if not item:
@@ -135,8 +135,9 @@ def _mm_list(text: str, field: str) -> list[float]:
             v = float(item)
         except ValueError:
             raise InputError(f"got {item!r}; must be a number [mm]", field=field) from None
-        if not math.isfinite(v) or v <= 0:
-            raise InputError(f"got {item!r}; must be a finite number > 0 [mm]", field=field)
+        if not limits.in_range("tolerance_mm", v):  # a scenario's tolerance_mm bounds
+            raise InputError(f"got {item!r}; must be a number {limits.describe_range('tolerance_mm')}",
+                             field=field)
         out.append(v * 1e-3)
     if not out:
         raise InputError("needs at least one value [mm]", field=field)

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from qpgait import limits
 from qpgait.errors import InputError, UnknownNameError
 from qpgait.gait import (
     Foothold,
@@ -354,14 +355,10 @@ def prepare_run(
         scenario = chapter_scenario(scenario)
     src = _source(scenario)
     tol_mm = scenario.tolerance_mm if tolerance_mm is None else tolerance_mm
-    if (
-        isinstance(tol_mm, bool)
-        or not isinstance(tol_mm, (int, float))
-        or not np.isfinite(tol_mm)
-        or tol_mm <= 0
-    ):
+    if not limits.in_range("tolerance_mm", tol_mm):  # the scenario field's bounds, for the flag too
         raise InputError(
-            f"got {tol_mm!r}; must be a finite number > 0 [mm]", source=src, field="tolerance_mm"
+            f"got {tol_mm!r}; must be a number {limits.describe_range('tolerance_mm')}",
+            source=src, field="tolerance_mm",
         )
     if max_steps is not None and (
         isinstance(max_steps, bool) or int(max_steps) != max_steps or max_steps < 1

@@ -41,7 +41,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p.add_argument("scenario", help="scenario YAML file (e.g. scenarios/paper24.yaml)")
     p.add_argument("--solver", help="IK solver overriding the scenario's (qp, qp:<backend>, rdls, ...)")
     p.add_argument("--jacobian", help=f"Jacobian kind overriding the task stack's ({', '.join(JACOBIANS)})")
-    p.add_argument("--tolerance-mm", type=float, metavar="X", help="acceptable position error [mm] (> 0)")
+    p.add_argument("--tolerance-mm", type=float, metavar="X",
+                   help="acceptable position error [mm] (1e-6 to 1000)")
     p.add_argument(
         "--out", metavar="DIR", help="output directory (default runs/<scenario>-<solver>-<jacobian>/)"
     )

@@ -1,0 +1,121 @@
+"""Hostile inputs (issue 30, not the output files): each ends in one clear line and exit status 2
+(or, from the library, a ValueError subclass of qpgait.errors), or in correct work — never a
+traceback, a hang or a huge allocation."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from qpgait.cli import main
+from qpgait.errors import ParameterError
+from tests.conftest import robot_by_name
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def one_line_exit_2(capsys, argv: list[str], *words: str, seconds: float = 5.0) -> str:
+    """Run the CLI; expect exit 2, one line on stderr holding ``words``, within ``seconds``."""
+    t0 = time.perf_counter()
+    status = main(argv)
+    elapsed = time.perf_counter() - t0
+    err = [line for line in capsys.readouterr().err.strip().splitlines() if line.strip()]
+    assert status == 2, err
+    assert len(err) == 1 and "Traceback" not in err[0], err
+    for word in words:
+        assert word in err[0], (word, err[0])
+    assert elapsed < seconds, elapsed
+    return err[0]
+
+
+# ----------------------------------------------------------------------------- the library API
+@pytest.fixture(scope="module")
+def contract_setup():
+    from qpgait.ik import Targets, load_task_stack
+    from qpgait.kinematics import world_state
+
+    robot = robot_by_name("paper24")
+    ws = world_state(robot, robot.q_home, "left")
+    base = Targets(R_world_base=ws.R_world_base, T_world_swing=ws.T_world_swing, p_world_com=ws.p_world_com,
+                   points=ws.points)  # fmt: skip
+    return robot, load_task_stack("fjacobian"), base
+
+
+def _bad_constraint(G, h):
+    from qpgait.ik.contract import Constraint
+
+    class Bad(Constraint):
+        def compute(self, cfg):
+            return G(cfg.robot.nv), h
+
+    return Bad("bad")
+
+
+@pytest.mark.parametrize(
+    "G, h, words",
+    [
+        (lambda nv: np.zeros((2, nv)), np.zeros(3), ["constraint 'bad'", "(2,", "(3,)"]),
+        (lambda nv: np.zeros((1, nv + 1)), np.zeros(1), ["constraint 'bad'", "nv="]),
+        (lambda nv: np.zeros((1, nv)), np.array([np.nan]), ["constraint 'bad'", "h has NaN"]),
+        (lambda nv: np.full((1, nv), np.inf), np.zeros(1), ["constraint 'bad'", "G has NaN"]),
+    ],
+)
+def test_constraint_rows_are_checked(contract_setup, G, h, words):
+    from qpgait.ik import make_solver
+
+    robot, stack, base = contract_setup
+    ik = make_solver("qp", robot, stack, constraints=[_bad_constraint(G, h)])
+    ik.start(robot.q_home, "left", np.eye(4))
+    q0 = ik.configuration().q.copy()
+    with pytest.raises(ParameterError) as info:
+        ik.update(base)
+    for word in words:
+        assert word in str(info.value), (word, str(info.value))
+    np.testing.assert_array_equal(ik.configuration().q, q0)  # the posture is unchanged
+
+
+@pytest.mark.parametrize("distance", [-1.0, 0.0])
+def test_min_distance_must_be_positive(distance):
+    from qpgait.ik.contract import MinDistanceConstraint
+
+    with pytest.raises(ParameterError, match="distance.*must be > 0"):
+        MinDistanceConstraint("left_hand", "right_hand", distance)
+
+
+def test_targets_point_keys_are_checked():
+    from qpgait.ik import Targets
+
+    with pytest.raises(ParameterError, match="'left_hnd'.*left_hand, right_hand, head"):
+        Targets(points={"left_hnd": [0.0, 0.0, 1.0]})
+
+
+def test_targets_stay_frozen():
+    import copy
+    import pickle
+
+    from qpgait.ik import Targets
+
+    t = Targets(p_world_com=[0.0, 0.0, 0.6], points={"left_hand": [0.1, 0.2, 0.3]}, frames={"f": np.eye(3)})
+    for copied in (t, pickle.loads(pickle.dumps(t)), copy.deepcopy(t), t.replace(R_world_base=np.eye(3))):
+        for a in (copied.p_world_com, copied.points["left_hand"], copied.frames["f"]):
+            with pytest.raises(ValueError):
+                a.flags.writeable = True
+            with pytest.raises(ValueError):
+                a[0] = 1.0
+    assert t.R_world_base is None
+
+
+# ----------------------------------------------------------------------------- CLI bounds
+def test_tolerance_flag_has_the_scenario_fields_bounds(tmp_path, capsys):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text("robot: paper24\ntolerance_mm: 1.0e-300\n")
+    want = one_line_exit_2(capsys, ["run", str(scenario), "--out", str(tmp_path / "a"), "--quiet"],
+                           "tolerance_mm", "1e-300", "[1e-06, 1000] mm")
+    flag = one_line_exit_2(capsys, ["run", str(ROOT / "scenarios/paper24.yaml"), "--tolerance-mm", "1e-300",
+                                    "--out", str(tmp_path / "b"), "--quiet"], "tolerance_mm", "1e-300")
+    assert want.split("tolerance_mm")[1] == flag.split("tolerance_mm")[1]
+    one_line_exit_2(capsys, ["compare", str(ROOT / "scenarios/paper24.yaml"), "--tolerances-mm", "0.2,1e-300",
+                             "--out", str(tmp_path / "c")], "--tolerances-mm", "[1e-06, 1000] mm")

@@ -119,3 +119,51 @@ def test_tolerance_flag_has_the_scenario_fields_bounds(tmp_path, capsys):
     assert want.split("tolerance_mm")[1] == flag.split("tolerance_mm")[1]
     one_line_exit_2(capsys, ["compare", str(ROOT / "scenarios/paper24.yaml"), "--tolerances-mm", "0.2,1e-300",
                              "--out", str(tmp_path / "c")], "--tolerances-mm", "[1e-06, 1000] mm")
+
+
+# ----------------------------------------------------------------------------- sweeps
+def _sweep_file(tmp_path: Path, axes: dict) -> Path:
+    import yaml
+
+    doc = {"name": "h", "scenario": str(ROOT / "scenarios/paper24.yaml"), "max_steps": 1, "axes": axes,
+           "metrics": ["ok", "speed_m_s"], "objective": {"maximize": "speed_m_s"}, "timeout_s": 60}
+    path = tmp_path / "h.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+@pytest.mark.parametrize(
+    "axis, words",
+    [
+        ({"range": [0.01, 0.02, 5e-324]}, ["range", "more than 10000 values"]),
+        ({"range": [-1e308, 1e308, 1.0]}, ["range", "more than 10000 values"]),
+        ({"range": [-1e308, 1e308, 1e307]}, ["point 0", "gait.lift", "[1e-06, 10] m"]),
+        ({"range": [1e308, -1e308, -1e307]}, ["point 0", "gait.lift", "[1e-06, 10] m"]),
+        ({"linspace": [-1e308, 1e308, 3]}, ["point 0", "gait.lift", "[1e-06, 10] m"]),
+    ],
+)
+def test_sweep_ranges_at_the_ends_of_the_floats(tmp_path, capsys, axis, words):
+    sweep = _sweep_file(tmp_path, {"gait.lift": axis})
+    one_line_exit_2(capsys, ["sweep", str(sweep), "--out", str(tmp_path / "out")], *words)
+
+
+def test_sweep_uniform_over_all_the_floats_is_finite():
+    from qpgait.sweep.points import _from_unit
+    from qpgait.sweep.schema import AxisSpec
+
+    axis = AxisSpec(uniform=[-1e308, 1e308])
+    values = [_from_unit(axis, u) for u in (0.0, 0.25, 0.5, 1.0)]
+    assert all(np.isfinite(values)) and values[0] == -1e308 and values[-1] == 1e308
+
+
+@pytest.mark.parametrize("address", ["127.0.0.1:1", "ray://127.0.0.1:1"])
+def test_sweep_unreachable_address_fails_in_seconds(tmp_path, capfd, address):
+    pytest.importorskip("ray")
+    pytest.importorskip("pyarrow")
+    sweep = _sweep_file(tmp_path, {"gait.lift": [0.02]})
+    t0 = time.perf_counter()
+    status = main(["sweep", str(sweep), "--address", address, "--out", str(tmp_path / "out")])
+    elapsed = time.perf_counter() - t0
+    err = [line for line in capfd.readouterr().err.splitlines() if line.strip()]
+    assert status == 2 and elapsed < 10.0, (status, elapsed, err)
+    assert len(err) == 1 and "--address" in err[0] and "127.0.0.1:1" in err[0], err

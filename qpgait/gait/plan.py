@@ -27,6 +27,7 @@ from qpgait.errors import ParameterError, check_finite
 from qpgait.gait.footsteps import FootstepPlan, Step, yaw_matrix, zmp_at, zmp_reference
 from qpgait.gait.preview import PreviewController, PreviewResult
 from qpgait.gait.spline import TensionSpline, _check_tension_value, normalised_tension
+from qpgait.limits import describe_range, in_range
 
 __all__ = [
     "CHAPTER_PLAN",
@@ -408,7 +409,8 @@ def build_gait_plan(
         The :class:`GaitPlan`.
 
     Raises:
-        ParameterError: bad tension, offset, timing or mode.
+        ParameterError: bad tension (outside ``qpgait.limits.RANGES['tension']``), offset, timing or
+            mode.
     """
     if not isinstance(footsteps, FootstepPlan):
         raise ParameterError(f"got {type(footsteps).__name__}; must be a FootstepPlan", field="footsteps")
@@ -417,6 +419,8 @@ def build_gait_plan(
     tension_arr = _check_tension_value("tension", tension)
     if tension_arr.ndim != 0:
         raise ParameterError(f"got {tension!r}; must be a single number > 0", field="tension")
+    if not in_range("tension", float(tension_arr)):  # the scenario field's bounds
+        raise ParameterError(f"got {tension!r}; must be {describe_range('tension')}", field="tension")
     offset = np.asarray(com_offset, dtype=float)
     if offset.shape != (2,):
         raise ParameterError(f"got {com_offset!r}; must be (x, y) in metres", field="com_offset")

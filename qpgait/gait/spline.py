@@ -160,6 +160,11 @@ def _check_times(t) -> np.ndarray:
     return t
 
 
+#: largest normalised tension σh of a segment: the spline equals its polygon to round-off from
+#: about 1e16, and past about 1e150 cosh/sinh ratios overflow (a singular system)
+MAX_SIGMA_H = 1e100
+
+
 def _check_tension_value(name: str, value) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     check_finite(name, arr)
@@ -244,6 +249,12 @@ class TensionSpline:
         self._y2 = y2
         self._h = np.diff(t)
         self._x = sig * self._h[:, None]  # σh per segment and coordinate
+        if not np.all(self._x <= MAX_SIGMA_H):
+            raise ParameterError(
+                f"got σh up to {float(np.max(self._x)):.3g}; must be at most {MAX_SIGMA_H:g} (the spline is "
+                "its polygon to round-off long before; beyond, its equations overflow)",
+                field="sigma",
+            )
         self.v0, self.vn = ends
         self.z: np.ndarray = self._solve_second_derivatives().reshape(y.shape)
         self._z2 = self.z.reshape(n, dim)

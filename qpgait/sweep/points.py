@@ -26,7 +26,7 @@ import numpy as np
 
 from qpgait.errors import InputError
 from qpgait.scenario.schema import AUTO_STACK, auto_stack
-from qpgait.sweep.schema import MAX_POINTS, AxisSpec
+from qpgait.sweep.schema import MAX_POINTS, AxisSpec, range_count
 
 __all__ = ["Point", "apply_params", "axis_values", "expand_points", "materialize_paths", "point_id"]
 
@@ -67,8 +67,8 @@ def axis_values(axis: AxisSpec) -> list[Any]:
         return list(axis.values)
     if kind == "range":
         start, stop, step = axis.range
-        n = math.floor((stop - start) / step + 1e-9) + 1
-        vals = [_clean(start + i * step, axis.digits) for i in range(n)]
+        n = range_count(start, stop, step)
+        vals = [_clean(_nth(start, step, i), axis.digits) for i in range(n)]
         if all(float(v).is_integer() for v in (start, stop, step)) and axis.digits is None:
             return [int(v) for v in vals]
         return vals
@@ -76,7 +76,7 @@ def axis_values(axis: AxisSpec) -> list[Any]:
         start, stop, n = axis.linspace
         if n == 1:
             return [_clean(start, axis.digits)]
-        return [_clean(start + (stop - start) * i / (n - 1), axis.digits) for i in range(n)]
+        return [_clean(_between(start, stop, i / (n - 1)), axis.digits) for i in range(n)]
     raise ValueError(f"axis of kind {kind!r} is sampled, not enumerated")
 
 
@@ -91,13 +91,24 @@ def _unit_draws(n: int, d: int, method: str, seed: int) -> np.ndarray:
     return u
 
 
+def _nth(start: float, step: float, i: int) -> float:
+    """``start + i step``; where ``i step`` overflows (a range spanning ±1e308), halved and doubled."""
+    v = start + i * step
+    return v if math.isfinite(v) else 2.0 * (0.5 * start + i * (0.5 * step))
+
+
+def _between(lo: float, hi: float, f: float) -> float:
+    """``lo + f (hi - lo)`` for f in [0, 1]; where ``hi - lo`` overflows (±1e308), each end weighted."""
+    v = lo + f * (hi - lo)
+    return float(v) if math.isfinite(v) else float(lo * (1.0 - f) + hi * f)
+
+
 def _from_unit(axis: AxisSpec, u: float) -> Any:
     kind = axis.kind
     if kind == "uniform":
         lo, hi = axis.uniform
-        return (
-            _clean(lo + u * (hi - lo), axis.digits) if axis.digits is not None else float(lo + u * (hi - lo))
-        )
+        v = _between(lo, hi, u)
+        return _clean(v, axis.digits) if axis.digits is not None else v
     if kind == "loguniform":
         lo, hi = axis.loguniform
         v = math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo)))

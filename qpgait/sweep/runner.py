@@ -270,27 +270,72 @@ def _run_sequential(spec: SweepSpec, todo: list[Point], task: PointTask, rec: _R
         rec.add(point, run_point(task, point.index, point.point_id, point.params))
 
 
+#: Ray's settings (environment variables, read when it joins) for joining a cluster: one attempt
+#: to reach its GCS instead of 20
+JOIN_SETTINGS = {"RAY_gcs_server_port_wait_time_s": "1", "RAY_py_gcs_connect_timeout_s": "5"}
+
+#: how long joining a cluster may wait for its address to answer [s] (Ray itself retries for minutes)
+CONNECT_TIMEOUT_S = 3.0
+
+
+def _host_port(address: str) -> tuple[str, int] | None:
+    """``(host, port)`` of ``HOST:PORT`` or ``ray://HOST:PORT``; None for ``auto``, ``local`` or
+    an address whose form Ray resolves itself."""
+    text = address.strip()
+    if "://" in text:
+        scheme, _, text = text.partition("://")
+        if scheme != "ray":
+            return None
+    host, sep, port = text.rpartition(":")
+    host = host.strip("[]")
+    if not sep or not host or not port.isdigit():
+        return None
+    return host, int(port)
+
+
+def check_reachable(address: str, timeout_s: float = CONNECT_TIMEOUT_S) -> None:
+    """Raise :class:`InputError` unless ``address``'s host accepts a TCP connection on its port
+    within ``timeout_s`` (an unreachable cluster fails in seconds, before Ray's long retries)."""
+    import socket
+
+    hp = _host_port(address)
+    if hp is None:
+        return
+    host, port = hp
+    if not 0 < port < 65536:
+        raise InputError(f"got {address!r}; the port must be 1 to 65535", field="--address")
+    try:
+        with socket.create_connection((host, port), timeout=timeout_s):
+            pass
+    except OSError as exc:
+        why = f"no answer within {timeout_s:g} s" if isinstance(exc, TimeoutError) else exc.strerror or exc
+        raise InputError(
+            f"cannot join the Ray cluster at {address!r}: nothing answers on {host}:{port} ({why}); "
+            "start it with 'ray start --head' or give its address",
+            field="--address",
+        ) from None
+
+
 def _ray_init(ray, address: str | None, workers: int | None, verbose: bool) -> bool:
     """Start or join Ray; returns whether this call started it (and so must shut it down)."""
     if ray.is_initialized():
         return False
+    if address:
+        check_reachable(address)
+        # something answers, maybe not Ray: one attempt (45 s measured on a web server's port;
+        # Ray's default retries 20 times, 15 minutes)
+        for name, value in JOIN_SETTINGS.items():
+            os.environ.setdefault(name, value)
     kwargs: dict[str, Any] = {
         "logging_level": logging.INFO if verbose else logging.ERROR,
         "log_to_driver": verbose,
     }
     saved = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
-        if address:
-            ray.init(address=address, **kwargs)
-        else:
-            # address="local": a new Ray of its own, even when `ray start` runs on this machine;
-            # workers at the driver's priority (Ray's default, nice 15, leaves them only the CPU
-            # time other jobs of the machine do not take: the sweep would be slower than a loop)
-            local = {"address": "local", "num_cpus": workers or usable_cpus(), "include_dashboard": False}
-            try:
-                ray.init(**local, _system_config={"worker_niceness": 0}, **kwargs)
-            except (TypeError, ValueError):  # a Ray without that setting
-                ray.init(**local, **kwargs)
+        with contextlib.ExitStack() as quiet:
+            if address and not verbose:  # Ray's C++ core writes its retries to fd 2, not the terminal
+                quiet.enter_context(_stderr_to_devnull())
+            _init(ray, address, workers, kwargs)
     except (ConnectionError, ValueError, RuntimeError) as exc:
         where = f"the Ray cluster at {address!r}" if address else "a local Ray"
         raise InputError(
@@ -303,6 +348,42 @@ def _ray_init(ray, address: str | None, workers: int | None, verbose: bool) -> b
                 if h is not None:
                     signal.signal(s, h)
     return True
+
+
+@contextlib.contextmanager
+def _stderr_to_devnull():
+    """File descriptor 2 on /dev/null for the block (C++ code writes there, past ``sys.stderr``)."""
+    import sys
+
+    with contextlib.suppress(AttributeError, ValueError, OSError):
+        sys.stderr.flush()
+    try:
+        saved = os.dup(2)
+    except OSError:  # no fd 2 at all
+        yield
+        return
+    try:
+        with open(os.devnull, "w") as null:
+            os.dup2(null.fileno(), 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def _init(ray, address: str | None, workers: int | None, kwargs: dict[str, Any]) -> None:
+    """``ray.init`` joining ``address``, or starting a local Ray of ``workers`` CPUs."""
+    if address:
+        ray.init(address=address, **kwargs)
+        return
+    # address="local": a new Ray of its own, even when `ray start` runs on this machine;
+    # workers at the driver's priority (Ray's default, nice 15, leaves them only the CPU
+    # time other jobs of the machine do not take: the sweep would be slower than a loop)
+    local = {"address": "local", "num_cpus": workers or usable_cpus(), "include_dashboard": False}
+    try:
+        ray.init(**local, _system_config={"worker_niceness": 0}, **kwargs)
+    except (TypeError, ValueError):  # a Ray without that setting
+        ray.init(**local, **kwargs)
 
 
 def _run_ray(

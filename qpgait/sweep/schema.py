@@ -43,6 +43,7 @@ __all__ = [
     "MAX_AXES",
     "MAX_POINTS",
     "MAX_VALUES",
+    "range_count",
     "AxisSpec",
     "Bounds",
     "Objective",
@@ -66,6 +67,27 @@ UNSWEPT = ("name", "description", "output", "strict")
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid")
+
+
+def range_count(start: float, stop: float, step: float) -> int:
+    """How many values ``range: [start, stop, step]`` gives (stop included to 1e-9 of the step).
+
+    Raises:
+        ValueError: a zero step, no value, or more than :data:`MAX_VALUES` (a step so small, or a
+            span so wide, that the count overflows included).
+    """
+    if step == 0:
+        raise ValueError("range: the step must not be 0")
+    q = (stop - start) / step
+    if not math.isfinite(q):  # stop - start overflowed (±1e308), or the step is subnormal
+        q = stop / step - start / step
+    if not math.isfinite(q) or q > MAX_VALUES:
+        raise ValueError(f"range: from {start:g} to {stop:g} by {step:g} gives more than {MAX_VALUES} "
+                         f"values; at most {MAX_VALUES}")
+    n = math.floor(q + 1e-9) + 1
+    if n < 1:
+        raise ValueError(f"range: no value from {start:g} to {stop:g} by {step:g}")
+    return n
 
 
 class AxisSpec(_Strict):
@@ -101,14 +123,7 @@ class AxisSpec(_Strict):
             raise ValueError(f"an axis mapping takes exactly one of {names} (got {given or 'none'})")
         kind = given[0]
         if kind == "range":
-            start, stop, step = self.range
-            if step == 0:
-                raise ValueError("range: the step must not be 0")
-            n = math.floor((stop - start) / step + 1e-9) + 1
-            if n < 1:
-                raise ValueError(f"range: no value from {start:g} to {stop:g} by {step:g}")
-            if n > MAX_VALUES:
-                raise ValueError(f"range: {n} values; at most {MAX_VALUES}")
+            range_count(*self.range)
         elif kind == "linspace":
             if not 1 <= self.linspace[2] <= MAX_VALUES:
                 raise ValueError(f"linspace: the count must be 1 to {MAX_VALUES}")

@@ -35,6 +35,7 @@ __all__ = [
     "MAX_NODES",
     "load_yaml_file",
     "load_yaml_text",
+    "read_text_file",
 ]
 
 #: Largest input file [bytes]: 1 MiB (shipped scenarios, specs and stacks are under 5 kB).
@@ -197,17 +198,16 @@ def load_yaml_text(text: str, source: str = "<yaml>") -> Any:
             loader.dispose()
 
 
-def load_yaml_file(path: str | Path, *, what: str = "file", source: str | None = None) -> Any:
-    """Read and parse a YAML file with the bounds of this module.
+def read_text_file(
+    path: str | Path, *, what: str = "file", source: str | None = None, max_bytes: int = MAX_FILE_BYTES
+) -> str:
+    """The UTF-8 text of a regular file of at most ``max_bytes`` bytes (a leading BOM dropped).
 
-    Args:
-        path: the file.
-        what: what the file is (``scenario file``, ``robot spec``, ...), for messages.
-        source: name of the file in messages (default ``str(path)``).
+    A FIFO, a device or a directory is refused before it is opened (reading one could block
+    forever or never end).
 
     Raises:
-        InputError: missing or unreadable file, not a regular file, too large, not UTF-8, or a
-            YAML problem (see :func:`load_yaml_text`).
+        InputError: missing or unreadable file, not a regular file, too large, not UTF-8.
     """
     path = Path(path)
     src = source or str(path)
@@ -221,19 +221,19 @@ def load_yaml_file(path: str | Path, *, what: str = "file", source: str | None =
         raise InputError(f"is a directory, not a {what}", source=src)
     if not _stat.S_ISREG(st.st_mode):
         raise InputError(f"not a regular file (a {what} must be one)", source=src)
-    if st.st_size > MAX_FILE_BYTES:
+    if st.st_size > max_bytes:
         raise InputError(
-            f"{st.st_size} bytes; a {what} may have at most {MAX_FILE_BYTES} bytes (qpgait's files are "
+            f"{st.st_size} bytes; a {what} may have at most {max_bytes} bytes (qpgait's files are "
             "a few kB; the bound keeps a wrong file from exhausting memory)",
             source=src,
         )
     try:
         with open(path, "rb") as fh:
-            data = fh.read(MAX_FILE_BYTES + 1)
+            data = fh.read(max_bytes + 1)
     except OSError as exc:
         raise InputError(f"cannot read the {what}: {exc.strerror or exc}", source=src) from None
-    if len(data) > MAX_FILE_BYTES:
-        raise InputError(f"more than {MAX_FILE_BYTES} bytes; a {what} may not be larger", source=src)
+    if len(data) > max_bytes:
+        raise InputError(f"more than {max_bytes} bytes; a {what} may not be larger", source=src)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
@@ -243,7 +243,22 @@ def load_yaml_file(path: str | Path, *, what: str = "file", source: str | None =
             "save the file as UTF-8",
             source=src,
         ) from None
-    if text.startswith("\ufeff"):
-        text = text[1:]
+    return text[1:] if text.startswith("\ufeff") else text
+
+
+def load_yaml_file(path: str | Path, *, what: str = "file", source: str | None = None) -> Any:
+    """Read and parse a YAML file with the bounds of this module.
+
+    Args:
+        path: the file.
+        what: what the file is (``scenario file``, ``robot spec``, ...), for messages.
+        source: name of the file in messages (default ``str(path)``).
+
+    Raises:
+        InputError: missing or unreadable file, not a regular file, too large, not UTF-8, or a
+            YAML problem (see :func:`load_yaml_text`).
+    """
+    src = source or str(path)
+    text = read_text_file(path, what=what, source=src)
     return load_yaml_text(text, src)
 

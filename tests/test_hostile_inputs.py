@@ -17,8 +17,9 @@ from tests.conftest import robot_by_name
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def one_line_exit_2(capsys, argv: list[str], *words: str, seconds: float = 5.0) -> str:
-    """Run the CLI; expect exit 2, one line on stderr holding ``words``, within ``seconds``."""
+def one_line_exit_2(capsys, argv: list[str], *words: str, seconds: float = 20.0) -> str:
+    """Run the CLI; expect exit 2, one line on stderr holding ``words``, within ``seconds`` (a
+    bound for a machine shared with other jobs: the hangs fixed here took minutes or for ever)."""
     t0 = time.perf_counter()
     status = main(argv)
     elapsed = time.perf_counter() - t0
@@ -167,3 +168,55 @@ def test_sweep_unreachable_address_fails_in_seconds(tmp_path, capfd, address):
     err = [line for line in capfd.readouterr().err.splitlines() if line.strip()]
     assert status == 2 and elapsed < 10.0, (status, elapsed, err)
     assert len(err) == 1 and "--address" in err[0] and "127.0.0.1:1" in err[0], err
+
+
+# ----------------------------------------------------------------------------- stream commands
+def _stream(tmp_path: Path, commands: Path) -> list[str]:
+    return ["stream", str(ROOT / "scenarios/paper24.yaml"), "--commands", str(commands),
+            "--out", str(tmp_path / "out"), "--no-figures"]
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        ("t,vx,vy,yaw_rate,event\n0.0,0.1,0,0,start\n1.0,0.1,0,0,stop,9\n", ["row 3", "6 cells", "header has 5"]),
+        ("t,vx\n0.0," + "1" * (200 * 1024) + "\n", ["line", "field larger than field limit"]),
+        ("t,vx\n" + "".join(f"{i * 1e-4:.4f},0.1\n" for i in range(1_200_000)), ["bytes", "at most"]),
+        ("t,t\n0.0,0.0\n", ["columns", "each once"]),
+    ],
+    ids=["extra-cell", "cell-over-128KiB", "1.2M-rows", "duplicate-column"],
+)
+def test_stream_csv_bad_files_are_one_line(tmp_path, capsys, text, words):
+    path = tmp_path / "c.csv"
+    path.write_text(text)
+    one_line_exit_2(capsys, _stream(tmp_path, path), *words)
+
+
+def test_stream_fifo_as_commands_does_not_block(tmp_path, capsys):
+    import os
+
+    fifo = tmp_path / "c.csv"
+    os.mkfifo(fifo)  # nothing ever writes to it: opening it would block for ever
+    one_line_exit_2(capsys, _stream(tmp_path, fifo), "not a regular file")
+
+
+def test_many_events_play_in_linear_time():
+    from qpgait.online.commands import CommandEvent, CommandScript, play
+
+    class Walker:  # the few members play() uses; one tick per 0.1 ms
+        t, dt, walking = 0.0, 1e-4, False
+
+        def command(self, *v):
+            self.walking = True
+
+        start = stop = lambda self: None
+
+        def tick(self):
+            self.t += self.dt
+            return self
+
+    n = 100_000
+    script = CommandScript(tuple(CommandEvent(i * 1e-4, (0.1, 0.0, 0.0)) for i in range(n)), duration=n * 1e-4)
+    t0 = time.perf_counter()
+    out = play(Walker(), script)
+    assert len(out) >= n - 1 and time.perf_counter() - t0 < 3.0

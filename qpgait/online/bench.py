@@ -35,6 +35,7 @@ import logging
 import math
 import time
 import xml.etree.ElementTree as ET
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import replace
 from pathlib import Path
@@ -411,7 +412,7 @@ def _drive(walker: Any, script: Any, *, settle: float, error: Callable[[Any], fl
     tick with the events due at it; the collector is paused. Returns the raw records."""
     from qpgait.online.commands import apply_due_events
 
-    events = list(script.events)
+    events = deque(script.events)
     t_last = events[-1].t if events else 0.0
     end = script.duration
     ticks: list[float] = []

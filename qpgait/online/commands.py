@@ -23,6 +23,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+from collections import deque
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -33,7 +34,11 @@ from qpgait.errors import InputError
 __all__ = ["CommandEvent", "CommandScript", "load_commands", "parse_commands", "play"]
 
 _KEYS = {"t", "vx", "vy", "yaw_rate", "start", "stop"}
+_COLUMNS = ("t", "vx", "vy", "yaw_rate", "event")
 MAX_DURATION_S = 600.0
+#: most events of a command file: one every 6 ms over :data:`MAX_DURATION_S` (a walker ticks at
+#: 5 to 10 ms; a file is also at most ``qpgait.yamlio.MAX_FILE_BYTES`` long)
+MAX_EVENTS = 100_000
 
 
 @dataclass(frozen=True)
@@ -98,6 +103,11 @@ def parse_commands(data, source: str = "<commands>") -> CommandScript:
         data = data.get("events")
     if not isinstance(data, list) or not data:
         raise InputError("must have a non-empty list of events", source=source, field="events")
+    if len(data) > MAX_EVENTS:
+        raise InputError(
+            f"{len(data)} events; at most {MAX_EVENTS} (one every 6 ms over {MAX_DURATION_S:g} s)",
+            source=source, field="events",
+        )
     events, last = [], (0.0, 0.0, 0.0)
     t_prev = 0.0
     for i, e in enumerate(data):
@@ -132,17 +142,36 @@ def parse_commands(data, source: str = "<commands>") -> CommandScript:
 
 
 def _parse_csv(text: str, source: str) -> CommandScript:
-    rows = list(csv.DictReader(io.StringIO(text)))
-    if not rows:
+    reader = csv.reader(io.StringIO(text))
+    try:
+        header = next(reader, None)
+        cells = list(reader)
+    except csv.Error as exc:  # a cell over the csv module's 128 KiB, a NUL byte, ...
+        raise InputError(f"not a CSV table ({exc})", source=source, field=f"line {reader.line_num}") from None
+    if not header or not cells:
         raise InputError("no rows; header t,vx,vy,yaw_rate,event and one event per row", source=source)
-    header = set(rows[0])
-    unknown = header - {"t", "vx", "vy", "yaw_rate", "event"}
-    if unknown or "t" not in header:
+    header = [h.strip() for h in header]
+    unknown = [h for h in header if h not in _COLUMNS]
+    if unknown or "t" not in header or len(set(header)) != len(header):
         raise InputError(
-            f"columns {sorted(header)}; allowed: t, vx, vy, yaw_rate, event (t required)", source=source
+            f"columns {', '.join(repr(h[:40]) for h in header)}; allowed: {', '.join(_COLUMNS)}, each once "
+            "(t required)",
+            source=source,
         )
+    rows = []
+    for i, row in enumerate(cells):
+        if not any(c.strip() for c in row):
+            continue  # a blank line
+        if len(row) > len(header):  # (fewer are empty cells: the previous values)
+            raise InputError(
+                f"{len(row)} cells; the header has {len(header)} ({', '.join(header)})",
+                source=source, field=f"row {i + 2}",
+            )
+        rows.append((i, dict(zip(header, row))))
+    if len(rows) > MAX_EVENTS:
+        raise InputError(f"{len(rows)} rows; at most {MAX_EVENTS} events", source=source)
     events = []
-    for i, row in enumerate(rows):
+    for i, row in rows:
         ev = (row.get("event") or "").strip().lower()
         if ev not in ("", "start", "stop"):
             raise InputError(
@@ -164,27 +193,22 @@ def load_commands(path: str | Path) -> CommandScript:
     Raises:
         InputError: missing, unreadable or malformed file (one line naming the file and field).
     """
-    from qpgait.yamlio import load_yaml_file
+    from qpgait.yamlio import load_yaml_file, read_text_file
 
     path = Path(path)
-    if path.suffix.lower() == ".csv":
-        try:
-            text = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise InputError("command file not found", source=str(path)) from None
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputError(f"cannot read the command file ({exc})", source=str(path)) from None
-        return _parse_csv(text, str(path))
+    if path.suffix.lower() == ".csv":  # a regular file of at most 1 MiB (not a FIFO: it could block)
+        return _parse_csv(read_text_file(path, what="command file"), str(path))
     if path.suffix.lower() not in (".yaml", ".yml"):
         raise InputError("must be a .yaml, .yml or .csv command file", source=str(path))
     return parse_commands(load_yaml_file(path, what="command file"), str(path))
 
 
-def apply_due_events(walker, events: list, t_next: float) -> None:
-    """Hand the walker every event of ``events`` (sorted, consumed) due by ``t_next`` [s]: a
-    velocity command, then start, then stop."""
+def apply_due_events(walker, events: deque, t_next: float) -> None:
+    """Hand the walker every event of ``events`` (sorted, consumed from the left: a deque, so
+    that a long script is played in linear time) due by ``t_next`` [s]: a velocity command, then
+    start, then stop."""
     while events and events[0].t <= t_next + 1e-9:
-        e = events.pop(0)
+        e = events.popleft()
         if e.velocity is not None:
             walker.command(*e.velocity)
         if e.start:
@@ -207,7 +231,7 @@ def play(walker, script: CommandScript, *, settle: float = 0.5, on_tick=None) ->
         on_tick: called with each output (e.g. to record the walker's targets).
     """
     out = []
-    events = list(script.events)
+    events = deque(script.events)
     t_last = events[-1].t if events else 0.0
     end = script.duration
     rest_since = None

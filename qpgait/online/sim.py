@@ -38,6 +38,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import SimpleNamespace
@@ -430,11 +431,11 @@ def _command_displacement(script, walker, t_from: float, t_to: float) -> tuple[n
     after a stop."""
     lim, T, dt = walker.plan.limits, walker.params.step_period, walker.dt
     theta, p, vel = 0.0, np.zeros(2), (0.0, 0.0, 0.0)
-    events = list(script.events)
+    events = deque(script.events)
     for i in range(max(0, int(round((t_to - t_from) / dt)))):
         t = t_from + (i + 0.5) * dt
         while events and events[0].t <= t:
-            e = events.pop(0)
+            e = events.popleft()
             if e.velocity is not None:
                 vel = e.velocity
             if e.stop:  # a stop asks for no more motion, whatever velocity was last commanded

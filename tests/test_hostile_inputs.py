@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from qpgait.cli import main
-from qpgait.errors import ParameterError
+from qpgait.errors import InputError, ParameterError
 from tests.conftest import robot_by_name
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -179,7 +179,8 @@ def _stream(tmp_path: Path, commands: Path) -> list[str]:
 @pytest.mark.parametrize(
     "text, words",
     [
-        ("t,vx,vy,yaw_rate,event\n0.0,0.1,0,0,start\n1.0,0.1,0,0,stop,9\n", ["row 3", "6 cells", "header has 5"]),
+        ("t,vx,vy,yaw_rate,event\n0.0,0.1,0,0,start\n1.0,0.1,0,0,stop,9\n",
+         ["row 3", "6 cells", "header has 5"]),
         ("t,vx\n0.0," + "1" * (200 * 1024) + "\n", ["line", "field larger than field limit"]),
         ("t,vx\n" + "".join(f"{i * 1e-4:.4f},0.1\n" for i in range(1_200_000)), ["bytes", "at most"]),
         ("t,t\n0.0,0.0\n", ["columns", "each once"]),
@@ -216,7 +217,125 @@ def test_many_events_play_in_linear_time():
             return self
 
     n = 100_000
-    script = CommandScript(tuple(CommandEvent(i * 1e-4, (0.1, 0.0, 0.0)) for i in range(n)), duration=n * 1e-4)
+    events = tuple(CommandEvent(i * 1e-4, (0.1, 0.0, 0.0)) for i in range(n))
+    script = CommandScript(events, duration=n * 1e-4)
     t0 = time.perf_counter()
     out = play(Walker(), script)
     assert len(out) >= n - 1 and time.perf_counter() - t0 < 3.0
+
+
+# ----------------------------------------------------------------------------- run directories
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory) -> Path:
+    """A 2-step paper24 run (``qpgait run --max-steps 2``), written once."""
+    out = tmp_path_factory.mktemp("run") / "run"
+    assert main(["run", str(ROOT / "scenarios/paper24.yaml"), "--max-steps", "2", "--out", str(out),
+                 "--quiet", "--no-figures"]) == 0  # fmt: skip
+    return out
+
+
+def _edited(run_dir: Path, tmp_path: Path, edit) -> Path:
+    import shutil
+
+    out = tmp_path / "edited"
+    shutil.copytree(run_dir, out)
+    edit(out)
+    return out
+
+
+def _cut_joints(d: Path) -> None:
+    lines = (d / "joints.csv").read_text().splitlines(keepends=True)
+    (d / "joints.csv").write_text("".join(lines[: len(lines) // 2]))  # at a row boundary
+
+
+def _cut_both(d: Path) -> None:
+    for name in ("joints.csv", "knots.csv"):
+        lines = (d / name).read_text().splitlines(keepends=True)
+        (d / name).write_text("".join(lines[: len(lines) // 2]))
+
+
+def _json_edit(name: str, change):
+    def edit(d: Path) -> None:
+        import json
+
+        doc = json.loads((d / name).read_text())
+        change(doc)
+        (d / name).write_text(json.dumps(doc))
+
+    return edit
+
+
+def _last_time(d: Path) -> None:
+    lines = (d / "joints.csv").read_text().splitlines()
+    header = lines[0].split(",")
+    cells = lines[-1].split(",")
+    cells[header.index("time")] = "3000.0"
+    (d / "joints.csv").write_text("\n".join([*lines[:-1], ",".join(cells)]) + "\n")
+
+
+def _huge_cell(d: Path) -> None:
+    lines = (d / "joints.csv").read_text().splitlines()
+    lines[1] = lines[1] + "1" * (200 * 1024)
+    (d / "joints.csv").write_text("\n".join(lines) + "\n")
+
+
+def _other_robot_summary(doc: dict) -> None:
+    doc["robot"] = doc["robot_source"] = "talos"
+
+
+def _nan_foothold(doc: dict) -> None:
+    doc["footholds"][1]["x"] = float("nan")
+
+
+RUN_EDITS = [
+    ("joints-cut-in-half", _cut_joints, ["joints.csv has 77 knots", "says 155 were solved"]),
+    ("both-csv-cut", _cut_both, ["joints.csv has 77 knots", "155"]),
+    ("summary-of-another-robot", _json_edit("summary.json", _other_robot_summary),
+     ["plan.json is of robot 'paper24'", "summary.json of 'talos'"]),
+    ("plan-of-another-robot", _json_edit("plan.json", lambda d: d.update(robot="talos")),
+     ["plan.json is of robot 'talos'", "'paper24'"]),
+    ("plan-of-another-walk", _json_edit("plan.json", lambda d: d["knots"]["time"].append(9.0)),
+     ["plan.json has 156 knots", "155"]),
+    ("last-knot-at-3000-s", _last_time, ["joints.csv's knot 154 is at 3000 s", "plan.json has it at"]),
+    ("nan-foothold", _json_edit("plan.json", _nan_foothold), ["plan.json", "foothold", "finite"]),
+    ("cell-over-128KiB", _huge_cell, ["joints.csv", "field larger than field limit"]),
+]
+
+
+@pytest.mark.parametrize("edit, words", [e[1:] for e in RUN_EDITS], ids=[e[0] for e in RUN_EDITS])
+@pytest.mark.parametrize("command", ["simulate", "view"])
+def test_cut_edited_or_mixed_run_dirs_are_refused(run_dir, tmp_path, capsys, command, edit, words):
+    if command == "simulate":
+        pytest.importorskip("mujoco")
+    bad = _edited(run_dir, tmp_path, edit)
+    sim_out = ["--out", str(tmp_path / "sim"), "--no-figures"]
+    out = sim_out if command == "simulate" else ["-o", str(tmp_path / "a.html")]
+    one_line_exit_2(capsys, [command, str(bad), *out], *words)
+
+
+def test_another_robots_joints_are_refused_by_the_robot(run_dir, tmp_path):
+    """summary.json edited to another robot (its dof too): the joints are not that robot's."""
+    from qpgait.viewer.run import check_run_robot, load_run
+
+    def edit(d: Path) -> None:
+        _json_edit("summary.json", lambda doc: (_other_robot_summary(doc), doc.pop("dof")))(d)
+        (d / "plan.json").unlink()
+
+    run = load_run(_edited(run_dir, tmp_path, edit))
+    with pytest.raises(InputError, match="lacks 30 joints of talos.*has 24 joints talos has not"):
+        check_run_robot(run, robot_by_name("talos"))
+
+
+def test_replay_length_is_bounded_without_a_plan(run_dir, tmp_path):
+    """Without plan.json to check the times against, a replay of 3000 s is refused before it
+    allocates its records (7 GB)."""
+    pytest.importorskip("mujoco")
+    from qpgait.sim import simulate_run
+
+    def edit(d: Path) -> None:
+        for name in ("plan.json", "knots.csv"):
+            (d / name).unlink()
+        _last_time(d)
+
+    with pytest.raises(InputError, match="more than 1200000 steps"):
+        simulate_run(_edited(run_dir, tmp_path, edit))

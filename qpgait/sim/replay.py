@@ -144,6 +144,10 @@ class SimResult:
 
 
 # ----------------------------------------------------------------------------------- targets
+#: most MuJoCo steps of one replay: ~1.5 kB of records each, 1.2 GB at this bound (20 min at 1 ms)
+MAX_REPLAY_SAMPLES = 1_200_000
+
+
 def joint_targets(
     times: np.ndarray, Q: np.ndarray, t: np.ndarray, interpolation: str = "cubic"
 ) -> tuple[np.ndarray, np.ndarray]:
@@ -255,18 +259,28 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
     import mujoco
 
     from qpgait.viewer.motion import compute_motion, q_in_model_order
+    from qpgait.viewer.run import RunData, check_run_robot
 
     settings = settings or SimSettings()
     robot, model = sim.robot, sim.model
+    if isinstance(run, RunData):
+        check_run_robot(run, robot)  # another robot's joints would be replayed at home: refused
     if settings.model.timestep != model.opt.timestep:
         log.info("replay at the model's timestep %.4g s", model.opt.timestep)
     dt = float(model.opt.timestep)
-    Q = q_in_model_order(robot, run)
     times = np.asarray(run.times, dtype=float)
-    motion = compute_motion(robot, run)
-
     t0, t_end = times[0] - settings.settle, times[-1] + settings.hold
+    samples = (t_end - t0) / dt + 1.0
+    if not samples <= MAX_REPLAY_SAMPLES:  # (NaN too)
+        raise InputError(
+            f"knots from {times[0]:g} s to {times[-1]:g} s: {t_end - t0:.6g} s of replay at {dt:g} s "
+            f"steps is more than {MAX_REPLAY_SAMPLES} steps (~1.5 kB of records each); at most "
+            f"{MAX_REPLAY_SAMPLES * dt:g} s",
+            field="joints.csv time",
+        )
     n = int(np.floor((t_end - t0) / dt + 1e-9)) + 1
+    Q = q_in_model_order(robot, run)
+    motion = compute_motion(robot, run)
     t = t0 + dt * np.arange(n)
     q_ref, dq_ref = joint_targets(times, Q, t, settings.interpolation)
     ctrl = q_ref + dq_ref * (sim.gains.kd / sim.gains.kp)

@@ -23,12 +23,10 @@ DEFAULT_MAX_TRIANGLES = 80_000
 
 def _load_robot(run: RunData):
     from qpgait.robot import load_robot
+    from qpgait.viewer.run import check_run_robot
 
     robot = load_robot(run.robot_source)
-    if run.summary.get("robot") and run.summary["robot"] != robot.name:
-        log.warning(
-            "summary.json says robot %r, %s loads %r", run.summary["robot"], run.robot_source, robot.name
-        )
+    check_run_robot(run, robot)  # another robot's joints would be shown at home: refused
     return robot
 
 

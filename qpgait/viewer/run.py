@@ -2,6 +2,13 @@
 
 Only ``summary.json`` and ``joints.csv`` are required; everything else is read defensively by
 key or column name, so that a run written by an older or newer ``qpgait run`` still shows.
+
+What the files say of each other is checked wherever they say it, so that a cut, edited or mixed
+directory is refused in one line instead of being replayed or shown as the whole run:
+``summary.json``'s row counts (``knots_solved``, ``files``) against the CSVs, its ``dof`` against
+the joint columns, its robot and scenario against ``plan.json``'s, the knot times of
+``joints.csv`` against the plan's and ``knots.csv``'s, and (:func:`check_run_robot`) the joint
+columns against the robot that replays or shows them.
 """
 
 from __future__ import annotations
@@ -102,10 +109,12 @@ def load_run(run_dir: str | Path) -> RunData:
     if not isinstance(robot_source, str) or not robot_source:
         raise InputError("summary.json names no robot (robot_source)", source=src)
     names, q, times, steps, stance, index = _read_joints(run_dir / "joints.csv")
+    _check_joints_against_summary(summary, names, len(times), run_dir)
     source = _resolve_source(robot_source, run_dir)
     run = RunData(run_dir, summary, source, names, q, times, steps, stance, index)
     plan = _read_json(run_dir / "plan.json", required=False)
     if isinstance(plan, dict):
+        _check_plan(run, plan)
         _apply_plan(run, plan)
     _apply_knots_csv(run, run_dir / "knots.csv")
     _apply_sim_csv(run, run_dir / "sim.csv")
@@ -151,6 +160,87 @@ def _apply_sim_csv(run: RunData, path: Path, max_rate: float = 50.0) -> None:
     run.sim_times, run.sim_base, run.sim_q = t, T, q
 
 
+# ---------------------------------------------------------------------------- consistency
+def _mixed(what: str, src: str) -> InputError:
+    return InputError(f"{what} (a cut, edited or mixed run directory: run 'qpgait run' again)", source=src)
+
+
+def _check_joints_against_summary(
+    summary: dict[str, Any], names: list[str], rows: int, run_dir: Path
+) -> None:
+    """``joints.csv``'s rows and joint columns against what ``summary.json`` says of them."""
+    src = str(run_dir)
+    solved, files, dof = summary.get("knots_solved"), summary.get("files"), summary.get("dof")
+    if _is_int(solved) and solved != rows:
+        raise _mixed(f"joints.csv has {rows} knots; summary.json says {solved} were solved", src)
+    listed = files.get("joints.csv") if isinstance(files, dict) else None
+    if _is_int(listed) and listed != rows:
+        raise _mixed(f"joints.csv has {rows} rows; summary.json lists {listed}", src)
+    if _is_int(dof) and dof != len(names):
+        raise _mixed(f"joints.csv has {len(names)} joint columns; summary.json says {dof} DOF", src)
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _check_plan(run: RunData, plan: dict[str, Any]) -> None:
+    """``plan.json``'s robot, scenario, knot count and knot times against the summary and joints."""
+    src, s = str(run.run_dir), run.summary
+    for key in ("robot", "scenario"):
+        mine, theirs = s.get(key), plan.get(key)
+        if isinstance(mine, str) and isinstance(theirs, str) and mine != theirs:
+            raise _mixed(f"plan.json is of {key} {theirs!r}; summary.json of {mine!r}", src)
+    knots = plan.get("knots")
+    t_plan = knots.get("time") if isinstance(knots, dict) else None
+    if not isinstance(t_plan, list):
+        return
+    planned = s.get("knots")
+    if _is_int(planned) and planned != len(t_plan):
+        raise _mixed(f"plan.json has {len(t_plan)} knots; summary.json says {planned} were planned", src)
+    try:
+        t_plan_arr = np.array(t_plan, dtype=float)
+    except (TypeError, ValueError):
+        raise _mixed("plan.json's knot times are not numbers", src) from None
+    if t_plan_arr.ndim != 1 or not np.all(np.isfinite(t_plan_arr)):
+        raise _mixed("plan.json's knot times are not finite numbers", src)
+    if np.any(run.index < 0) or np.any(run.index >= len(t_plan_arr)):
+        raise _mixed(f"joints.csv's knot index runs outside the plan's {len(t_plan_arr)} knots", src)
+    off = np.abs(t_plan_arr[run.index] - run.times)
+    if off.size and float(np.max(off)) > 1e-6:
+        k = int(np.argmax(off))
+        raise _mixed(
+            f"joints.csv's knot {int(run.index[k])} is at {run.times[k]:.6g} s; plan.json has it at "
+            f"{t_plan_arr[run.index[k]]:.6g} s",
+            src,
+        )
+
+
+def check_run_robot(run: RunData, robot: Any) -> None:
+    """The robot that replays or shows ``run`` is the run's: its name is the summary's (if it says)
+    and its joints are exactly ``joints.csv``'s columns.
+
+    Raises:
+        InputError: another robot's run (one line naming the joints that differ).
+    """
+    src = str(run.run_dir)
+    name = run.summary.get("robot")
+    if isinstance(name, str) and name != robot.name:
+        raise _mixed(f"summary.json names robot {name!r}; its robot {run.robot_source!r} loads as "
+                     f"{robot.name!r}", src)  # fmt: skip
+    ours, theirs = list(robot.joint_names), run.joint_names
+    missing = [n for n in ours if n not in theirs]
+    extra = [n for n in theirs if n not in ours]
+    if missing or extra:
+        def few(names: list[str]) -> str:
+            return ", ".join(names[:4]) + (f" and {len(names) - 4} more" if len(names) > 4 else "")
+
+        parts = ([f"lacks {len(missing)} joints of {robot.name} ({few(missing)})"] if missing else []) + (
+            [f"has {len(extra)} joints {robot.name} has not ({few(extra)})"] if extra else []
+        )
+        raise _mixed(f"joints.csv {'; '.join(parts)}", src)
+
+
 def _read_json(path: Path, *, required: bool) -> Any:
     if not path.is_file():
         if required:
@@ -168,8 +258,17 @@ def _read_json(path: Path, *, required: bool) -> Any:
 
 
 def _read_csv(path: Path) -> tuple[list[str], list[list[str]]]:
+    """Header and rows of a CSV file (blank lines dropped).
+
+    Raises:
+        InputError: not a CSV table the csv module reads (a cell over its 128 KiB, a NUL byte).
+    """
     with path.open(newline="") as f:
-        rows = [r for r in csv.reader(f) if r]
+        reader = csv.reader(f)
+        try:
+            rows = [r for r in reader if r]
+        except csv.Error as exc:
+            raise InputError(f"line {reader.line_num}: not a CSV table ({exc})", source=str(path)) from None
     if not rows:
         return [], []
     return [h.strip() for h in rows[0]], rows[1:]
@@ -274,9 +373,14 @@ def _apply_plan(run: RunData, plan: dict[str, Any]) -> None:
     for item in fh or []:
         try:
             side, x, y = str(item["side"]), float(item["x"]), float(item["y"])
-            run.footholds.append(Foothold(side, x, y, float(item.get("yaw", 0.0) or 0.0)))
-        except (KeyError, TypeError, ValueError):
+            yaw = float(item.get("yaw", 0.0) or 0.0)
+        except (KeyError, TypeError, ValueError, AttributeError):
             log.warning("plan.json: ignored a malformed foothold %r", item)
+            continue
+        if not all(np.isfinite((x, y, yaw))) or max(abs(x), abs(y)) > 1e4:
+            raise InputError(f"foothold {item!r}: x, y and yaw must be finite, x and y within 10 km",
+                             source=str(run.run_dir / "plan.json"))
+        run.footholds.append(Foothold(side, x, y, yaw))
     dense_words = {"trace", "traces", "dense"}
     # per-knot series have one entry per planned knot (more than solved if the walk stopped)
     n_plan = max(
@@ -352,9 +456,15 @@ def _apply_knots_csv(run: RunData, path: Path) -> None:
     except (OSError, UnicodeDecodeError, csv.Error) as exc:
         log.warning("%s: ignored (%s)", path, exc)
         return
-    if len(rows) != run.n_knots:
-        log.warning("%s: %d rows for %d solved knots; ignored", path, len(rows), run.n_knots)
-        return
+    if len(rows) != run.n_knots:  # joints.csv's rows already agree with the summary's count
+        raise _mixed(f"knots.csv has {len(rows)} rows; joints.csv {run.n_knots}", str(run.run_dir))
+    if "time" in header:
+        try:
+            t = np.array([float(r[header.index("time")]) for r in rows])
+        except (ValueError, IndexError):
+            t = None
+        if t is None or not np.allclose(t, run.times, rtol=0.0, atol=1e-6):
+            raise _mixed("knots.csv's knot times are not joints.csv's", str(run.run_dir))
 
     def grab(cols: list[int] | None) -> np.ndarray | None:
         if cols is None:

@@ -339,3 +339,120 @@ def test_replay_length_is_bounded_without_a_plan(run_dir, tmp_path):
 
     with pytest.raises(InputError, match="more than 1200000 steps"):
         simulate_run(_edited(run_dir, tmp_path, edit))
+
+
+# ----------------------------------------------------------------------------- robots
+def _link(name: str, mass: float, sole: bool = False) -> str:
+    box = ('<collision><origin xyz="0.03 0 -0.02"/><geometry><box size="0.1 0.05 0.02"/></geometry>'
+           "</collision>") if sole else ""  # fmt: skip
+    return (f'<link name="{name}"><inertial><mass value="{mass}"/><inertia ixx="0.01" ixy="0" ixz="0" '
+            f'iyy="0.01" iyz="0" izz="0.01"/></inertial>{box}</link>\n')  # fmt: skip
+
+
+def _joint(name: str, parent: str, child: str, xyz: str, axis: str = "0 1 0") -> str:
+    return (f'<joint name="{name}" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
+            f'<origin xyz="{xyz}"/><axis xyz="{axis}"/><limit lower="-2" upper="2" effort="50" velocity="5"/>'
+            "</joint>\n")  # fmt: skip
+
+
+LEG = ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+
+
+def biped_urdf(path: Path, *, mass: float = 1.0, knee_axis: str = "0 1 0", tail: int = 0,
+               extra: str = "") -> Path:  # fmt: skip
+    """A 14-joint biped (legs of 6, torso, neck) of 1 kg links; ``tail`` links hung under the head;
+    ``mass`` for every link but the pelvis; ``extra`` joints/links appended."""
+    parts = ['<robot name="hb">\n', _link("pelvis", 1.0)]
+    for s, y in (("l", 0.05), ("r", -0.05)):
+        axes = ("0 0 1", "1 0 0", "0 1 0", knee_axis if s == "l" else "0 1 0", "0 1 0", "1 0 0")
+        offsets = (f"0 {y} -0.05", "0 0 0", "0 0 0", "0 0 -0.15", "0 0 -0.15", "0 0 0")
+        parent = "pelvis"
+        for name, axis, xyz in zip(LEG, axes, offsets):
+            child = f"{s}_foot" if name == "ankle_roll" else f"{s}_{name}_link"
+            parts += [_link(child, mass, sole=child.endswith("foot")),
+                      _joint(f"{s}_{name}", parent, child, xyz, axis)]
+            parent = child
+    parts += [_link("torso", mass), _joint("torso_yaw", "pelvis", "torso", "0 0 0.1", "0 0 1"),
+              _link("head", mass), _joint("neck_yaw", "torso", "head", "0 0 0.15", "0 0 1")]  # fmt: skip
+    parent = "head"
+    for i in range(tail):
+        parts += [_link(f"t{i}", mass), _joint(f"t{i}_joint", parent, f"t{i}", "0 0 0.01")]
+        parent = f"t{i}"
+    parts += [extra, "</robot>\n"]
+    path.write_text("".join(parts))
+    return path
+
+
+def biped_spec(tmp_path: Path, urdf: Path, **changes) -> Path:
+    import yaml
+
+    doc = {
+        "name": "hb", "urdf": str(urdf),
+        "limbs": {"left_leg": [f"l_{j}" for j in LEG], "right_leg": [f"r_{j}" for j in LEG],
+                  "torso": ["torso_yaw"], "head": ["neck_yaw"]},
+        "frames": {"left_foot": "l_foot", "right_foot": "r_foot", "head": "head", "base": "pelvis"},
+        "home": {"l_knee": 0.6, "r_knee": 0.6, "l_hip_pitch": -0.3, "r_hip_pitch": -0.3,
+                 "l_ankle_pitch": -0.3, "r_ankle_pitch": -0.3},
+    }  # fmt: skip
+    for key, value in changes.items():
+        section, _, field = key.partition("__")
+        doc[section] = {**doc[section], field: value} if field else value
+    path = tmp_path / "hb.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def test_the_biped_fixture_is_a_valid_robot(tmp_path, capsys):
+    """The premise of the robot cases below: unedited, the URDF and spec load and check."""
+    spec = biped_spec(tmp_path, biped_urdf(tmp_path / "hb.urdf"))
+    assert main(["robot", "check", str(spec)]) == 0, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "urdf, words",
+    [
+        ({"mass": -5.0}, ["l_hip_yaw_link", "mass -5.0 kg", "must be in [0,"]),
+        ({"mass": 0.0}, ["every link the joints move has zero mass"]),  # only the pelvis weighs
+        ({"knee_axis": "0 0 0"}, ["joint 'l_knee'", "axis '0 0 0'", "not all zero"]),
+        ({"knee_axis": "0 nan 1"}, ["joint 'l_knee'", "axis '0 nan 1'"]),
+        ({"tail": 500}, ["514 moving joints", "at most 150"]),
+        ({"extra": _joint("loop_joint", "l_foot", "torso", "0 0 0.3")},
+         ["link 'torso'", "'torso_yaw' and 'loop_joint'", "loop"]),
+    ],
+    ids=["negative-mass", "massless-moving-links", "axis-000", "axis-nan", "500-link-tail", "joint-loop"],
+)
+@pytest.mark.parametrize("command", ["init", "check"])
+def test_urdfs_the_kinematics_cannot_use(tmp_path, capsys, command, urdf, words):
+    path = biped_urdf(tmp_path / "hb.urdf", **urdf)
+    argv = (["robot", "init", str(path), "--out", str(tmp_path / "d.yaml")] if command == "init"
+            else ["robot", "check", str(biped_spec(tmp_path, path))])  # fmt: skip
+    one_line_exit_2(capsys, argv, *words)
+
+
+def test_a_urdf_without_any_mass(tmp_path, capsys):
+    path = biped_urdf(tmp_path / "hb.urdf", mass=0.0)
+    path.write_text(path.read_text().replace('<mass value="1.0"/>', '<mass value="0"/>'))
+    one_line_exit_2(capsys, ["robot", "init", str(path), "--out", str(tmp_path / "d.yaml")], "zero mass")
+
+
+@pytest.mark.parametrize(
+    "changes, words",
+    [
+        ({"limbs__right_leg": ["l_hip_yaw", *[f"r_{j}" for j in LEG[1:]]]},
+         ["limbs.right_leg", "'l_hip_yaw' is also in limbs.left_leg"]),
+        ({"limbs__right_leg": ["torso_yaw", *[f"r_{j}" for j in LEG[1:]]], "limbs__torso": []},
+         ["limbs.right_leg", "torso_yaw does not move the right foot"]),
+        ({"limbs__left_leg": [f"l_{j}" for j in reversed(LEG)]}, ["limbs.left_leg", "not in order"]),
+        ({"frames__right_foot": "l_foot"}, ["limbs.right_leg", "does not move the right foot (l_foot)"]),
+        ({"frames__right_foot": "l_foot", "limbs__right_leg": [f"l_{j}" for j in LEG[3:]],
+          "limbs__left_leg": [f"l_{j}" for j in LEG[:3]]},
+         ["frames.right_foot", "both feet are on one branch"]),
+        ({"feet": {"length": 1e300}}, ["feet.length", "1e+300", "10"]),
+        ({"feet": {"sole_offset": [0.0, 0.0, -1e300]}}, ["feet.sole_offset", "10"]),
+    ],
+    ids=["left-joint-in-right-leg", "torso-joint-in-leg", "ankle-to-hip", "one-sole", "one-branch",
+         "feet-1e300", "sole-offset-1e300"],
+)
+def test_robot_check_refuses_wrong_limbs_and_feet(tmp_path, capsys, changes, words):
+    spec = biped_spec(tmp_path, biped_urdf(tmp_path / "hb.urdf"), **changes)
+    one_line_exit_2(capsys, ["robot", "check", str(spec)], *words)

@@ -389,6 +389,8 @@ def test_robot_without_visuals_draws_its_skeleton(browser, runs, tmp_path):
     summary = json.loads((run / "summary.json").read_text())
     summary.update(robot_source=str(tmp_path / "bare.yaml"), robot="paper24_bare")
     (run / "summary.json").write_text(json.dumps(summary))
+    plan = json.loads((run / "plan.json").read_text())  # (the files of a run name one robot)
+    (run / "plan.json").write_text(json.dumps({**plan, "robot": "paper24_bare"}))
     assert qpgait.load_robot(tmp_path / "bare.yaml").visual_model().ngeoms == 0
     page = write_html(run)
     share, variance, _ = _robot_share(browser, page, tmp_path, t=1.0)

@@ -122,6 +122,8 @@ def _com(robot: Robot, data: pin.Data, q: np.ndarray) -> np.ndarray:
     c = pin.centerOfMass(robot.model, data, q, False)
     m = float(data.mass[0])
     root = robot.model.inertias[0]
+    if m <= 0.0:  # every moving link massless (pinocchio's CoM is then 0/0): the root's
+        return np.array(root.lever, dtype=float)
     return (m * c + root.mass * np.asarray(root.lever)) / (m + root.mass)
 
 

@@ -50,7 +50,14 @@ from qpgait.robot.limbs import (
     head_point,
     simple_chain,
 )
-from qpgait.robot.resources import ERD_PREFIX, example_robot_data_dir, package_dirs_for, urdf_model
+from qpgait.robot.resources import (
+    ERD_PREFIX,
+    check_moved_mass,
+    check_urdf_physics,
+    example_robot_data_dir,
+    package_dirs_for,
+    urdf_model,
+)
 from qpgait.robot.soles import sole_from_collision
 from qpgait.robot.spec import RobotSpec
 from qpgait.robot.spec_yaml import spec_yaml  # (re-exported: the draft's writer)
@@ -117,6 +124,7 @@ def _read_urdf(path: Path) -> tuple[pin.Model, dict[str, str]]:
         raise RobotSpecError(f"not a URDF: XML syntax error ({exc})", source=src) from None
     if root.tag != "robot":
         raise RobotSpecError(f"not a URDF: the root element is <{root.tag}>, expected <robot>", source=src)
+    check_urdf_physics(root, src)
     mimic = {}
     for joint in root.iter("joint"):
         m = joint.find("mimic")
@@ -126,6 +134,7 @@ def _read_urdf(path: Path) -> tuple[pin.Model, dict[str, str]]:
         model = urdf_model(path)
     except (RuntimeError, ValueError) as exc:
         raise RobotSpecError(f"cannot parse the URDF: {exc}", source=src) from None
+    check_moved_mass(model, src)
     if model.njoints < 7:
         raise RobotSpecError(
             f"the URDF has {model.njoints - 1} moving joints; a biped needs at least 6 (two legs of 3)",

@@ -78,6 +78,8 @@ class HomeSearch:
     def com(self, q: np.ndarray) -> np.ndarray:
         c = pin.centerOfMass(self.model, self.data, q, False)
         m = float(self.data.mass[0])
+        if m <= 0.0:  # every moving link massless (pinocchio's CoM is then 0/0): the root's
+            return self.c_root.copy()
         return (m * c + self.m_root * self.c_root) / (m + self.m_root)
 
     def _feet(self, q: np.ndarray):

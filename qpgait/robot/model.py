@@ -14,7 +14,14 @@ import pinocchio as pin
 
 from qpgait.errors import RobotSpecError, UnknownNameError
 from qpgait.robot.frames import frame_id, reduced_model
-from qpgait.robot.resources import DATA_DIR, package_dirs_for, resolve_urdf, urdf_model
+from qpgait.robot.resources import (
+    DATA_DIR,
+    check_moved_mass,
+    check_urdf_physics,
+    package_dirs_for,
+    resolve_urdf,
+    urdf_model,
+)
 from qpgait.robot.soles import DEFAULT_SOLE_PER_LEG, Sole, sole_from_collision
 from qpgait.robot.spec import FRAME_KEYS, LIMB_KEYS, ExtraFrame, RobotSpec, load_spec
 
@@ -226,6 +233,59 @@ def _mimic_joints(urdf_path: Path) -> dict[str, str]:
     return out
 
 
+def _check_limb_structure(spec: RobotSpec, model: pin.Model, frame_ids: dict[str, int], src: str) -> None:
+    """Each joint in at most one limb, each leg a chain from hip to ankle above its own foot, and
+    the two feet on two different branches of the tree.
+
+    Raises:
+        RobotSpecError: a joint in two limbs (or twice in one), a leg joint that does not move its
+            foot or out of hip-to-ankle order, both feet on one link or one foot below the other.
+    """
+    seen: dict[str, str] = {}
+    for key in LIMB_KEYS:
+        for joint in getattr(spec.limbs, key):
+            if joint in seen:
+                where = "twice" if seen[joint] == key else f"also in limbs.{seen[joint]}"
+                raise RobotSpecError(f"joint {joint!r} is {where}; a joint belongs to one limb",
+                                     source=src, field=f"limbs.{key}")  # fmt: skip
+            seen[joint] = key
+    feet = {side: model.frames[frame_ids[f"{side}_foot"]].parentJoint for side in ("left", "right")}
+    for side in ("left", "right"):
+        support = list(model.supports[feet[side]])  # joints from the root to the foot's, in order
+        leg = getattr(spec.limbs, f"{side}_leg")
+        ids = [model.getJointId(j) for j in leg]
+        off = [j for j, i in zip(leg, ids) if i not in support]
+        if off:
+            raise RobotSpecError(
+                f"{off[0]} does not move the {side} foot ({getattr(spec.frames, f'{side}_foot')}): a leg's "
+                "joints are the chain from its hip to its foot",
+                source=src,
+                field=f"limbs.{side}_leg",
+            )
+        if [support.index(i) for i in ids] != sorted(support.index(i) for i in ids):
+            raise RobotSpecError(f"joints {leg} are not in order from the hip to the ankle", source=src,
+                                 field=f"limbs.{side}_leg")  # fmt: skip
+    left, right = feet["left"], feet["right"]
+    if left == right or left in model.supports[right] or right in model.supports[left]:
+        raise RobotSpecError(
+            f"both feet are on one branch ({spec.frames.left_foot}, {spec.frames.right_foot}): each foot "
+            "needs a leg of its own",
+            source=src,
+            field="frames.right_foot",
+        )
+
+
+def _check_urdf_numbers(urdf_path: Path) -> None:
+    """Masses and joint axes of the URDF (:func:`qpgait.robot.resources.check_urdf_physics`)."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        root = ET.fromstring(urdf_path.read_text(encoding="utf-8", errors="replace"))
+    except ET.ParseError:
+        return  # pinocchio parsed it: leave its own reading be
+    check_urdf_physics(root, str(urdf_path))
+
+
 def build_robot(
     spec: RobotSpec,
     spec_path: Path | None = None,
@@ -254,6 +314,7 @@ def build_robot(
     src = str(spec_path) if spec_path else spec.name
     spec_dir = spec_path.parent if spec_path else DATA_DIR
     urdf_path = resolve_urdf(spec.urdf, spec_dir, source=src)
+    _check_urdf_numbers(urdf_path)  # (before pinocchio: its data for 500 joints takes 8 GB)
     try:
         full = urdf_model(urdf_path)
     except (RuntimeError, ValueError) as exc:
@@ -296,6 +357,7 @@ def build_robot(
 
     q_ref = _full_reference(full, spec)
     model = reduced_model(full, [full.getJointId(j) for j in locked], q_ref, src) if locked else full
+    check_moved_mass(model, src)
 
     for i in range(1, model.njoints):
         if model.nqs[i] != 1 or model.nvs[i] != 1:
@@ -338,6 +400,7 @@ def build_robot(
                 f"frame {fname!r} is not in {urdf_path.name}", source=src, field=f"frames.{key}"
             )
         frame_ids[key] = frame_id(model, fname)
+    _check_limb_structure(spec, model, frame_ids, src)
     soles = _find_soles(spec, full, model, frame_ids, urdf_path, src)
     for side, sole in soles.items():
         if sole.offset_is_zero:

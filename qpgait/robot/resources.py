@@ -146,3 +146,96 @@ def urdf_model(path: str | Path, root_joint=None):
     said = " ".join(f"{failure} {native.text}".split())  # the parser's own words, on one line
     said = re.sub(r"\s*at line \d+ in \S+", "", said).replace(".Error:", ". Error:")
     raise type(failure)(said) from None
+
+
+#: largest mass of one link a URDF may give [kg] (a hundred tonnes: past it the number is a mistake)
+MAX_LINK_MASS = 1e5
+#: most moving joints of a URDF: humanoids have 20 to 70; pinocchio's data grows with their cube
+#: (measured: 100 joints 0.14 GB, 200 0.6 GB, 300 1.8 GB; 500 took 8 GB)
+MAX_URDF_JOINTS = 150
+
+
+def check_urdf_physics(root, source: str) -> None:
+    """Refuse URDF numbers the kinematics and dynamics cannot use (before pinocchio builds on them).
+
+    Args:
+        root: the parsed ``<robot>`` element (``xml.etree.ElementTree``).
+        source: the file, for messages.
+
+    Raises:
+        RobotSpecError: more than :data:`MAX_URDF_JOINTS` moving joints; a link that is the child
+            of two joints (a loop: urdfdom keeps one of them silently); a link mass that is
+            negative, not finite or over :data:`MAX_LINK_MASS`
+            (pinocchio takes them, and a negative mass makes the CoM meaningless); no mass at all
+            (every link massless: no CoM); a revolute or prismatic joint whose axis is zero or not
+            finite (pinocchio turns it into NaN motion).
+    """
+    import math
+
+    moving = sum(1 for j in root.iter("joint") if j.get("type") not in (None, "fixed"))
+    if moving > MAX_URDF_JOINTS:
+        raise RobotSpecError(
+            f"{moving} moving joints; at most {MAX_URDF_JOINTS} (humanoids have 20 to 70, and the "
+            "kinematics' memory grows with the cube of the count: 500 joints took 8 GB)",
+            source=source,
+        )
+    parents: dict[str, str] = {}
+    for joint in root.iter("joint"):
+        child = joint.find("child")
+        name = "" if child is None else child.get("link", "")
+        if name in parents:
+            raise RobotSpecError(
+                f"link {name!r} is the child of joints {parents[name]!r} and {joint.get('name')!r}: a "
+                "kinematic loop; a URDF is a tree (each link has one parent joint)",
+                source=source,
+            )
+        parents[name] = joint.get("name", "?")
+    total = 0.0
+    for link in root.iter("link"):
+        mass = link.find("inertial/mass")
+        if mass is None:
+            continue
+        text = mass.get("value", "0")
+        try:
+            m = float(text)
+        except ValueError:
+            raise RobotSpecError(f"link {link.get('name')!r}: mass {text!r} is not a number",
+                                 source=source) from None
+        if not (math.isfinite(m) and 0.0 <= m <= MAX_LINK_MASS):
+            raise RobotSpecError(
+                f"link {link.get('name')!r}: mass {text} kg; must be in [0, {MAX_LINK_MASS:g}] kg",
+                source=source,
+            )
+        total += m
+    if total <= 0.0:
+        raise RobotSpecError("every link has zero mass: the robot has no centre of mass to balance",
+                             source=source)
+    for joint in root.iter("joint"):
+        if joint.get("type") not in ("revolute", "continuous", "prismatic"):
+            continue
+        axis = joint.find("axis")
+        text = "1 0 0" if axis is None else axis.get("xyz", "1 0 0")
+        try:
+            xyz = [float(v) for v in text.split()]
+        except ValueError:
+            xyz = []
+        if len(xyz) != 3 or not all(math.isfinite(v) for v in xyz) or math.hypot(*xyz) < 1e-9:
+            raise RobotSpecError(
+                f"joint {joint.get('name')!r}: axis {text!r}; must be three finite numbers, not all zero",
+                source=source,
+            )
+
+
+def check_moved_mass(model, source: str) -> None:
+    """Refuse a model whose joints move no mass (every link but the root massless): its CoM
+    cannot be computed from the joints (pinocchio's is 0/0) nor moved by them.
+
+    Raises:
+        RobotSpecError: the moving links' total mass is zero.
+    """
+    if sum(float(model.inertias[i].mass) for i in range(1, model.njoints)) <= 0.0:
+        raise RobotSpecError(
+            "every link the joints move has zero mass: the joints cannot move the centre of mass "
+            "(give the links their <inertial> masses)",
+            source=source,
+        )

@@ -41,10 +41,8 @@ from qpgait.errors import InputError, RobotSpecError
 LIMB_KEYS = ("left_leg", "right_leg", "left_arm", "right_arm", "torso", "head")
 FRAME_KEYS = ("left_foot", "right_foot", "left_hand", "right_hand", "head", "base")
 
-
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
-
 
 class Limbs(_Strict):
     """Joint names of each limb (legs hip→ankle, 6 joints each)."""
@@ -63,7 +61,6 @@ class Limbs(_Strict):
             raise ValueError(f"a leg needs at least 3 joints (hip to ankle), got {len(v)}")
         return v
 
-
 class Frames(_Strict):
     """Operational frames: feet (sole or ankle), hands, head point, base."""
 
@@ -74,14 +71,11 @@ class Frames(_Strict):
     head: str | None = None
     base: str
 
-
 #: A finite offset of an added frame from its parent [m or rad] (NaN, infinity and > 100 rejected).
 _Offset = Annotated[float, Field(allow_inf_nan=False, ge=-100.0, le=100.0)]
 
-
 #: A finite home joint position [rad, or m for a prismatic joint].
 _Home = Annotated[float, Field(allow_inf_nan=False, ge=-1e3, le=1e3)]
-
 
 class ExtraFrame(_Strict):
     """A frame added to the model, rigidly attached to an existing frame."""
@@ -90,9 +84,10 @@ class ExtraFrame(_Strict):
     xyz: tuple[_Offset, _Offset, _Offset] = (0.0, 0.0, 0.0)
     rpy: tuple[_Offset, _Offset, _Offset] = (0.0, 0.0, 0.0)
 
-
-_Finite = Annotated[float, Field(allow_inf_nan=False)]
-
+#: largest sole length or width [m] and sole offset from the foot frame [m] (feet of 1e300 m
+#: overflow the support polygon's arithmetic)
+MAX_SOLE_SIZE = 10.0
+_SoleOffset = Annotated[float, Field(allow_inf_nan=False, ge=-MAX_SOLE_SIZE, le=MAX_SOLE_SIZE)]
 
 class Feet(_Strict):
     """The soles (see :mod:`qpgait.robot.soles`); every field optional, the rest found in the URDF.
@@ -100,14 +95,13 @@ class Feet(_Strict):
     Attributes:
         sole_offset: centre of the left sole in the left foot frame [m]; the right foot uses
             ``[x, -y, z]``.
-        length: sole length along the foot's x axis [m], > 0.
-        width: sole width along its y axis [m], > 0.
+        length: sole length along the foot's x axis [m], in (0, 10].
+        width: sole width along its y axis [m], in (0, 10].
     """
 
-    sole_offset: tuple[_Finite, _Finite, _Finite] | None = None
-    length: float | None = Field(None, gt=0, allow_inf_nan=False)
-    width: float | None = Field(None, gt=0, allow_inf_nan=False)
-
+    sole_offset: tuple[_SoleOffset, _SoleOffset, _SoleOffset] | None = None
+    length: float | None = Field(None, gt=0, le=MAX_SOLE_SIZE, allow_inf_nan=False)
+    width: float | None = Field(None, gt=0, le=MAX_SOLE_SIZE, allow_inf_nan=False)
 
 class RobotSpec(_Strict):
     """A validated robot spec (see the module docstring for the YAML format)."""
@@ -123,14 +117,12 @@ class RobotSpec(_Strict):
     limits: dict[str, tuple[_Home, _Home]] = Field(default_factory=dict)
     description: str = ""
 
-
 def _format_validation_error(err: ValidationError, source: str) -> RobotSpecError:
     """One line as for scenario files: the field, the given value, what is allowed (an unknown
     field with the nearest valid name and the section's fields)."""
     from qpgait.messages import format_validation_error
 
     return format_validation_error(err, RobotSpec, source, error_class=RobotSpecError)
-
 
 def load_spec(path: str | Path) -> tuple[RobotSpec, Path]:
     """Read and validate a robot spec YAML file; returns the spec and its resolved path."""

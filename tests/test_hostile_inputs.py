@@ -456,3 +456,23 @@ def test_a_urdf_without_any_mass(tmp_path, capsys):
 def test_robot_check_refuses_wrong_limbs_and_feet(tmp_path, capsys, changes, words):
     spec = biped_spec(tmp_path, biped_urdf(tmp_path / "hb.urdf"), **changes)
     one_line_exit_2(capsys, ["robot", "check", str(spec)], *words)
+
+
+@pytest.mark.slow  # two sequential sweeps of one point: ~30 s on a loaded machine
+def test_resume_refuses_rows_it_cannot_attribute(tmp_path, capsys):
+    """sweep.json deleted: --resume of another sweep (same axes, another base) does not adopt the
+    rows; with sweep.json, a sweep of another fingerprint is refused too."""
+    pytest.importorskip("pyarrow")
+    a = _sweep_file(tmp_path, {"gait.lift": [0.02]})
+    out = tmp_path / "out"
+    assert main(["sweep", str(a), "--out", str(out), "--sequential", "--quiet"]) in (0, 1)
+    capsys.readouterr()
+    b = tmp_path / "b.yaml"
+    b.write_text(a.read_text().replace("paper24.yaml", "paper24_turn.yaml"))
+    one_line_exit_2(capsys, ["sweep", str(b), "--out", str(out), "--resume", "--sequential", "--quiet"],
+                    "--resume", "another sweep")  # fmt: skip
+    (out / "sweep.json").unlink()
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    one_line_exit_2(capsys, ["sweep", str(b), "--out", str(out), "--resume", "--sequential", "--quiet"],
+                    "--resume", "results.csv without its sweep.json")  # fmt: skip
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before  # A's best.yaml too

@@ -509,6 +509,13 @@ def run_sweep(
                 "max_steps, simulate or metrics differ; use another --out, or --overwrite to replace them",
                 field="--resume",
             )
+        if resume and previous is None and out.file(CSV_NAME).exists():
+            raise InputError(
+                f"{out.path} holds a {CSV_NAME} without its {SWEEP_JSON}: which sweep's rows these are "
+                "cannot be checked (another sweep's would be adopted as this one's); use another --out, "
+                "or --overwrite to replace them",
+                field="--resume",
+            )
         if has_results and not resume and not overwrite:
             raise InputError(
                 f"{out.path} holds a sweep's results ({CSV_NAME}); --resume completes them, --overwrite "

@@ -109,6 +109,28 @@ def test_targets_stay_frozen():
     assert t.R_world_base is None
 
 
+@pytest.mark.parametrize("tension", [1e300, 1e4, 1e-300])
+def test_build_gait_plan_tension_has_the_scenario_fields_bounds(tension):
+    from qpgait.gait import GaitParameters, PreviewController, build_gait_plan, plan_footsteps
+    from qpgait.walk import home_com_offset, initial_footholds
+
+    robot = robot_by_name("paper24")
+    left, right = initial_footholds(robot, robot.q_home)
+    offset, z_c = home_com_offset(robot, robot.q_home)
+    steps = plan_footsteps(GaitParameters(steps=1), left, right)
+    with pytest.raises(ParameterError, match=r"tension.*\[0.001, 1000\]"):
+        build_gait_plan(steps, PreviewController(0.005, z_c), com_offset=offset, tension=tension)
+
+
+def test_tension_spline_sigma_h_is_bounded():
+    from qpgait.gait.spline import TensionSpline
+
+    with pytest.raises(ParameterError, match="σh up to 1e\\+300"):
+        TensionSpline([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], sigma=1e300)
+    s = TensionSpline([0.0, 1.0, 2.0], [0.0, 1.0, 0.0], sigma=1e100)  # the bound: the polygon
+    assert float(s(0.5)) == pytest.approx(0.5, abs=1e-12)
+
+
 # ----------------------------------------------------------------------------- CLI bounds
 def test_tolerance_flag_has_the_scenario_fields_bounds(tmp_path, capsys):
     scenario = tmp_path / "s.yaml"

@@ -172,7 +172,8 @@ def check_urdf_physics(root, source: str) -> None:
     """
     import math
 
-    moving = sum(1 for j in root.iter("joint") if j.get("type") not in (None, "fixed"))
+    joints = root.findall("joint")  # the <robot>'s own (a <transmission> names joints too)
+    moving = sum(1 for j in joints if j.get("type") not in (None, "fixed"))
     if moving > MAX_URDF_JOINTS:
         raise RobotSpecError(
             f"{moving} moving joints; at most {MAX_URDF_JOINTS} (humanoids have 20 to 70, and the "
@@ -180,9 +181,11 @@ def check_urdf_physics(root, source: str) -> None:
             source=source,
         )
     parents: dict[str, str] = {}
-    for joint in root.iter("joint"):
+    for joint in joints:
         child = joint.find("child")
-        name = "" if child is None else child.get("link", "")
+        name = None if child is None else child.get("link")
+        if name is None:
+            continue  # urdfdom refuses it
         if name in parents:
             raise RobotSpecError(
                 f"link {name!r} is the child of joints {parents[name]!r} and {joint.get('name')!r}: a "
@@ -191,7 +194,7 @@ def check_urdf_physics(root, source: str) -> None:
             )
         parents[name] = joint.get("name", "?")
     total = 0.0
-    for link in root.iter("link"):
+    for link in root.findall("link"):
         mass = link.find("inertial/mass")
         if mass is None:
             continue
@@ -210,7 +213,7 @@ def check_urdf_physics(root, source: str) -> None:
     if total <= 0.0:
         raise RobotSpecError("every link has zero mass: the robot has no centre of mass to balance",
                              source=source)
-    for joint in root.iter("joint"):
+    for joint in joints:
         if joint.get("type") not in ("revolute", "continuous", "prismatic"):
             continue
         axis = joint.find("axis")

@@ -498,3 +498,14 @@ def test_resume_refuses_rows_it_cannot_attribute(tmp_path, capsys):
     one_line_exit_2(capsys, ["sweep", str(b), "--out", str(out), "--resume", "--sequential", "--quiet"],
                     "--resume", "results.csv without its sweep.json")  # fmt: skip
     assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before  # A's best.yaml too
+
+
+def test_resume_of_a_results_table_with_a_huge_cell(tmp_path):
+    pytest.importorskip("pyarrow")
+    from qpgait.sweep.results import ResultsStore, columns_for
+
+    columns = columns_for({"gait.lift": "float"}, ["ok"])
+    names = [c.name for c in columns]
+    (tmp_path / "results.csv").write_text(",".join(names) + "\n0,abc," + "x" * (200 * 1024) + "\n")
+    with pytest.raises(InputError, match="results.csv: not a CSV table.*field larger than field limit"):
+        ResultsStore(tmp_path, columns, resume=True)

@@ -162,7 +162,12 @@ class ResultsStore:
             raise InputError(
                 "not UTF-8; not a results table of qpgait sweep", source=str(self.csv_path)
             ) from None
-        reader = csv.reader(io.StringIO(text))
+        try:
+            self._read_rows(csv.reader(io.StringIO(text)))
+        except csv.Error as exc:  # a cell over the csv module's 128 KiB, a NUL byte, ...
+            raise InputError(f"not a CSV table ({exc})", source=str(self.csv_path)) from None
+
+    def _read_rows(self, reader) -> None:
         header = next(reader, None)
         if header is None:
             self._start()

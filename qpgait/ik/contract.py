@@ -193,21 +193,14 @@ class Task(ABC):
 
     def rows(self, cfg: Configuration, nv: int) -> tuple[np.ndarray, np.ndarray]:
         """``(J, e)`` of the kept rows, checked: (k, nv) and (k,), finite; else a
-        :class:`~qpgait.errors.SolverError` naming the task."""
-        J = np.atleast_2d(np.asarray(self.compute_jacobian(cfg), dtype=float))
-        e = np.atleast_1d(np.asarray(self.compute_error(cfg), dtype=float))
-        if J.shape != (e.size, nv):
-            raise SolverError(
-                f"task {self.name!r}: error {e.shape} / Jacobian {J.shape}; must be (m,) / (m, nv)"
-            )
+        :class:`~qpgait.errors.ParameterError` naming the task."""
+        J, e = checked_rows(f"task {self.name!r}", ("Jacobian", "error"), nv,
+                            self.compute_jacobian(cfg), self.compute_error(cfg))
         mask = getattr(self, "mask", None)  # (duck-typed tasks: Task.rows(task, ...))
         if mask is not None:
             if mask.max() >= e.size:
-                raise SolverError(f"task {self.name!r}: mask {mask.tolist()} for {e.size} rows")
+                raise ParameterError(f"mask {mask.tolist()} for {e.size} rows", field=f"task {self.name!r}")
             J, e = J[mask], e[mask]
-        if not (np.isfinite(J).all() and np.isfinite(e).all()):
-            what = "error" if not np.isfinite(e).all() else "Jacobian"
-            raise SolverError(f"task {self.name!r}: its {what} has NaN or infinite entries")
         return J, e
 
     def row_weights(self, k: int) -> np.ndarray:
@@ -233,6 +226,8 @@ class Constraint(ABC):
     level). ``compute`` may take the update's period ``dt`` [s] (velocity limits need it)."""
 
     def __init__(self, name: str) -> None:
+        if not isinstance(name, str) or not name:
+            raise ParameterError(f"got {name!r}; must be a non-empty string", field="name")
         self.name = name
 
     @abstractmethod
@@ -244,17 +239,45 @@ class Constraint(ABC):
 PRIORITIES = ("hard", "soft", "regularisation")
 
 
+def checked_rows(
+    owner: str, names: tuple[str, str], nv: int, matrix, vector, *, upper_inf: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
+    """A task's ``(J, e)`` or a constraint's ``(G, h)`` as float arrays (m, nv) and (m,), checked.
+
+    Args:
+        owner: who returned them, for the message (``constraint 'hand_box'``).
+        names: the two arrays' names (``("G", "h")``).
+        nv: the robot's velocity dimension.
+        upper_inf: the vector may hold +inf (a constraint's ``h``: no bound on that row).
+
+    Raises:
+        ParameterError: not numbers, shapes that disagree (or not ``nv`` columns), NaN or infinity.
+    """
+    try:
+        M = np.atleast_2d(np.asarray(matrix, dtype=float))
+        v = np.atleast_1d(np.asarray(vector, dtype=float))
+    except (TypeError, ValueError):
+        raise ParameterError(f"{names[0]} and {names[1]} must be arrays of numbers", field=owner) from None
+    if M.ndim != 2 or v.ndim != 1 or M.shape != (v.size, nv):
+        raise ParameterError(
+            f"{names[0]} has shape {M.shape} and {names[1]} {v.shape}; must be (m, nv={nv}) and (m,)",
+            field=owner,
+        )
+    for name, a in zip(names, (M, v)):
+        finite = np.isfinite(a) | (upper_inf and a is v and np.isposinf(a))
+        if not finite.all():
+            raise ParameterError(f"{name} has NaN or infinite entries; must be finite", field=owner)
+    return M, v
+
+
+
 def constraint_rows(
     con, cfg: Configuration, nv: int, dt: float | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
     """``(G, h)`` of a constraint, checked ((k, nv), (k,), finite); ``dt`` [s] passed to those
     whose ``compute`` takes it (velocity limits)."""
     G, h = con.compute(cfg, dt) if getattr(con, "takes_dt", False) else con.compute(cfg)
-    G, h = np.atleast_2d(np.asarray(G, dtype=float)), np.atleast_1d(np.asarray(h, dtype=float))
-    if G.shape != (h.size, nv):
-        raise SolverError(f"constraint {con.name!r}: G {G.shape} / h {h.shape}; must be (k, nv) / (k,)")
-    if not (np.isfinite(G).all() and not np.isnan(h).any()):
-        raise SolverError(f"constraint {con.name!r}: NaN or infinite entries")
+    G, h = checked_rows(f"constraint {con.name!r}", ("G", "h"), nv, G, h, upper_inf=True)
     return G, h
 
 
@@ -466,6 +489,8 @@ class MinDistanceConstraint(Constraint):
     def __init__(self, frame_a: str, frame_b: str, distance: float, name: str = "") -> None:
         super().__init__(name or f"{frame_a}_{frame_b}_distance")
         check_finite("distance", distance)
+        if distance <= 0:
+            raise ParameterError(f"got {distance!r} m; must be > 0 (a distance)", field="distance")
         self.frame_a, self.frame_b, self.distance = frame_a, frame_b, float(distance)
 
     def compute(self, cfg: Configuration) -> tuple[np.ndarray, np.ndarray]:

@@ -209,3 +209,7 @@ def test_per_step_and_time_per_update_figures_stay_readable(tmp_path, monkeypatc
         assert text.get_position()[0] > 1e6 * r["time_per_update_p95_s"]  # right of the whisker's end
         median, p95 = 1e6 * r["time_per_update_s"], 1e6 * r["time_per_update_p95_s"]
         assert text.get_text() == f"{median:.0f} (p95 {p95:.0f})"
+    import matplotlib.pyplot as plt
+
+    for fig in figs.values():  # kept open by the stand-in _save: closed here (no leak into other tests)
+        plt.close(fig)

@@ -62,6 +62,7 @@ def _add_optional_commands(sub) -> None:
         "qpgait.sim.cli",
         "qpgait.online.cli",
         "qpgait.sweep.cli",
+        "qpgait.robustness.cli",
     ):
         try:
             mod = importlib.import_module(module)

@@ -32,7 +32,7 @@ from qpgait.sim.model import (
     sole_geometry,
 )
 from qpgait.sim.outputs import SIM_CSV, SIM_JSON, SIM_PNG, plot_sim, write_sim_outputs
-from qpgait.sim.replay import SimResult, SimSettings, joint_targets, replay, simulate_run
+from qpgait.sim.replay import PlantHooks, SimResult, SimSettings, joint_targets, replay, simulate_run
 from qpgait.sim.stabilizer import DcmStabilizer, StabilizerSettings
 
 __all__ = [
@@ -42,6 +42,7 @@ __all__ = [
     "SIM_PNG",
     "DcmStabilizer",
     "ModelSettings",
+    "PlantHooks",
     "MujocoMissingError",
     "ServoGains",
     "SimModel",

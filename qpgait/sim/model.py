@@ -23,6 +23,7 @@ from __future__ import annotations
 import logging
 import math
 import numbers
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -322,8 +323,11 @@ def sole_geometry(robot: Robot) -> dict[str, SoleBox]:
 
 
 # ----------------------------------------------------------------------------------- the model
-def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimModel:
-    """Convert ``robot`` into a MuJoCo model (see the module docstring).
+def build_sim_model(
+    robot: Robot, settings: ModelSettings | None = None, *, edit: Callable[[Any], None] | None = None
+) -> SimModel:
+    """Convert ``robot`` into a MuJoCo model (see the module docstring); ``edit`` is called with
+    the :class:`mujoco.MjSpec` just before it is compiled (to add terrain, say).
 
     Raises:
         MujocoMissingError: mujoco is not installed.
@@ -422,6 +426,8 @@ def build_sim_model(robot: Robot, settings: ModelSettings | None = None) -> SimM
             act.forcerange = [-gains.effort_limit[i], gains.effort_limit[i]]
         else:
             act.forcelimited = mujoco.mjtLimited.mjLIMITED_FALSE
+    if edit is not None:
+        edit(spec)
     try:
         model = spec.compile()
     except ValueError as exc:

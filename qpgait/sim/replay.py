@@ -250,8 +250,43 @@ def simulate_run(
     return replay(sim_model, run, settings)
 
 
-def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimResult:
-    """Replay ``run`` (a :class:`qpgait.viewer.run.RunData`) on ``sim`` and measure it."""
+class PlantHooks:
+    """The plant side of the replay's loop, for perturbations (``qpgait robustness``): what the
+    servos receive, what the stabilizer measures, forces on the bodies, when to stop. The plan,
+    the feedforward and the stabilizer are untouched. These defaults change nothing."""
+
+    def start(self, sim: SimModel, data: Any, floor_z: float) -> None:
+        """Called once, the robot at rest in its first posture on the floor at ``floor_z`` [m]."""
+
+    def command(self, k: int, ctrl: np.ndarray) -> np.ndarray:
+        """The servo targets of step ``k`` as they reach the servos (robot joint order) [rad]."""
+        return ctrl
+
+    def sense(
+        self,
+        k: int,
+        p_world_com: np.ndarray,
+        v_world_com: np.ndarray,
+        p_world_feet: dict,
+        yaw_world_feet: dict,
+    ) -> tuple[np.ndarray, np.ndarray, dict, dict]:
+        """What the stabilizer measures at step ``k``: CoM [m], CoM velocity [m/s], foot frames
+        (side → position [m]) and headings (side → yaw [rad])."""
+        return p_world_com, v_world_com, p_world_feet, yaw_world_feet
+
+    def before_step(self, k: int, t: float, data: Any) -> None:
+        """Called before each physics step (``t`` on the plan's clock [s]); may set ``xfrc_applied``."""
+
+    def stop(self, t: float) -> bool:
+        """True: the replay ends at ``t`` [s] (a fall ends it anyway)."""
+        return False
+
+
+def replay(
+    sim: SimModel, run: Any, settings: SimSettings | None = None, plant: PlantHooks | None = None
+) -> SimResult:
+    """Replay ``run`` (a :class:`qpgait.viewer.run.RunData`) on ``sim`` and measure it; ``plant``
+    perturbs the simulated robot and its sensors (:class:`PlantHooks`; None: nothing)."""
     import mujoco
 
     from qpgait.viewer.motion import compute_motion, q_in_model_order
@@ -287,6 +322,8 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
     sim.set_floor_height(floor_z)
     mujoco.mj_forward(model, data)
     height_plan = p_base_plan[:, 2] - floor_z
+    plant = plant or PlantHooks()
+    plant.start(sim, data, floor_z)
 
     a = sim.free_qpos_adr
     nq = robot.nq
@@ -320,13 +357,14 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
             tc, refs = balance
             j = min(max(int(round((t[k] - tc[0]) / settings.control_period)), 0), len(refs) - 1)
             mujoco.mj_subtreeVel(model, data)
-            p_feet, yaws = measured_feet(data, sim)
-            extra = stab.torques(
-                refs[j], data.subtree_com[sim.base_body], data.subtree_linvel[sim.base_body], p_feet, floor_z,
-                yaws,
-            )  # fmt: skip
+            body = sim.base_body
+            p_com, v_com, p_feet, yaws = plant.sense(
+                k, data.subtree_com[body], data.subtree_linvel[body], *measured_feet(data, sim)
+            )
+            extra = stab.torques(refs[j], p_com, v_com, p_feet, floor_z, yaws)
             extra = None if extra is None else extra / sim.gains.kp
-        data.ctrl[act] = ctrl[k] if extra is None else ctrl[k] + extra
+        data.ctrl[act] = plant.command(k, ctrl[k] if extra is None else ctrl[k] + extra)
+        plant.before_step(k, float(t[k]), data)
         mujoco.mj_step(model, data)
         rec_sites[k] = data.site_xpos[site_ids]  # computed in the step from the state at t[k]
         rec_sole_z[k] = data.site_xmat[sole_ids, 8]
@@ -349,6 +387,9 @@ def replay(sim: SimModel, run: Any, settings: SimSettings | None = None) -> SimR
             if fall_index is not None:
                 log.info("fell at t = %.3f s: %s", t[k], fall_reason)
         elif t[k] >= t[fall_index] + settings.after_fall:
+            stop = k + 1
+            break
+        if fall_index is None and plant.stop(float(t[k])):
             stop = k + 1
             break
         if not np.all(np.isfinite(data.qpos)):  # numerics gave up: a fall, on the finite samples

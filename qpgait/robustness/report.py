@@ -41,8 +41,14 @@ def _reason(text: str | None) -> str:
     return " ".join(w for w in text.split()[:2] if not any(c.isdigit() for c in w))
 
 
-def summarize(rows: list[dict[str, Any]], searches: dict[tuple[int, int], PushSearch], spec: Any) -> dict:
-    """The report as a JSON-ready dict (see the module docstring)."""
+def summarize(
+    rows: list[dict[str, Any]],
+    searches: dict[tuple[int, int], PushSearch],
+    spec: Any,
+    mass: float | None = None,
+) -> dict:
+    """The report as a JSON-ready dict (see the module docstring); ``mass``: the robot's [kg], for
+    the impulses (Δv × mass)."""
     sampled = [r for r in rows if r.get("category") != "push"]
     categories: dict[str, Any] = {}
     for cat in ORDER:
@@ -74,8 +80,6 @@ def summarize(rows: list[dict[str, Any]], searches: dict[tuple[int, int], PushSe
                 "probes": len(search.probes),
                 "complete": done,
             })  # fmt: skip
-        push_rows = [r for r in rows if r.get("category") == "push" and r["status"] == "ok"]
-        mass = next((float(r["mass_kg"]) for r in push_rows if r.get("mass_kg")), None)
         for c in cells:
             c["impulse_survived_N_s"] = c["dv_survived_m_s"] * mass if mass else None
         worst = min(cells, key=lambda c: c["dv_survived_m_s"])
@@ -136,7 +140,8 @@ def markdown(summary: dict[str, Any], doc: dict[str, Any]) -> str:
         lines += [
             "",
             f"Largest survived push, Δv [m/s] (impulse [N s]), {pushes['duration_s']:g} s at the pelvis, "
-            f"robot {pushes['mass_kg']:.1f} kg; direction from the heading (0 forward, 90 left); phase of "
+            f"robot {pushes['mass_kg'] or float('nan'):.1f} kg; "
+            "direction from the heading (0 forward, 90 left); phase of "
             "the middle stride (0 and 0.5: a step's start, 0.25 and 0.75: mid single support).",
             "",
             "| direction [deg] | " + " | ".join(f"phase {p:g}" for p in phases) + " |",
@@ -194,7 +199,7 @@ def plot_pushes(summary: dict[str, Any], path: Path, title: str = "") -> Path | 
 def write_report(out: Any, rows: list[dict[str, Any]], searches: dict, spec: Any, doc: dict) -> dict:
     """Write ``robustness.md`` and ``pushes.png`` into the output directory ``out`` (an
     :class:`~qpgait.outdir.OutputDir`); returns ``{"summary": ...}`` for ``robustness.json``."""
-    summary = summarize(rows, searches, spec)
+    summary = summarize(rows, searches, spec, doc.get("mass_kg"))
     doc = {**doc, "summary": summary}
     out.write_text(MD_NAME, markdown(summary, doc))
     try:

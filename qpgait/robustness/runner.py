@@ -24,7 +24,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Any
 
-from qpgait import __version__
+from qpgait import __version__, interrupts
 from qpgait.errors import InputError
 from qpgait.robustness.trials import (
     CONTROLLERS,
@@ -308,9 +308,13 @@ def run_benchmark(
 
         def record(trial: Trial, row: dict[str, Any]) -> None:
             nonlocal ran
-            stored = store.add(row)
-            ran += 1
-            plan.feed(trial, stored)
+            guard = interrupts.current  # the row and its count go together (a signal waits)
+            with guard.deferred() if guard is not None else contextlib.nullcontext():
+                stored = store.add(row)
+                ran += 1
+                plan.feed(trial, stored)
+            if guard is not None:
+                guard.check()
             store.write_parquet()
             if progress is not None:
                 failed = sum(r["status"] != "ok" for r in store.rows.values())
@@ -341,19 +345,25 @@ def run_benchmark(
                 _drive_ray(ray, plan, store, task, slots, record)
             status = "complete"
         finally:
-            wall = _clock() - t0
-            session.update(
-                finished=datetime.now(timezone.utc).isoformat(timespec="seconds"),
-                trials_run=ran,
-                wall_s=round(wall, 3),
-                status=status,
-            )
-            doc["sessions"].append(session)
-            doc["status"] = status
-            rows = store.table_rows()
-            doc.update(write_report(out, rows, plan.searches, spec, doc))
-            store.write_parquet(force=True)
-            out.write_text(BENCH_JSON, json.dumps(doc, indent=2, default=str) + "\n")
+            guard = interrupts.current
+            hold = guard.deferred() if guard is not None else contextlib.nullcontext()
+            with hold:  # the final writes are not cut by a second signal
+                wall = _clock() - t0
+                session.update(
+                    finished=datetime.now(timezone.utc).isoformat(timespec="seconds"),
+                    trials_run=ran,
+                    wall_s=round(wall, 3),
+                    status=status,
+                )
+                doc["sessions"].append(session)
+                doc["status"] = status
+                rows = store.table_rows()
+                try:
+                    doc.update(write_report(out, rows, plan.searches, spec, doc))
+                except Exception:  # the journal and robustness.json are written all the same
+                    log.exception("the report of %s could not be written", out.path)
+                store.write_parquet(force=True)
+                out.write_text(BENCH_JSON, json.dumps(doc, indent=2, default=str) + "\n")
         return BenchmarkOutcome(out.path, rows, ran, resumed, wall, session["mode"], plan.searches, doc)
     finally:
         if store is not None:

@@ -95,11 +95,13 @@ def summarize(
             "probes": sum(c["probes"] for c in cells),
         }
     timed = [r["elapsed_s"] for r in rows if r["status"] == "ok" and r.get("elapsed_s") is not None]
+    cpu = [r["cpu_s"] for r in rows if r["status"] == "ok" and r.get("cpu_s") is not None]
     simulated = [r["simulated_s"] for r in rows if r["status"] == "ok" and r.get("simulated_s") is not None]
     out["timing"] = {
         "trials": len(timed),
         "trial_mean_s": sum(timed) / len(timed) if timed else None,
         "trial_max_s": max(timed) if timed else None,
+        "trial_cpu_mean_s": sum(cpu) / len(cpu) if cpu else None,
         "simulated_mean_s": sum(simulated) / len(simulated) if simulated else None,
         "trials_wall_total_s": sum(timed),
     }
@@ -164,7 +166,8 @@ def markdown(summary: dict[str, Any], doc: dict[str, Any]) -> str:
         lines += [
             "",
             f"Trials: {t['trials']}, {t['trial_mean_s']:.2f} s each on average "
-            f"(max {t['trial_max_s']:.2f} s).",
+            f"(max {t['trial_max_s']:.2f} s)"
+            + (f", {t['trial_cpu_mean_s']:.2f} s of CPU." if t.get("trial_cpu_mean_s") is not None else "."),
         ]
     return "\n".join(lines) + "\n"
 

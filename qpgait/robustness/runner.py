@@ -73,6 +73,7 @@ COLUMNS = [
     Column("simulated_s", "float"),
     Column("mass_kg", "float"),
     Column("elapsed_s", "float"),
+    Column("cpu_s", "float"),
     Column("worker", "str"),
     Column("finished", "str"),
 ]

@@ -87,7 +87,7 @@ def run_trial(task: TrialTask, trial: Trial) -> dict[str, Any]:
     """Run one trial; its row (``status`` ``ok`` with the outcome, or ``error`` with the reason)."""
     from qpgait.sweep.worker import worker_name
 
-    t0 = time.perf_counter()
+    t0, cpu0 = time.perf_counter(), time.process_time()
     row: dict[str, Any] = trial_columns(trial, task.controller)
     try:
         ctx = _context(task)
@@ -112,7 +112,7 @@ def run_trial(task: TrialTask, trial: Trial) -> dict[str, Any]:
     except Exception as exc:  # a trial that fails is a row; the benchmark goes on
         log.warning("trial %s failed: %s", trial.trial_id, exc)
         row.update(status="error", error=f"{type(exc).__name__}: {' '.join(str(exc).split())[:400]}")
-    row.update(elapsed_s=time.perf_counter() - t0, worker=worker_name())
+    row.update(elapsed_s=time.perf_counter() - t0, cpu_s=time.process_time() - cpu0, worker=worker_name())
     return row
 
 

@@ -154,6 +154,7 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         path = replay_trial(out, args.view)
         print(f"trial {args.view} replayed into {path}; show it with: qpgait view {path}")
         return 0
+    _spec(args, src)  # bad options refused before anything is written or run
     out.mkdir(parents=True, exist_ok=True)
     run_dir = _source_run(args, out)
     spec = _spec(args, run_dir)

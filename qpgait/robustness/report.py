@@ -159,7 +159,12 @@ def markdown(summary: dict[str, Any], doc: dict[str, Any]) -> str:
                 imp = c["impulse_survived_N_s"]
                 mark = "" if c["complete"] else " (incomplete)"
                 cap = " (≥, the cap)" if c["dv_fallen_m_s"] is None and c["complete"] else ""
-                cells.append(f"{c['dv_survived_m_s']:.3f} ({imp:.2f}){cap}{mark}" if imp is not None else "")
+                if c["dv_survived_m_s"] == 0 and c["dv_fallen_m_s"] is not None:  # the smallest probe fell
+                    cells.append(f"< {c['dv_fallen_m_s']:.3f}{mark}")
+                else:
+                    cells.append(
+                        f"{c['dv_survived_m_s']:.3f} ({imp:.2f}){cap}{mark}" if imp is not None else ""
+                    )
             lines.append(f"| {d:g} | " + " | ".join(cells) + " |")
     t = summary.get("timing", {})
     if t.get("trial_mean_s") is not None:

@@ -336,7 +336,7 @@ def run_benchmark(
                 while todo := plan.todo(store.rows, set()):
                     for trial in todo:
                         record(trial, run_trial(task, trial))
-            else:
+            elif plan.todo(store.rows, set()):  # (a complete benchmark resumed: the report only)
                 _ray_init(ray, address, workers, verbose)
                 cpus = int(ray.cluster_resources().get("CPU", 1))
                 slots = (

@@ -315,4 +315,6 @@ def test_a_real_tiny_benchmark_on_paper24(short_run, tmp_path, capsys):
     assert cell["impulse_survived_N_s"] == pytest.approx(cell["dv_survived_m_s"] * doc["mass_kg"])
     assert main(["robustness", str(short_run), "--out", str(out), "--view", "push-d0-p0-0"]) == 0
     assert (out / "trials" / "push-d0-p0-0" / "sim.csv").is_file()
+    again = json.loads((out / "trials" / "push-d0-p0-0" / "sim.json").read_text())
+    assert again["upright"] is True  # the same seeded trial, the same outcome (0.1 m/s survived)
     assert "qpgait view" in capsys.readouterr().out

@@ -318,3 +318,18 @@ def test_a_real_tiny_benchmark_on_paper24(short_run, tmp_path, capsys):
     again = json.loads((out / "trials" / "push-d0-p0-0" / "sim.json").read_text())
     assert again["upright"] is True  # the same seeded trial, the same outcome (0.1 m/s survived)
     assert "qpgait view" in capsys.readouterr().out
+
+
+@pytest.mark.slow
+def test_trials_run_on_ray(short_run, tmp_path):
+    """The default driver: a local Ray with one worker runs the nominal trial and a push probe."""
+    pytest.importorskip("ray")
+    pytest.importorskip("pyarrow")
+    spec = runner_mod.BenchmarkSpec(
+        short_run, trials=0, timestep=5e-4, pushes=PushSettings(directions=1, phases=(0.25,), dv_max=0.1)
+    )
+    outcome = runner_mod.run_benchmark(spec, tmp_path / "ray", workers=1)
+    assert outcome.mode == "ray"
+    assert sorted(r["point_id"] for r in outcome.rows) == ["nominal", "push-d0-p0-0"]
+    assert all(r["status"] == "ok" and r["upright"] for r in outcome.rows)
+    assert outcome.searches[(0, 0)].survived == 0.1 and outcome.searches[(0, 0)].next() is None

@@ -11,7 +11,9 @@ with ``T`` the step period; step k lands its swing foot at ``m_{k+1} ± (w/2)`` 
 the trailing foot alongside (the closing half step), exactly as :func:`~qpgait.gait.plan_footsteps`
 does, so a constant command walked for n steps is the offline walk of n steps.
 
-Steps that have started are *committed*: a replan never changes them (nor their timing).
+Steps that have started are *committed*: a replan never changes them (nor their timing); only
+:meth:`RollingPlan.retarget` (a balance controller's step adjustment) moves the landing of the
+step under way.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from __future__ import annotations
 import logging
 import math
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -267,6 +269,29 @@ class RollingPlan:
             feet[swing] = target
             mid, theta, closed = mid_next, theta_next, closing
         self.version += 1
+
+    def retarget(self, foothold: Foothold) -> Step:
+        """Move the landing of the last committed step (the one under way) to ``foothold`` (its
+        swing side), the step's timing kept — a balance controller's step adjustment; the steps
+        not yet started are re-planned from it at the next :meth:`replan`. Returns the new step."""
+        index = self.n_committed - 1
+        if index < 0:
+            raise ParameterError("no step under way to retarget", field="foothold")
+        p = self.planned[index]
+        if foothold.side != p.step.swing:
+            raise ParameterError(
+                f"got a {foothold.side} foothold for step {index}, whose swing foot is {p.step.swing}",
+                field="foothold",
+            )
+        stance = p.step.stance_foot
+        step = replace(p.step, swing_to=foothold)
+        p.step = step
+        p.mid_after = 0.5 * np.array([foothold.x + stance.x, foothold.y + stance.y])
+        p.theta_after = mean_heading(foothold.yaw, stance.yaw)
+        self.feet[step.swing] = foothold
+        del self.planned[self.n_committed :]
+        self.version += 1
+        return step
 
     def consume_queue(self) -> None:
         """Drop the queued footholds that committed steps used."""

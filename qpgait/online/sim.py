@@ -45,16 +45,36 @@ from typing import Any
 
 import numpy as np
 
+from qpgait.control.controller import Controller, ControllerSettings, Reference
+from qpgait.control.estimator import MeasuredState
+from qpgait.control.step_adjust import StepAdjustSettings
 from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
 from qpgait.sim.feedforward import TickFeedforward
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
-from qpgait.sim.stabilizer import BalanceReference, DcmStabilizer, StabilizerSettings, measured_feet
+from qpgait.sim.stabilizer import StabilizerSettings
 
-__all__ = ["OnlineSimSettings", "TickFeedforward", "simulate_online"]
+__all__ = ["OnlineSimSettings", "Push", "TickFeedforward", "measured_state", "simulate_online"]
 
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
+
+@dataclass(frozen=True)
+class Push:
+    """A push on the base (pelvis): a constant world force [N] (3,) from ``t`` [s] (walker time)
+    for ``duration`` [s], applied at the base body's centre of mass."""
+
+    force: tuple[float, float, float]
+    t: float
+    duration: float = 0.1
+
+    def __post_init__(self) -> None:
+        f = tuple(float(v) for v in self.force)
+        if len(f) != 3 or not all(math.isfinite(v) for v in f):
+            raise InputError(f"got {self.force!r}; must be 3 finite numbers [N]", field="push.force")
+        object.__setattr__(self, "force", f)
+        check_numbers(self, non_negative=("t",), positive=("duration",))
+
 
 @dataclass(frozen=True)
 class OnlineSimSettings:
@@ -78,6 +98,10 @@ class OnlineSimSettings:
             feedforward); g by default, against 1–2 m/s² when walking.
         model: how the robot becomes a MuJoCo model (timestep, integrator, gains rule, friction).
         walker: the walker's settings (control period, mode); default: the scenario's.
+        stabilizer: the ankle strategy of the controller (``enabled=False``: open loop).
+        step_adjustment: the controller's step adjustment (off by default).
+        sole_polygon: the stabilizer's ZMP saturated at the soles in contact.
+        push: a push on the pelvis (:class:`Push`), or None.
     """
 
     settle: float = 0.5
@@ -92,6 +116,18 @@ class OnlineSimSettings:
     model: ModelSettings = field(default_factory=ModelSettings)
     walker: Any = None
     stabilizer: StabilizerSettings = field(default_factory=StabilizerSettings)
+    step_adjustment: StepAdjustSettings = field(default_factory=lambda: StepAdjustSettings(enabled=False))
+    sole_polygon: bool = True
+    push: Push | None = None
+
+    def controller_settings(self) -> ControllerSettings:
+        """The :class:`~qpgait.control.ControllerSettings` these settings make."""
+        return ControllerSettings(
+            stabilizer=self.stabilizer,
+            step_adjustment=self.step_adjustment,
+            feedforward=self.feedforward,
+            sole_polygon=self.sole_polygon,
+        )
 
     def __post_init__(self) -> None:
         check_numbers(self, non_negative=("settle", "hold", "after_fall"), positive=(
@@ -102,19 +138,6 @@ class OnlineSimSettings:
 # ----------------------------------------------------------------------------------- the loop
 class _FallenError(Exception):
     """Raised inside the command player to end the stream once a fall has been simulated."""
-
-
-@dataclass
-class _Ref:
-    """One tick's reference: time [s], q [rad], q̇ [rad/s], τ_ff [N·m] (or None), base pose, stance."""
-
-    t: float
-    q: np.ndarray
-    qd: np.ndarray
-    tau: np.ndarray | None
-    T_world_base: np.ndarray
-    stance: str
-    balance: BalanceReference | None = None
 
 
 class _Physics:
@@ -140,26 +163,35 @@ class _Physics:
         self.fall_reason = ""
         self.times_s: list[float] = []
         self.kp, self.kd = sim.gains.kp, sim.gains.kd
-        self.stabilizer = DcmStabilizer(sim.robot.mass, 9.81, settings.stabilizer)
+        self.controller: Controller | None = None  # set by simulate_online
+        self.push = settings.push
+        self._push_on = False
 
-    def balance_torques(self, r: _Ref) -> np.ndarray | None:
-        """The stabilizer's joint torques for the period starting now (None: nothing to add)."""
+    @property
+    def stabilizer(self):
+        return self.controller.stabilizer
+
+    def balance_torques(self, r: Reference) -> np.ndarray | None:
+        """The controller's feedback torques for the period starting now, from the measured
+        state (None: nothing to add)."""
         if r.balance is None or not self.stabilizer.settings.enabled:
             return None
-        mujoco, model, data, sim = self.mujoco, self.model, self.data, self.sim
-        mujoco.mj_subtreeVel(model, data)
-        feet, yaws = measured_feet(data, sim)
-        body = sim.base_body
-        return self.stabilizer.torques(
-            r.balance, data.subtree_com[body], data.subtree_linvel[body], feet, self.floor_z, yaws
-        )
+        return self.controller.feedback(measured_state(self.mujoco, self.sim, self.data, r.t), r)
 
-    def ctrl(self, r: _Ref, *, at_rest: bool = False) -> np.ndarray:
+    def apply_push(self, t: float) -> None:
+        """The push's force on the base at time t [s] (on during ``[t_push, t_push + duration)``)."""
+        p = self.push
+        on = p is not None and p.t - 1e-12 <= t < p.t + p.duration - 1e-12
+        if on != self._push_on:
+            self.data.xfrc_applied[self.sim.base_body, :3] = p.force if on else 0.0
+            self._push_on = on
+
+    def ctrl(self, r: Reference, *, at_rest: bool = False) -> np.ndarray:
         """Position-actuator input of a reference: ``q + (kd/kp) q̇ + τ_ff / kp``."""
         c = r.q.copy() if at_rest else r.q + r.qd * (self.kd / self.kp)
         return c if r.tau is None else c + r.tau / self.kp
 
-    def period(self, r0: _Ref, r1: _Ref, t0: float, n: int, *, hold: bool = False) -> None:
+    def period(self, r0: Reference, r1: Reference, t0: float, n: int, *, hold: bool = False) -> None:
         """``n`` physics steps from time ``t0`` [s], the servo input linear from ``r0``'s to
         ``r1``'s over ``n`` steps (``hold``: ``r0`` held, at rest)."""
         mujoco, model, data, rec, a = self.mujoco, self.model, self.data, self.rec, self.a
@@ -183,6 +215,7 @@ class _Physics:
             z_plan = z_plan / np.linalg.norm(z_plan)
             rec["base_plan"].append(p_plan)
             rec["z_plan"].append(z_plan)
+            self.apply_push(t)
             if every and i:
                 extra = self.balance_torques(r0)
             ctrl = (1 - alpha) * c0 + alpha * c1
@@ -222,6 +255,25 @@ class _Physics:
                 self.times_s.append(_clock() - w0)
                 raise _FallenError
         self.times_s.append(_clock() - w0)
+
+
+def measured_state(mujoco, sim: SimModel, data, t: float) -> MeasuredState:
+    """What a robot measures, from the MuJoCo state: the base orientation and gyro, the joints,
+    the vertical force under each foot (:class:`~qpgait.control.estimator.MeasuredState`)."""
+    a, d = sim.free_qpos_adr, sim.free_dof_adr
+    mujoco.mj_rnePostConstraint(sim.model, data)
+    force = {}
+    for side in SIDES:
+        body = int(sim.model.geom_bodyid[int(sim.model.geom(f"{side}_sole").id)])
+        force[side] = float(data.cfrc_ext[body][5])
+    return MeasuredState(
+        t,
+        data.qpos[a + 3 : a + 7].copy(),
+        data.qvel[d + 3 : d + 6].copy(),
+        data.qpos[sim.qpos_adr].copy(),
+        data.qvel[sim.dof_adr].copy(),
+        force,
+    )
 
 
 def _centre_of_pressure(mujoco, model, data, feet, sole_bits, floor_z):
@@ -277,13 +329,10 @@ def simulate_online(
 
     # at rest in the walker's standing posture, the base from its stance foot, the floor at the soles
     stance0 = walker._stance
-    ff = TickFeedforward(
-        robot,
-        walker.dt,
-        walker.plan.feet[stance0].T,
-        jump_acceleration=settings.jump_acceleration,
-        balance=settings.stabilizer.enabled,
+    controller = Controller(
+        walker, settings.controller_settings(), jump_acceleration=settings.jump_acceleration
     )
+    ff = controller.feedforward
     q0 = walker.q0.copy()
     data = mujoco.MjData(sim.model)
     sim.set_state(data, ff.base_pose(q0, stance0), q0)
@@ -291,12 +340,11 @@ def simulate_online(
     sim.set_floor_height(floor_z)
     mujoco.mj_forward(sim.model, data)
     phys = _Physics(mujoco, sim, settings, floor_z, data)
+    phys.controller = controller
 
-    refs: list[_Ref] = []
+    refs: list[Reference] = []
     outputs: list = []
-    prev = [(0.0, q0, stance0)]  # the tick whose reference the next push completes
-    T_b, qd, tau = ff.push(q0, stance0)
-    rest = _Ref(0.0, q0, qd, tau if settings.feedforward else None, T_b, stance0, ff.last_balance)
+    rest = controller.track_rest()
     n = int(round(settings.settle / h))
     if n:
         phys.period(rest, rest, -n * h, n, hold=True)
@@ -304,10 +352,7 @@ def simulate_online(
     def on_tick(o) -> None:
         """A tick's posture: completes the previous tick's reference, which ends a period."""
         outputs.append(o)
-        T_b, qd, tau = ff.push(o.q, o.stance)
-        t_p, q_p, s_p = prev[0]
-        refs.append(_Ref(t_p, q_p, qd, tau if settings.feedforward else None, T_b, s_p, ff.last_balance))
-        prev[0] = (o.t, o.q, o.stance)
+        refs.append(controller.track(o))
         if len(refs) > 1:
             r0, r1 = refs[-2], refs[-1]
             phys.period(r0, r1, r0.t, n_sub)
@@ -489,7 +534,7 @@ def _online_metrics(
                 "heading_error_vs_command_rad": float(yaw_sim - yaw_cmd),
             }
         )
-    out["stabilizer"] = phys.stabilizer.summary()
+    out.update(phys.controller.summary())
     both = [o.elapsed_s + f for o, f in zip(outputs, ff.times_s[-len(outputs) :])] if outputs else []
     out["timing"] = {
         "walker_tick": latency_stats([o.elapsed_s for o in outputs]),

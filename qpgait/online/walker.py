@@ -266,6 +266,9 @@ class Walker:
         self._fade: tuple | None = None  # the start's CoM fade-in (see _fade_in)
         self._idle_stance = "left" if params.first_swing == "right" else "right"
         self._swing_plans: dict[tuple, SwingPlan] = {}
+        # step adjustment (retarget_landing): step index → (old swing plan, t0, t1, offset at t0,
+        # offset at t1)
+        self._landing_fix: dict[int, tuple] = {}
         self._rel_cache: dict[int, tuple] = {}
         # IK state
         self.i = 0
@@ -392,6 +395,71 @@ class Walker:
                 raise InputError(f"got {f!r}; must be a Foothold", field="footholds")
             self.plan.queue.append(f)
         self._dirty = True
+
+    #: the shortest time left to a touchdown for the step under way to be retargeted [s]
+    RETARGET_MIN_S = 0.08
+
+    def adjustable_step(self) -> tuple | None:
+        """The step :meth:`retarget_landing` would change, ``(step, "current" | "next", t0)``
+        with ``t0`` the plan time [s] from which the step under way's swing can still change
+        (None: no walk)."""
+        plan = self.plan
+        if not plan.walking or not plan.planned:
+            return None
+        t0 = (self._next_knot + 1) * self._h if self.settings.mode == "knots" else self.t + self.dt
+        n = plan.n_committed
+        if n > 0:
+            step = plan.planned[n - 1].step
+            t0 = max(t0, step.t_liftoff)  # (the foot moves in the air only)
+            if t0 <= step.t_touchdown - self.RETARGET_MIN_S:
+                return step, "current", t0
+        if n < len(plan.planned):
+            return plan.planned[n].step, "next", t0
+        return None
+
+    def retarget_landing(self, foothold: Foothold) -> str | None:
+        """Step adjustment: land the next swing of ``foothold``'s side there instead.
+
+        The step under way (:meth:`adjustable_step`), if that foot swings in it and its
+        touchdown is at least :attr:`RETARGET_MIN_S` after the first plan time not yet given
+        targets and its lift-off (in ``knots`` mode the plan runs :attr:`lead_s` ahead): its
+        swing sole's path is the old one plus an offset blended from what it was to the new
+        landing's by a quintic smoothstep from that time to the touchdown (C²; the knots
+        already solved are kept), the ZMP reference and the steps after it re-planned.
+        Otherwise the next step not yet started, if that foot swings in it (as a queued
+        foothold; a footstep queue given before is replaced). Returns ``"current"``, ``"next"``
+        or None (nothing changed: that foot does not swing next)."""
+        if not isinstance(foothold, Foothold):
+            raise InputError(f"got {foothold!r}; must be a Foothold", field="foothold")
+        which = self.adjustable_step()
+        if which is None or which[0].swing != foothold.side:
+            return None
+        step, kind, t0 = which
+        if kind == "current":
+            old = self._landing_fix.get(step.index)
+            sp = old[0] if old is not None else self._swing_plan(step)
+            x0, y0, a0 = sp.step.swing_to.in_frame_of(step.stance_foot)
+            x1, y1, a1 = foothold.in_frame_of(step.stance_foot)
+            c_now = self._landing_offset(step.index, t0)
+            self._landing_fix = {
+                step.index: (sp, t0, step.t_touchdown, c_now, np.array([x1 - x0, y1 - y0, a1 - a0]))
+            }
+            self.plan.retarget(foothold)
+        else:
+            self.plan.queue.clear()
+            self.plan.queue.append(foothold)
+        self._dirty = True
+        return kind
+
+    def _landing_offset(self, index: int, t: float) -> np.ndarray:
+        """The step adjustment's offset of the swing sole at plan time t [s]: (x, y, yaw) in the
+        stance frame [m, m, rad] (zero for a step never retargeted)."""
+        fix = self._landing_fix.get(index)
+        if fix is None:
+            return np.zeros(3)
+        _, t0, t1, c0, c1 = fix
+        s = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
+        return c0 + (c1 - c0) * (s * s * s * (10.0 + s * (-15.0 + 6.0 * s)))
 
     def start(self) -> None:
         """Walk off (the first step after the gait's ``start_standing``); no-op while walking."""
@@ -618,8 +686,16 @@ class Walker:
             index = -1
         else:
             index = step.index
-            sp = self._swing_plan(step)
-            rel = self._relative(step, sp, t) if phase == "step" else sp.hold_state(phase == "end")
+            fix = self._landing_fix.get(index)
+            if fix is not None and phase == "step":  # a retargeted landing: the old path + offset
+                rel = np.array(self._relative(fix[0].step, fix[0], t), dtype=float)
+                d = self._landing_offset(index, t)
+                rel[0] += d[0]
+                rel[1] += d[1]
+                rel[3] += d[2]
+            else:
+                sp = self._swing_plan(step)
+                rel = self._relative(step, sp, t) if phase == "step" else sp.hold_state(phase == "end")
         if stance != self._stance:
             self._switch_stance(stance, foot)
         # as knot_targets (walk.loop) on the knot (T_ws T_ss, CoM, heading): the products that

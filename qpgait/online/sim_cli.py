@@ -11,6 +11,7 @@ Writes ``sim.json``, ``sim.csv``, ``sim.png`` as the offline replay. Exit status
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from qpgait.errors import InputError
@@ -50,12 +51,27 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
         help="with --online: no balance stabilizer (DCM feedback on the contact moments): the "
         "walker's motion replayed open loop",
     )
+    parser.add_argument(
+        "--controller",
+        choices=("open", "ankle", "step"),
+        default=None,
+        help="with --online: the closed-loop controller (qpgait.control; docs/control.md): open (no "
+        "feedback), ankle (DCM stabilizer, ZMP bounded by the soles), step (and step adjustment; "
+        "the walker in tick mode unless --mode). Default: the stabilizer as before (ZMP shift <= 30 mm)",
+    )
+    parser.add_argument(
+        "--push",
+        metavar="FX,FY,T[,DURATION]",
+        default=None,
+        help="with --online: push the pelvis with a horizontal world force (FX, FY) [N] from walker "
+        "time T [s] for DURATION [s] (default 0.1)",
+    )
     offline = parser.get_default("func")
 
     def dispatch(args: argparse.Namespace) -> int:
         if args.online:
             return cmd_simulate_online(args)
-        for name in ("commands", "mode"):
+        for name in ("commands", "mode", "controller", "push"):
             if getattr(args, name) is not None:
                 raise InputError(f"--{name} needs --online", field=f"--{name}")
         if args.no_stabilizer:
@@ -79,12 +95,52 @@ def _settings(args: argparse.Namespace):
         from qpgait.sim.stabilizer import StabilizerSettings
 
         settings = replace(settings, stabilizer=StabilizerSettings(enabled=False))
-    if getattr(args, "mode", None) is not None:
+    controller = getattr(args, "controller", None)
+    if controller is not None:
+        from qpgait.control import ControllerSettings
+
+        if args.no_stabilizer or args.stabilizer:
+            raise InputError("--controller and --(no-)stabilizer: give one", field="--controller")
+        c = ControllerSettings.named(controller)
+        settings = replace(settings, stabilizer=c.stabilizer, step_adjustment=c.step_adjustment)
+    mode = getattr(args, "mode", None)
+    if mode is None and controller == "step":
+        mode = "tick"  # a landing can change until 80 ms before its touchdown (knots: 180 ms lead)
+    if mode is not None:
         from qpgait.online import WalkerSettings
 
-        settings = replace(settings, walker=WalkerSettings(mode=args.mode))
+        settings = replace(settings, walker=WalkerSettings(mode=mode))
+    if getattr(args, "push", None) is not None:
+        settings = replace(settings, push=_push(args.push))
     changes = {k: getattr(args, k) for k in ("settle", "hold") if getattr(args, k) is not None}
     return replace(settings, **changes) if changes else settings
+
+
+def _push(text: str):
+    """``FX,FY,T[,DURATION]`` → a :class:`~qpgait.online.sim.Push` (one line on bad input)."""
+    from qpgait.online.sim import Push
+
+    try:
+        v = [float(x) for x in text.split(",")]
+    except ValueError:
+        v = []
+    bad = len(v) not in (3, 4) or not all(math.isfinite(x) for x in v)
+    if bad or v[2] < 0 or (len(v) == 4 and v[3] <= 0):
+        raise InputError(
+            f"got {text!r}; must be FX,FY,T[,DURATION]: a force [N], a time >= 0 [s], a duration > 0 [s]",
+            field="--push",
+        )
+    return Push((v[0], v[1], 0.0), v[2], v[3] if len(v) == 4 else 0.1)
+
+
+def _moved(online: dict) -> str:
+    """``"2 landings moved by the step adjustment (largest 45 mm)"``, or empty."""
+    adj = online.get("step_adjustment") or {}
+    n = adj.get("landings_moved") or 0
+    if not n:
+        return ""
+    largest = 1e3 * adj["largest_move_m"]
+    return f"{n} landing{'s' if n > 1 else ''} moved by the step adjustment (largest {largest:.0f} mm)"
 
 
 def verdict_line(metrics: dict, out: Path) -> str:
@@ -110,7 +166,7 @@ def verdict_line(metrics: dict, out: Path) -> str:
         else ""
     )
     parts = [f"{o['steps']} steps", walk, f"lateral drift {1e3 * m['lateral_drift_m']:+.1f} mm", turn,
-             f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm", ik_miss(o)]  # fmt: skip
+             f"foot slip {1e3 * m['foot_slip_max_m']:.1f} mm", ik_miss(o), _moved(o)]  # fmt: skip
     return (
         f"{head}: {m['robot']} online in MuJoCo {m['versions']['mujoco']}: "
         f"{', '.join(p for p in parts if p)}; {cost + '; ' if cost else ''}results in {out}"

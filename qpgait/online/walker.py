@@ -444,7 +444,8 @@ class Walker:
             self._landing_fix = {
                 step.index: (sp, t0, step.t_touchdown, c_now, np.array([x1 - x0, y1 - y0, a1 - a0]))
             }
-            self.plan.retarget(foothold)
+            new = self.plan.retarget(foothold)
+            self.log_steps = [(t, new if s.index == new.index else s) for t, s in self.log_steps]
         else:
             self.plan.queue.clear()
             self.plan.queue.append(foothold)

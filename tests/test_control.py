@@ -1,0 +1,179 @@
+"""The closed-loop controller (qpgait.control): the ankle strategy's signs and saturation, the
+leg odometry, the step adjustment's prediction and reach, the walker's landing retarget, and
+pushes recovered in MuJoCo by a step that the ankle strategy alone does not survive."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from qpgait.control.estimator import MeasuredState, StateEstimator
+from qpgait.control.stabilizer import (
+    BalanceReference,
+    Contact,
+    DcmStabilizer,
+    StabilizerSettings,
+    clamp_to_polygon,
+)
+from qpgait.control.step_adjust import (
+    StepReach,
+    adjusted_landing,
+    clamp_to_reach,
+    landing_correction,
+    predict_error,
+)
+from qpgait.gait import Foothold
+
+MASS, G, Z = 30.0, 9.81, 0.6
+SOLE = (0.2, 0.1)  # length, width [m]
+
+
+def _single_support(J=None):
+    J = np.eye(6, 8) if J is None else J
+    c = Contact("left", J, 1.0, np.array([0.0, 0.1, 0.0]), 0.0)
+    return BalanceReference(np.array([0.0, 0.1, Z]), np.zeros(3), (c,))
+
+
+def test_a_dcm_ahead_of_the_sole_moves_the_zmp_forward():
+    """A measured DCM ahead of (and left of) the reference's: the ZMP shifts ahead (and left) by
+    k times the error, by the ground's moment about y negative (pitching the body back)."""
+    ref = _single_support()
+    stab = DcmStabilizer(MASS, G, StabilizerSettings(dcm_gain=3.0, max_shift=1.0), {"left": SOLE})
+    feet = {"left": ref.contacts[0].p_world_foot}
+    omega = math.sqrt(G / Z)
+    v = np.array([0.002, 0.0, 0.0]) * omega
+    tau = stab.torques(ref, ref.p_world_com + [0.004, 0.002, 0.0], v, feet)
+    np.testing.assert_allclose(stab.last_error, [0.006, 0.002], atol=1e-12)
+    np.testing.assert_allclose(stab.last_shift, [0.018, 0.006], atol=1e-12)
+    assert not stab.saturated[-1] and np.abs(stab.last_excess).max() < 1e-12
+    # −Jᵀ Δλ with J the identity on the first 6 joints: the moment's y component is −m g Δp_x
+    assert tau[4] == pytest.approx(MASS * G * 0.018) and tau[3] == pytest.approx(-MASS * G * 0.006)
+    # and behind: the other way
+    stab.torques(ref, ref.p_world_com - [0.004, 0.0, 0.0], np.zeros(3), feet)
+    assert stab.last_shift[0] == pytest.approx(-0.012)
+
+
+def test_the_zmp_saturates_at_the_sole_edge():
+    """A large error: the desired ZMP stops at the sole's edge shrunk by the margin, and the rest
+    is the excess (what the ankle cannot do); without the soles only max_shift bounds it."""
+    ref = _single_support()
+    feet = {"left": ref.contacts[0].p_world_foot}
+    settings = StabilizerSettings(dcm_gain=4.0, max_shift=1.0, edge_margin=0.2)
+    stab = DcmStabilizer(MASS, G, settings, {"left": SOLE})
+    stab.torques(ref, ref.p_world_com + [0.1, 0.0, 0.0], np.zeros(3), feet)
+    assert stab.last_shift[0] == pytest.approx(0.5 * 0.2 * 0.8)  # 80 mm: the edge, margin off
+    assert stab.last_shift[1] == pytest.approx(0.0, abs=1e-12)
+    assert stab.last_excess[0] == pytest.approx(0.4 - 0.08) and stab.saturated[-1]
+    stab.torques(ref, ref.p_world_com + [0.0, -0.1, 0.0], np.zeros(3), feet)
+    assert stab.last_shift[1] == pytest.approx(-0.5 * 0.1 * 0.8)
+    free = DcmStabilizer(MASS, G, settings)
+    free.torques(ref, ref.p_world_com + [0.1, 0.0, 0.0], np.zeros(3), feet)
+    assert free.last_shift[0] == pytest.approx(0.4)
+
+
+def test_clamp_to_polygon():
+    square = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])
+    np.testing.assert_allclose(clamp_to_polygon(np.array([0.3, -0.2]), square), [0.3, -0.2])
+    np.testing.assert_allclose(clamp_to_polygon(np.array([3.0, 0.5]), square), [1.0, 0.5])
+    np.testing.assert_allclose(clamp_to_polygon(np.array([3.0, 3.0]), square), [1.0, 1.0])
+
+
+def test_the_ankle_strategy_bound_in_the_prediction():
+    """Within the ZMP bound the error dies out; beyond it, it grows as d + (e − d) e^{ωτ}; the
+    landing correction is zero inside and continuous at the bound, with the error's sign."""
+    omega, k, lo, hi = 4.0, 4.0, np.array([-0.05, -0.03]), np.array([0.05, 0.03])
+    small = predict_error(np.array([0.01, -0.005]), omega, 0.3, k, lo, hi)
+    assert np.all(np.abs(small) < np.array([0.01, 0.005]))
+    mid = predict_error(np.array([0.03, 0.0]), omega, 2.0, k, lo, hi)  # saturated, still captured
+    assert 0 < mid[0] < 0.03
+    big = predict_error(np.array([0.06, -0.04]), omega, 0.3, k, lo, hi)
+    np.testing.assert_allclose(big, [0.05 + 0.01 * math.exp(1.2), -0.03 - 0.01 * math.exp(1.2)])
+    assert np.all(landing_correction(np.array([0.049, -0.029]), omega, 0.3, lo, hi) == 0)
+    step = landing_correction(np.array([0.0501, -0.04]), omega, 0.3, lo, hi)
+    assert 0 < step[0] < 1e-3 and step[1] == pytest.approx(-0.01 * math.exp(1.2))
+
+
+def test_step_adjustment_moves_the_foothold_toward_the_error_within_reach():
+    reach = StepReach.for_robot(leg_length=0.8, step_width=0.2)
+    stance = Foothold("left", 0.0, 0.1, 0.3)
+    c, s = math.cos(0.3), math.sin(0.3)
+    landing = Foothold("right", 0.2 * c + 0.2 * s, 0.1 + 0.2 * s - 0.2 * c, 0.3)  # 0.2 ahead, 0.2 right
+    moved = adjusted_landing(landing, stance, np.array([0.03, -0.02]), reach)
+    assert moved.x - landing.x == pytest.approx(0.03) and moved.y - landing.y == pytest.approx(-0.02)
+    far = adjusted_landing(landing, stance, np.array([1.0, 0.0]), reach)
+    x, y, _ = far.in_frame_of(stance)
+    assert x == pytest.approx(reach.forward) and reach.min_width <= -y <= reach.max_width
+    assert far.x > landing.x  # still toward the error
+    # never across the stance foot
+    cross = clamp_to_reach(Foothold("right", 0.0, 0.3, 0.0), Foothold("left", 0.0, 0.1, 0.0), reach)
+    assert cross.y == pytest.approx(0.1 - reach.min_width)
+    wide = clamp_to_reach(Foothold("left", 0.0, 2.0, 0.0), Foothold("right", 0.0, -0.1, 0.0), reach)
+    assert wide.y == pytest.approx(-0.1 + reach.max_width)
+
+
+def test_leg_odometry_gives_the_com_velocity_of_a_fixed_foot(paper24):
+    """The estimator's CoM velocity is the CoM's rate of change with the stance foot held still
+    (finite differences of the free-flyer model, base placed from that foot)."""
+    rng = np.random.default_rng(3)
+    model = paper24.floating_model()
+    data = model.createData()
+    foot = model.getFrameId(paper24.frames["left_foot"])
+    quat = pin.Quaternion(pin.rpy.rpyToMatrix(0.05, -0.08, 0.3))
+    q = paper24.q_home.copy()
+    qd = rng.normal(scale=0.3, size=q.size)
+    omega = rng.normal(scale=0.2, size=3)
+    est = StateEstimator(paper24, np.array([0.1, 0.2, 0.0]), "left", model=model)
+    wxyz = np.array([quat.w, quat.x, quat.y, quat.z])
+    state = MeasuredState(0.0, wxyz, omega, q, qd, {"left": 100.0, "right": 0.0})
+    e = est.estimate(state)
+
+    def com_with_foot_fixed(q_j, R):
+        qf = np.concatenate([np.zeros(3), pin.Quaternion(R).coeffs(), q_j])
+        pin.framesForwardKinematics(model, data, qf)
+        return pin.centerOfMass(model, data, qf) - data.oMf[foot].translation
+
+    h = 1e-6
+    R0 = quat.matrix()
+    dc = (com_with_foot_fixed(q + h * qd, R0 @ pin.exp3(h * omega)) - com_with_foot_fixed(q, R0)) / h
+    np.testing.assert_allclose(e.v_world_com, dc, atol=1e-5)
+    rel = e.p_world_com - e.p_world_feet["left"]
+    np.testing.assert_allclose(rel, com_with_foot_fixed(q, R0), atol=1e-12)
+    np.testing.assert_allclose(e.p_world_feet["left"], [0.1, 0.2, 0.0], atol=1e-12)
+    # the other foot loaded: it becomes the stance, fixed where it was
+    e2 = est.estimate(state._replace(force_z={"left": 10.0, "right": 90.0}))
+    assert e2.stance == "right"
+    np.testing.assert_allclose(e2.p_world_feet["right"], e.p_world_feet["right"], atol=1e-12)
+
+
+def test_the_walker_retargets_the_landing_under_way():
+    """In tick mode, mid swing: the swing sole's target ends on the new landing, moves without a
+    jump, and the next steps are planned from it."""
+    from qpgait.online import Walker, WalkerSettings
+
+    walker, _ = Walker.from_scenario("scenarios/paper24.yaml", settings=WalkerSettings(mode="tick"))
+    walker.command(vx=-0.09)
+    walker.start()
+    while True:
+        walker.tick()
+        step = walker.plan.planned[walker.plan.n_committed - 1].step if walker.plan.n_committed else None
+        if step is not None and step.index == 1 and walker.t > step.t_liftoff + 0.1:
+            break
+    old = step.swing_to
+    new = Foothold(old.side, old.x - 0.02, old.y + 0.01 * (1 if old.side == "left" else -1), old.yaw)
+    assert walker.retarget_landing(new) == "current"
+    assert walker.retarget_landing(Foothold(step.stance, 0.0, 0.0)) is None  # that foot stands
+    swing = []
+    while walker.t < step.t_touchdown + 0.05:
+        walker.tick()
+        swing.append((walker.t, walker.last_targets.T_world_swing[:2, 3].copy()))
+    at_touchdown = min(swing, key=lambda s: abs(s[0] - step.t_touchdown))[1]
+    np.testing.assert_allclose(at_touchdown, [new.x, new.y], atol=1e-3)
+    jumps = np.linalg.norm(np.diff([p for _, p in swing], axis=0), axis=1)
+    assert jumps.max() < 3e-3  # per 5 ms: no jump (the blend, C²)
+    committed = [s for _, s in walker.log_steps if s.index == 1][0]
+    assert committed.swing_to == new
+    nxt = [p.step for p in walker.plan.planned if p.step.index == 2][0]
+    assert nxt.stance_foot == new

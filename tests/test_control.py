@@ -177,3 +177,22 @@ def test_the_walker_retargets_the_landing_under_way():
     assert committed.swing_to == new
     nxt = [p.step for p in walker.plan.planned if p.step.index == 2][0]
     assert nxt.stance_foot == new
+
+
+def test_cli_bad_controller_options_are_one_line(tmp_path, capsys):
+    from qpgait.cli import main
+
+    cmd = tmp_path / "cmd.yaml"
+    cmd.write_text("events:\n  - {t: 0.0, start: true, vx: 0.09}\n  - {t: 1.2, stop: true}\n")
+    online = ["simulate", "--online", "scenarios/paper24.yaml", "--commands", str(cmd)]
+    for bad in (
+        [*online, "--push", "10,0"],  # no time
+        [*online, "--push", "10,0,1,-0.1"],  # a negative duration
+        [*online, "--push", "a,b,c"],
+        [*online, "--controller", "step", "--no-stabilizer"],
+        ["simulate", str(tmp_path), "--controller", "step"],  # an --online option
+        ["simulate", str(tmp_path), "--push", "1,0,1"],
+    ):
+        assert main([*bad, "--out", str(tmp_path / "bad")]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("qpgait: error:") and err.count("\n") == 1

@@ -196,3 +196,20 @@ def test_cli_bad_controller_options_are_one_line(tmp_path, capsys):
         assert main([*bad, "--out", str(tmp_path / "bad")]) == 2
         err = capsys.readouterr().err
         assert err.startswith("qpgait: error:") and err.count("\n") == 1
+
+
+@pytest.mark.slow
+def test_a_push_is_recovered_with_a_moved_landing_on_paper24():
+    """paper24, a 20 N pelvis push for 0.1 s mid swing along the walk (−x), the largest the ankle
+    strategy survives too (docs/control.md): the step adjustment moves the swing foot's landing
+    along the push, within reach, and the walk goes on upright to its stop; 22.5 N, beyond the
+    ankle's sole edge, still moves the landing the push's way (and falls, with or without it)."""
+    from qpgait.control.trial import run_walk
+    from qpgait.online.sim import Push
+
+    step = run_walk("scenarios/paper24.yaml", None, "step", Push((-20.0, 0.0, 0.0), 2.2, 0.1))
+    assert step.survived and step.landings_moved >= 1
+    _, dx, dy = step.moves[0]  # the first landing moved: along the push, within the reach
+    assert -(0.35 * 0.281 + 0.05) - 1e-6 <= dx < -0.02 and abs(dy) < abs(dx)
+    harder = run_walk("scenarios/paper24.yaml", None, "step", Push((-22.5, 0.0, 0.0), 2.2, 0.1))
+    assert harder.moves[0][1] < -0.02

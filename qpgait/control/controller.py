@@ -165,6 +165,7 @@ class Controller:
         self.min_change = adj.min_change if adj.min_change is not None else adj.min_change_per_leg * leg
         self.adjustments: list[tuple] = []
         self._planned: dict[int, object] = {}  # step index → its landing before any adjustment
+        self._moves: dict[int, tuple] = {}  # step index → (t [s], dx, dy [m]) of its last move
         self.last_estimate: Estimate | None = None
         self._pending: tuple[float, np.ndarray, str] | None = None  # the tick push() completes next
         self._refs: list[Reference] = []
@@ -256,7 +257,8 @@ class Controller:
         if done is not None:
             move = math.hypot(landing.x - planned.x, landing.y - planned.y)
             self.adjustments.append((t, step.index, done, landing, move))
-            log.info("t = %.3f s: step %d (%s) lands at (%.3f, %.3f) m, %+.3f %+.3f m from the plan's",
+            self._moves[step.index] = (t, landing.x - planned.x, landing.y - planned.y)
+            log.debug("t = %.3f s: step %d (%s) lands at (%.3f, %.3f) m, %+.3f %+.3f m from the plan's",
                      t, step.index, done, landing.x, landing.y, landing.x - planned.x,
                      landing.y - planned.y)  # fmt: skip
 
@@ -285,5 +287,7 @@ class Controller:
             "landings_moved": len({a[1] for a in self.adjustments}),
             "retargets": len(self.adjustments),
             "largest_move_m": max((a[4] for a in self.adjustments), default=None),
+            "moves": [{"step": i, "t_s": m[0], "dx_m": m[1], "dy_m": m[2]}
+                      for i, m in sorted(self._moves.items())],
         }  # fmt: skip
         return out

@@ -31,6 +31,7 @@ class WalkOutcome:
         landings_moved: steps whose landing the step adjustment moved.
         largest_move: the largest landing move [m] (None: none).
         saturated_fraction: fraction of the control periods whose ZMP shift the soles cut off.
+        moves: per step moved, its landing's final move from the plan: ``(step, dx [m], dy [m])``.
         metrics: the simulation's full ``sim.json`` metrics.
     """
 
@@ -41,6 +42,7 @@ class WalkOutcome:
     landings_moved: int
     largest_move: float | None
     saturated_fraction: float | None
+    moves: tuple[tuple[int, float, float], ...]
     metrics: dict[str, Any]
 
 
@@ -110,6 +112,7 @@ def run_walk(
         landings_moved=int(adj.get("landings_moved", 0)),
         largest_move=adj.get("largest_move_m"),
         saturated_fraction=o.get("stabilizer", {}).get("saturated_fraction"),
+        moves=tuple((m["step"], m["dx_m"], m["dy_m"]) for m in adj.get("moves", [])),
         metrics=m,
     )
 

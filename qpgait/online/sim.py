@@ -20,11 +20,14 @@ of :func:`qpgait.sim.build_sim_model` with the walker's joint targets:
   pinocchio's RNEA, and the contact wrenches of the soles on the floor balancing the base's six
   equations (split by the multibody ZMP in double support). The joint torques that remain are
   the feedforward.
-* **Stabilizer** (:mod:`qpgait.sim.stabilizer`, on by default; ``--no-stabilizer`` for the
-  open loop): once per control period the measured divergent component of motion (CoM from the
-  physics), relative to the soles in contact, is compared with the reference's and the ZMP moved
-  by ``k`` times the error through the contact moments — joint torques ``−Jᵀ Δλ`` added to the
-  feedforward. Nothing goes back to the walker: its plan is the same with or without.
+* **Feedback** (:class:`qpgait.control.Controller`, its stabilizer on by default;
+  ``--no-stabilizer`` for the open loop): once per control period the MuJoCo state becomes what
+  a robot measures (:func:`measured_state`: base orientation and gyro, joints, foot forces), the
+  controller's leg odometry estimates the divergent component of motion relative to the soles
+  in contact, and the ZMP is moved by ``k`` times its error to the reference's, inside the soles,
+  through the contact moments — joint torques ``−Jᵀ Δλ`` added to the feedforward. With the step
+  adjustment (``step_adjustment``) it also moves the landing of the step under way through the
+  walker's replanning (:meth:`~qpgait.online.Walker.retarget_landing`). ``push`` pushes the pelvis.
 
 The result is a :class:`qpgait.sim.SimResult` with the offline replay's measures (upright or
 fallen, distance and heading against the walker's footholds, drift, slip, centre of pressure,

@@ -217,15 +217,17 @@ def test_a_push_is_recovered_with_a_moved_landing_on_paper24():
 
 @pytest.mark.slow
 def test_talos_recovers_a_push_by_a_step_that_it_does_not_survive_without():
-    """Talos, 400 N on the pelvis for 0.1 s against the walk (−x) mid swing (docs/control.md: the
+    """Talos, 375 N on the pelvis for 0.1 s against the walk (−x) mid swing (docs/control.md: the
     ankle strategy survives 325 N, with the step adjustment 400 N): without the step adjustment
-    it falls; with it a landing moves back, along the push, and it walks on to its stop."""
+    it falls; with it the landing under way moves back, along the push (to the reach: 430 mm), and
+    it walks on to its stop."""
     from qpgait.control.trial import run_walk
     from qpgait.online.sim import Push
 
-    push = Push((-400.0, 0.0, 0.0), 3.2, 0.1)
+    push = Push((-375.0, 0.0, 0.0), 3.2, 0.1)
     ankle = run_walk("scenarios/talos_walk.yaml", None, "ankle", push)
     assert not ankle.survived
     step = run_walk("scenarios/talos_walk.yaml", None, "step", push)
     assert step.survived and step.landings_moved >= 1
-    assert min(dx for _, dx, _ in step.moves) < -0.02
+    index, dx, dy = step.moves[0]
+    assert index == 2 and -0.44 < dx < -0.2 and abs(dy) < 0.01  # the step under way at the push

@@ -20,7 +20,8 @@ LAYERS: tuple[frozenset[str], ...] = (
     frozenset({"ik"}),
     frozenset({"peers"}),
     frozenset({"walk", "dynamics"}),
-    frozenset({"scenario", "report", "viewer", "sim", "online", "sweep"}),
+    frozenset({"scenario", "report", "viewer", "sim", "online", "sweep", "control"}),
+    frozenset({"robustness"}),
     frozenset({"cli", "__main__", "__init__"}),
 )
 RANK = {name: i for i, layer in enumerate(LAYERS) for name in layer}

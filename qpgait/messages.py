@@ -57,9 +57,14 @@ def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
     return None
 
 
+_PLAIN_KEY = re.compile(r"^[A-Za-z0-9_.:+-]+$")
+
+
 def _fmt_loc(loc: tuple) -> str:
     out = ""
     for part in loc:
+        if not isinstance(part, int) and not _PLAIN_KEY.match(str(part)):
+            part = repr(str(part))  # a key with spaces, newlines or quotes: shown as typed, on one line
         out += f"[{part}]" if isinstance(part, int) else (f".{part}" if out else str(part))
     return out or "<document>"
 

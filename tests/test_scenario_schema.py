@@ -118,7 +118,7 @@ def test_missing_file(tmp_path, capsys):
 @pytest.mark.parametrize(
     "args, words",
     [
-        (["--tolerance-mm", "-1"], ["tolerance_mm", "-1", "> 0"]),
+        (["--tolerance-mm", "-1"], ["tolerance_mm", "-1", "[1e-06, 1000] mm"]),
         (["--tolerance-mm", "nan"], ["tolerance_mm", "nan"]),
         (["--jacobian", "floating"], ["jacobian", "fjacobian", "conventional"]),
         (["--solver", "nosuch"], ["solver", "nosuch", "available"]),

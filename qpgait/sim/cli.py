@@ -57,6 +57,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         default=None,
         help=f"simulation step [s] (0.00025; {TIMESTEP_RANGE[0]:g} to {TIMESTEP_RANGE[1]:g})",
     )
+    p.add_argument(
+        "--stiffness-bound",
+        type=float,
+        metavar="K",
+        default=None,
+        help="cap every servo's stiffness at K x mass x leg length [N m/rad per kg m] (e.g. 200), "
+        "with kd = 20 ms x kp (softer position servos than the default gains rule)",
+    )
     p.add_argument("--no-figures", action="store_true", help="do not draw sim.png")
     p.add_argument(
         "--no-feedforward",
@@ -80,7 +88,10 @@ def _settings(args: argparse.Namespace):
 
     from qpgait.sim import ModelSettings, SimSettings
 
-    model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
+    model_changes = {
+        k: getattr(args, k) for k in ("timestep", "stiffness_bound") if getattr(args, k, None) is not None
+    }
+    model = ModelSettings(**model_changes)
     settings = SimSettings(model=model, feedforward=not getattr(args, "no_feedforward", False))
     if getattr(args, "stabilizer", False):
         from qpgait.sim.stabilizer import StabilizerSettings

@@ -120,12 +120,18 @@ def servo_gains(robot: Robot, settings: ModelSettings) -> ServoGains:
     (all but ``discrete``) a servo is stable only while ``ω_n · timestep`` stays small on the
     lightest inertia it drives (a swing foot on the ankle servo), so there joint armature
     ``a = max(0, kp (timestep / stability)² − I_min)`` is added; ``discrete`` needs none.
+
+    With ``settings.stiffness_bound`` set, ``kp`` is then capped at ``stiffness_bound · mass ·
+    leg_length`` and ``kd = damping_time · kp`` on every joint (a softer position-servo robot).
     """
     inertia, inertia_min, gravity = joint_loads(robot)
     friction = np.nan_to_num(np.abs(np.array(robot.model.friction, dtype=float)))
     omega = settings.bandwidth_ratio * np.sqrt(settings.gravity / robot.leg_length)
     kp = np.maximum(inertia * omega**2, (gravity + friction) / settings.gravity_deflection)
     kd = 2.0 * settings.damping_ratio * np.sqrt(kp * inertia)
+    if settings.stiffness_bound is not None:
+        kp = np.minimum(kp, settings.stiffness_bound * robot.mass * robot.leg_length)
+        kd = settings.damping_time * kp
     if settings.integrator == "discrete":  # implicit in position: stable at any stiffness
         armature = np.zeros_like(kp)
     else:

@@ -107,6 +107,11 @@ class ModelSettings:
         sole_thickness_per_leg: sole box thickness per metre of leg [m/m] (only its bottom face
             touches the floor).
         gravity: gravity [m/s²] (along −z).
+        stiffness_bound: None (the default), or a cap on every servo's stiffness per kilogram of
+            robot and metre of leg [N·m/rad per kg·m]: ``kp ≤ stiffness_bound · mass ·
+            leg_length``, and then ``kd = damping_time · kp`` on every joint (a position-servo robot
+            of modest stiffness; ``qpgait simulate --stiffness-bound 200``).
+        damping_time: the servos' damping time constant ``kd / kp`` [s] under ``stiffness_bound``.
     """
 
     timestep: float = 2.5e-4
@@ -119,6 +124,8 @@ class ModelSettings:
     contact_timeconst: float | None = None
     sole_thickness_per_leg: float = 0.02
     gravity: float = 9.81
+    stiffness_bound: float | None = None
+    damping_time: float = 0.02
 
     def __post_init__(self) -> None:
         lo, hi = TIMESTEP_RANGE
@@ -131,7 +138,13 @@ class ModelSettings:
             )
         check_numbers(self, positive=(
             "bandwidth_ratio", "damping_ratio", "gravity_deflection", "stability", "friction", "gravity",
+            "damping_time",
         ))  # fmt: skip
+        kb = self.stiffness_bound
+        if kb is not None and not (_is_finite_number(kb) and kb > 0):
+            raise ParameterError(
+                f"got {kb!r}; must be a finite number > 0 [N·m/rad per kg·m]", field="stiffness_bound"
+            )
         tc = self.contact_timeconst
         if tc is not None and not (_is_finite_number(tc) and CONTACT_TIMESTEPS * self.timestep <= tc <= 1.0):
             raise ParameterError(
@@ -263,6 +276,11 @@ class SimModel:
                     "moves (the larger side for joints between the base and a foot); F = the URDF's "
                     "joint friction; w = bandwidth_ratio * sqrt(g / leg_length); armature (integrators "
                     "explicit in position only) = max(0, kp (timestep / stability)^2 - I_min)"
+                    + (
+                        "; then kp = min(kp, stiffness_bound * mass * leg_length), kd = damping_time * kp"
+                        if self.settings.stiffness_bound is not None
+                        else ""
+                    )
                 ),
                 "omega_rad_s": g.omega,
                 "kp": dict(zip(names, map(float, g.kp))),

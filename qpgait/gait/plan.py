@@ -22,20 +22,25 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.optimize import brentq
 
 from qpgait.errors import ParameterError, check_finite
 from qpgait.gait.footsteps import FootstepPlan, Step, yaw_matrix, zmp_at, zmp_reference
 from qpgait.gait.preview import PreviewController, PreviewResult
-from qpgait.gait.spline import TensionSpline, _check_tension_value, normalised_tension
+from qpgait.gait.spline import TensionSpline, _check_tension_value, normalised_tension, rest_to_rest
 
 __all__ = [
     "CHAPTER_PLAN",
+    "CLEARANCE_PER_LIFT",
+    "CLEARANCE_PHASE",
     "COM_MODES",
+    "NEAR_FLOOR_HEIGHT",
     "SWING_TIMINGS",
     "GaitPlan",
     "Knot",
     "SwingPlan",
     "build_gait_plan",
+    "clearance_profile",
     "smooth_time",
     "track_from_rest",
 ]
@@ -89,8 +94,20 @@ class Knot:
     phase: str = "step"
 
 
-SWING_TIMINGS = ("smooth", "linear")
+SWING_TIMINGS = ("clearance", "smooth", "linear")
 """How the swing spline is timed along a single support (see :class:`SwingPlan`)."""
+
+CLEARANCE_PER_LIFT = 0.25
+"""Default swing clearance ``h`` as a fraction of the lift (the apex height, itself scaled to the
+robot's leg in the shipped scenarios)."""
+CLEARANCE_PHASE = 0.075
+"""Default time after lift-off (and before touch-down) from which the sole is at least the
+clearance above the floor, as a fraction of the single support."""
+NEAR_FLOOR_HEIGHT = 0.005
+"""Height [m] below which a swing sole counts as near the floor (:meth:`SwingPlan.near_floor`)."""
+_FREE_AT = 0.3  # the free knot's place on the way from the floor to the clearance point [-]
+_MAX_APEX_TENSION = 1e3  # the apex segments' tension is raised up to this σh to make z monotone
+_CHECK_SAMPLES = 401  # samples per half single support of the monotonicity check
 
 
 def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
@@ -107,6 +124,70 @@ def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
     return t0 + (t1 - t0) * u * u * (3.0 - 2.0 * u)
 
 
+def _monotone_halves(spline: TensionSpline, t0: float, t1: float) -> bool:
+    """Whether the spline rises on ``[t0, mid]`` and falls on ``[mid, t1]`` (sampled)."""
+    mid = 0.5 * (t0 + t1)
+    rise = spline(np.linspace(t0, mid, _CHECK_SAMPLES))
+    fall = spline(np.linspace(mid, t1, _CHECK_SAMPLES))
+    tol = 1e-12 * max(1.0, float(np.abs(rise).max()))
+    return bool(np.all(np.diff(rise) >= -tol) and np.all(np.diff(fall) <= tol) and rise.min() >= -tol)
+
+
+def clearance_profile(
+    t_liftoff: float, t_touchdown: float, lift: float, clearance: float, phase: float, tension: float
+) -> TensionSpline:
+    """The swing sole's height over one single support: steep off and onto the floor.
+
+    A scalar tension spline (:func:`~qpgait.gait.spline.rest_to_rest`) in plain time through
+    ``0`` at lift-off, ``clearance`` at ``phase · T`` after it, ``lift`` at mid single support,
+    ``clearance`` at ``phase · T`` before touch-down and ``0`` at touch-down (``T`` the single
+    support), with one free knot 0.3 of the way to each clearance point whose value makes the velocity
+    and the acceleration zero at lift-off and touch-down. The end segments have the normalised
+    tension ``tension``; the two segments around the apex start at it and are doubled until the
+    height rises monotonically to the apex and falls monotonically after it (a stiff clearance
+    point would otherwise carry the spline over the apex). Hence ``0 <= z <= lift``, and
+    ``z >= clearance`` from ``phase · T`` after lift-off to ``phase · T`` before touch-down
+    (docs/derivations.md, *Swing clearance*).
+
+    Args:
+        t_liftoff, t_touchdown: the single support [s].
+        lift: apex height [m], > 0.
+        clearance: height the sole keeps in the middle of the swing [m], ``0 < clearance < lift``.
+        phase: time to reach it, as a fraction of the single support, ``0 < phase < 0.25``.
+        tension: normalised tension σh of the end segments, > 0.
+
+    Raises:
+        ParameterError: values outside those ranges, or no monotone profile up to σh = 1000.
+    """
+    if not (math.isfinite(lift) and lift > 0):
+        raise ParameterError(f"got {lift!r}; must be > 0 m", field="lift")
+    if not (math.isfinite(clearance) and 0 < clearance < lift):
+        raise ParameterError(
+            f"got {clearance!r} m; must be > 0 and below the lift ({lift!r} m)", field="clearance"
+        )
+    if not (math.isfinite(phase) and 0 < phase < 0.25):
+        raise ParameterError(
+            f"got {phase!r}; must be a fraction of the single support in (0, 0.25)", field="clearance_phase"
+        )
+    T = t_touchdown - t_liftoff
+    tc = phase * T
+    t = t_liftoff + np.array([0.0, _FREE_AT * tc, tc, 0.5 * T, T - tc, T - _FREE_AT * tc, T])
+    y = np.array([0.0, 0.0, clearance, lift, clearance, 0.0, 0.0])
+    apex = float(tension)
+    while True:
+        tau = np.array([tension, tension, apex, apex, tension, tension], dtype=float)
+        spline = rest_to_rest(t, y, tau / np.diff(t), free=(1, 5))
+        if _monotone_halves(spline, t[0], t[-1]):
+            return spline
+        if apex >= _MAX_APEX_TENSION:
+            raise ParameterError(
+                f"got clearance {clearance!r} m at phase {phase!r} for a lift of {lift!r} m: no monotone "
+                "swing height; lower the clearance or raise clearance_phase",
+                field="clearance",
+            )
+        apex = min(2.0 * apex, _MAX_APEX_TENSION)
+
+
 class SwingPlan:
     """Swing-foot offset of one step in its stance frame (relative input).
 
@@ -114,20 +195,39 @@ class SwingPlan:
         step: the step.
         lift: apex height [m].
         tension: normalised tension σh per segment and axis.
-        timing: ``smooth`` (default) follows the spline in the time of :func:`smooth_time`
-            (velocity and acceleration zero at lift-off and touch-down); ``linear`` follows it in
-            time itself, as the chapter does (zero velocity, a jump of acceleration at both ends).
+        timing: ``clearance`` (default): ``x, y, yaw`` as ``smooth``, the height from
+            :func:`clearance_profile` in plain time (the sole leaves and approaches the floor
+            steeply; velocity and acceleration zero at lift-off and touch-down); ``smooth``
+            follows the spline in the time of :func:`smooth_time` (velocity and acceleration zero
+            at lift-off and touch-down, but the sole lingers near the floor: 19–26 % of the single
+            support within 5 mm at each end on the shipped walks); ``linear`` follows it in time
+            itself, as the chapter does (zero velocity, a jump of acceleration at both ends).
+        clearance: ``clearance`` timing only: height the sole keeps in the middle of the swing
+            [m]; None: :data:`CLEARANCE_PER_LIFT` × ``lift``.
+        clearance_phase: ``clearance`` timing only: the time from lift-off (and to touch-down)
+            outside which the sole keeps it, as a fraction of the single support.
 
     Attributes:
         spline: clamped :class:`TensionSpline` of ``(x, y, z, yaw)`` in the stance sole frame
             [m, m, m, rad] over ``[t_liftoff, t_touchdown]``.
+        height: the :func:`clearance_profile` spline of ``z`` (``clearance`` timing), or None.
     """
 
-    def __init__(self, step: Step, lift: float, tension: float, timing: str = "smooth") -> None:
+    def __init__(
+        self,
+        step: Step,
+        lift: float,
+        tension: float,
+        timing: str = "clearance",
+        clearance: float | None = None,
+        clearance_phase: float = CLEARANCE_PHASE,
+    ) -> None:
         if timing not in SWING_TIMINGS:
             raise ParameterError(f"got {timing!r}; allowed: {', '.join(SWING_TIMINGS)}", field="swing_timing")
         self.step = step
         self.timing = timing
+        self.clearance = CLEARANCE_PER_LIFT * lift if clearance is None else float(clearance)
+        self.clearance_phase = float(clearance_phase)
         x0, y0, yaw0 = step.swing_from.in_frame_of(step.stance_foot)
         x1, y1, yaw1 = step.swing_to.in_frame_of(step.stance_foot)
         t = np.array([step.t_liftoff, 0.5 * (step.t_liftoff + step.t_touchdown), step.t_touchdown])
@@ -139,6 +239,11 @@ class SwingPlan:
             ]
         )
         self.spline = TensionSpline(t, via, normalised_tension(t, tension), bc="clamped")
+        self.height: TensionSpline | None = None
+        if timing == "clearance":
+            self.height = clearance_profile(
+                step.t_liftoff, step.t_touchdown, lift, self.clearance, self.clearance_phase, tension
+            )
         self._from, self._to = via[0], via[-1]
 
     def relative(self, t: float | np.ndarray) -> np.ndarray:
@@ -150,11 +255,34 @@ class SwingPlan:
         tq = np.asarray(t, dtype=float)
         t0, t1 = self.step.t_liftoff, self.step.t_touchdown
         tc = np.clip(tq, t0, t1)
-        if self.timing == "smooth":
-            tc = smooth_time(tc, t0, t1)
-        out = self.spline(tc)
+        out = self.spline(tc if self.timing == "linear" else smooth_time(tc, t0, t1))
+        if self.height is not None:
+            out[..., 2] = self.height(tc)
         out[..., 2] = np.maximum(out[..., 2], 0.0)  # round-off guard: never below the stance sole
         return out
+
+    def near_floor(self, height: float = NEAR_FLOOR_HEIGHT) -> tuple[float, float]:
+        """How long the sole stays within ``height`` [m] of the floor at each end of the swing.
+
+        Returns:
+            ``(after_liftoff, before_touchdown)`` [s]: from lift-off to the first time the sole is
+            ``height`` above its sole plane, and from the last such time to touch-down (the whole
+            single support for both when it never gets that high).
+        """
+        t0, t1 = self.step.t_liftoff, self.step.t_touchdown
+        t = np.linspace(t0, t1, 4001)
+        above = np.flatnonzero(self.relative(t)[:, 2] >= height)
+        if above.size == 0:
+            return t1 - t0, t1 - t0
+
+        def crossing(a: float, b: float) -> float:
+            """The time in [a, b] where z crosses ``height`` (z(a), z(b) on either side)."""
+            return float(brentq(lambda s: float(self.relative(s)[2]) - height, a, b, xtol=1e-9))
+
+        first, last = int(above[0]), int(above[-1])
+        t_up = t0 if first == 0 else crossing(t[first - 1], t[first])
+        t_down = t1 if last == t.size - 1 else crossing(t[last], t[last + 1])
+        return t_up - t0, t1 - t_down
 
     def T_stance_swing(self, t: float) -> np.ndarray:
         """Relative input at time t (4×4)."""
@@ -317,6 +445,29 @@ class GaitPlan:
         out = [np.abs(np.atleast_2d(sp.spline.jerk_jumps()))[:, :3].max(axis=0) for sp in self.swing_plans]
         return np.array(out)
 
+    def near_floor(self, height: float = NEAR_FLOOR_HEIGHT) -> np.ndarray:
+        """Time each swing sole spends within ``height`` [m] of the floor at each end of its swing.
+
+        Returns:
+            Array (n_steps, 2) [s]: after lift-off and before touch-down
+            (:meth:`SwingPlan.near_floor`).
+        """
+        return np.array([sp.near_floor(height) for sp in self.swing_plans]).reshape(-1, 2)
+
+    def near_floor_summary(self, height: float = NEAR_FLOOR_HEIGHT) -> dict[str, object]:
+        """The near-floor times of :meth:`near_floor` for ``summary.json``: per step [s] and the
+        largest as a fraction of the single support, at each end."""
+        t = self.near_floor(height)
+        ss = np.array([sp.step.t_touchdown - sp.step.t_liftoff for sp in self.swing_plans])
+        frac = t / ss[:, None] if len(ss) else np.zeros((0, 2))
+        return {
+            "height_m": float(height),
+            "after_liftoff_s": [float(v) for v in t[:, 0]],
+            "before_touchdown_s": [float(v) for v in t[:, 1]],
+            "after_liftoff_fraction_max": float(frac[:, 0].max()) if len(ss) else 0.0,
+            "before_touchdown_fraction_max": float(frac[:, 1].max()) if len(ss) else 0.0,
+        }
+
     def __repr__(self) -> str:
         return (
             f"GaitPlan({len(self.footsteps.steps)} steps, {len(self)} knots, "
@@ -381,9 +532,11 @@ def build_gait_plan(
     *,
     tension: float = 2.0,
     com_offset: Sequence[float] | np.ndarray = (0.0, 0.0),
-    swing_timing: str = "smooth",
+    swing_timing: str = "clearance",
     standing_knots: bool = True,
     com_mode: str = "balanced",
+    clearance: float | None = None,
+    clearance_phase: float = CLEARANCE_PHASE,
 ) -> GaitPlan:
     """Sample a walk into IK knots.
 
@@ -394,7 +547,7 @@ def build_gait_plan(
         tension: normalised tension σh of the swing spline (per segment and axis), > 0.
         com_offset: ``(x, y)`` [m] of the home CoM from the feet midpoint, in the walking frame
             (x along the feet's mean heading, y to the left).
-        swing_timing: ``smooth`` or ``linear`` (see :class:`SwingPlan`).
+        swing_timing: ``clearance``, ``smooth`` or ``linear`` (see :class:`SwingPlan`).
         standing_knots: also put knots in the standing phases (``start_standing``,
             ``end_standing``), at most one knot spacing apart, so that the walk starts at t = 0 at
             home and ends at rest; they are stationary knots of ``phase`` ``start`` / ``end``.
@@ -403,12 +556,16 @@ def build_gait_plan(
             control's, so the CoM commanded and the ZMP reference agree (single supports under the
             stance soles). ``shifted``: the chapter-era plan, ZMP reference from the feet midpoint
             and ``com_offset`` added to every CoM knot (which moves the real ZMP by the offset).
+        clearance: ``clearance`` timing: height [m] the swing sole keeps in the middle of each
+            swing; None: :data:`CLEARANCE_PER_LIFT` × the lift.
+        clearance_phase: ``clearance`` timing: from this fraction of the single support after
+            lift-off to the same before touch-down (:func:`clearance_profile`).
 
     Returns:
         The :class:`GaitPlan`.
 
     Raises:
-        ParameterError: bad tension, offset, timing or mode.
+        ParameterError: bad tension, offset, timing, mode or clearance.
     """
     if not isinstance(footsteps, FootstepPlan):
         raise ParameterError(f"got {type(footsteps).__name__}; must be a FootstepPlan", field="footsteps")
@@ -444,7 +601,10 @@ def build_gait_plan(
             params.double_support / 2,
             int(math.floor(params.double_support / 2 / spacing + 1e-9)),
         )
-    swing_plans = [SwingPlan(s, params.lift, float(tension), swing_timing) for s in footsteps.steps]
+    swing_plans = [
+        SwingPlan(s, params.lift, float(tension), swing_timing, clearance, clearance_phase)
+        for s in footsteps.steps
+    ]
     knots: list[Knot] = []
 
     def add(step: Step, phase: str, numbers, times: np.ndarray, rel: np.ndarray, stationary) -> None:

@@ -34,7 +34,7 @@ from scipy.linalg import solve_banded
 
 from qpgait.errors import ParameterError, check_finite
 
-__all__ = ["TensionSpline", "normalised_tension"]
+__all__ = ["TensionSpline", "normalised_tension", "rest_to_rest"]
 
 _SERIES_BELOW = 1.0  # use Taylor series for x = σh below this
 _N_TERMS = 10  # series terms: x^(2k-2)/(2k)! < 1e-21 for x < 1 and k > 10
@@ -369,3 +369,63 @@ class TensionSpline:
             f"TensionSpline(n={self.t.size}, dim={self.dim}, bc={self.bc!r}, "
             f"sigma*h in [{self._x.min():.3g}, {self._x.max():.3g}])"
         )
+
+
+def rest_to_rest(
+    t: Sequence[float] | np.ndarray,
+    y: Sequence[float] | np.ndarray,
+    sigma: Sequence[float] | np.ndarray,
+    free: tuple[int, int],
+) -> TensionSpline:
+    """A scalar clamped tension spline at rest at both ends: zero velocity *and* acceleration.
+
+    A clamped spline takes zero end velocities; its end second derivatives ``z_0``, ``z_n`` are
+    what the C¹ system gives. They are linear in the knot values (the system is linear in ``y``),
+    so freeing the values of two interior knots ``free = (i, j)`` and solving the 2×2 system
+    ``z_0(y) = z_n(y) = 0`` by superposition makes the spline start and end at rest
+    (docs/derivations.md, *Swing clearance*). Near an end the spline then rises like the cube of
+    the time from it.
+
+    Args:
+        t: knot times [s], strictly increasing, at least four.
+        y: knot values, shape (n,); the entries at ``free`` are ignored (replaced).
+        sigma: per-segment tensions [1/s], shape (n-1,), > 0.
+        free: indices of the two interior knots whose values are solved for (e.g. the second and
+            the second-to-last).
+
+    Returns:
+        The :class:`TensionSpline` (``bc="clamped"``, ``v0 = vn = 0``) with the solved values in
+        its ``y``.
+
+    Raises:
+        ParameterError: bad knots or tensions, ``free`` not two distinct interior indices, or the
+            end accelerations do not depend on the freed values independently.
+    """
+    t = _check_times(t)
+    n = t.size
+    y0 = np.array(y, dtype=float)
+    if y0.shape != (n,):
+        raise ParameterError(f"got shape {y0.shape}; must be ({n},) to match t", field="y")
+    i, j = (int(k) for k in free)
+    if not (0 < i < n - 1 and 0 < j < n - 1 and i != j):
+        raise ParameterError(
+            f"got {free!r}; must be two distinct interior knot indices in 1..{n - 2}", field="free"
+        )
+    y0[[i, j]] = 0.0
+    check_finite("y", y0)
+
+    def ends(values: np.ndarray) -> np.ndarray:
+        z = TensionSpline(t, values, sigma, bc="clamped").z
+        return np.array([z[0], z[-1]])
+
+    base = ends(y0)
+    unit = np.zeros((n, 2))
+    unit[i, 0] = unit[j, 1] = 1.0
+    # the second derivatives are linear in y: the response to each freed value, without the rest
+    A = np.column_stack([ends(unit[:, 0]), ends(unit[:, 1])])
+    if abs(np.linalg.det(A)) <= 1e-12 * max(1.0, float(np.abs(A).max()) ** 2):
+        raise ParameterError(
+            f"got {free!r}; the end accelerations do not depend on these knots independently", field="free"
+        )
+    y0[[i, j]] = np.linalg.solve(A, -base)
+    return TensionSpline(t, y0, sigma, bc="clamped")

@@ -556,6 +556,8 @@ def bench_online(
             com_offset=setup.com_offset,
             tension=walker0.tension,
             swing_timing=walker0.swing_timing,
+            clearance=walker0.clearance,
+            clearance_phase=walker0.clearance_phase,
             solver=setup.solver_name,
             solver_options=setup.solver_options,
             settings=replace(settings),

@@ -43,7 +43,7 @@ import numpy as np
 from qpgait.errors import InputError, ParameterError, SolverError
 from qpgait.gait import Foothold, GaitParameters, PreviewController
 from qpgait.gait.footsteps import yaw_matrix
-from qpgait.gait.plan import SwingPlan
+from qpgait.gait.plan import CLEARANCE_PHASE, SwingPlan
 from qpgait.ik import make_solver
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
@@ -181,7 +181,9 @@ class Walker:
         com_offset: home CoM ``(x, y)`` from the feet midpoint in the walking frame [m] (the
             standing ZMP, ``balanced`` plan).
         tension: swing spline tension (normalised σh).
-        swing_timing: ``smooth`` or ``linear`` (see :class:`~qpgait.gait.SwingPlan`).
+        swing_timing: ``clearance``, ``smooth`` or ``linear`` (see :class:`~qpgait.gait.SwingPlan`).
+        clearance, clearance_phase: the swing clearance of ``clearance`` timing [m] (None: 0.25 ×
+            lift) and its phase (fraction of the single support; see :class:`~qpgait.gait.SwingPlan`).
         solver: solver name for :func:`~qpgait.ik.make_solver` (or a ready ``WalkingIK``).
         solver_options: its options.
         settings: :class:`WalkerSettings`.
@@ -203,6 +205,8 @@ class Walker:
         com_offset: np.ndarray | tuple[float, float] = (0.0, 0.0),
         tension: float = 2.0,
         swing_timing: str = "smooth",
+        clearance: float | None = None,
+        clearance_phase: float = CLEARANCE_PHASE,
         solver="qp",
         solver_options: dict | None = None,
         settings: WalkerSettings | None = None,
@@ -221,6 +225,7 @@ class Walker:
             )
         self.robot, self.stack, self.params, self.preview_controller = robot, stack, params, preview
         self.tension, self.swing_timing = float(tension), swing_timing
+        self.clearance, self.clearance_phase = clearance, float(clearance_phase)
         self.dt = settings.dt
         self.dt_p = float(preview.dt)
         self.z_c = float(preview.z_c)
@@ -362,6 +367,8 @@ class Walker:
             com_offset=setup.com_offset,
             tension=scenario.gait.tension,
             swing_timing=scenario.gait.swing_timing,
+            clearance=scenario.gait.clearance,
+            clearance_phase=scenario.gait.clearance_phase,
             solver=setup.solver_name,
             solver_options=setup.solver_options,
             settings=s,
@@ -530,7 +537,9 @@ class Walker:
         if sp is None:
             if len(self._swing_plans) >= 8:  # the oldest goes (never the steps under way)
                 del self._swing_plans[next(iter(self._swing_plans))]
-            sp = self._swing_plans[key] = SwingPlan(step, self.params.lift, self.tension, self.swing_timing)
+            sp = self._swing_plans[key] = SwingPlan(
+                step, self.params.lift, self.tension, self.swing_timing, self.clearance, self.clearance_phase
+            )
         return sp
 
     def _swing_samples(self, step, sp: SwingPlan) -> tuple:

@@ -317,6 +317,8 @@ def _plan(
         swing_timing=g.swing_timing,
         standing_knots=g.standing_knots,
         com_mode=c.mode,
+        clearance=g.clearance,
+        clearance_phase=g.clearance_phase,
     )
     return plan, z_c, offset, preview
 

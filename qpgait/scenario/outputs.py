@@ -138,6 +138,7 @@ def summary_document(setup: RunSetup, result: WalkResult) -> dict[str, Any]:
             "z_c_m": setup.z_c,
             "com_offset_m": list(setup.com_offset),
             "distance_walked_m": distance_walked(setup.plan, result),
+            "swing_near_floor": setup.plan.near_floor_summary(),
             "ok": result.ok,
             "versions": versions(result.solver),
             "machine": machine(),

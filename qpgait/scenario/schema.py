@@ -193,8 +193,14 @@ class GaitSection(_Section):
         first_swing: side that swings first.
         start_standing, end_standing: standing time before / after the steps [s].
         footholds: optional explicit landing footholds, one per step.
-        swing_timing: ``smooth`` (velocity and acceleration zero at lift-off and touch-down) or
+        swing_timing: ``clearance`` (the default: the sole leaves and approaches the floor steeply,
+            velocity and acceleration zero at lift-off and touch-down; docs/gait.md §5),
+            ``smooth`` (velocity and acceleration zero at both ends, but slow off the floor) or
             ``linear`` (the chapter's: the spline in plain time).
+        clearance: ``clearance`` timing: height the swing sole keeps in mid-swing [m], below
+            ``lift``; None (the default): 0.25 × lift.
+        clearance_phase: ``clearance`` timing: the sole is at least ``clearance`` high from this
+            fraction of the single support after lift-off to the same before touch-down.
         standing_knots: also solve knots while standing, so the run starts at home at rest.
     """
 
@@ -212,7 +218,9 @@ class GaitSection(_Section):
     start_standing: _bounded("standing") = 1.0
     end_standing: _bounded("standing") = 1.0
     footholds: list[FootholdEntry] | None = Field(None, max_length=SIZES["footholds"][0])
-    swing_timing: Literal["smooth", "linear"] = "smooth"
+    swing_timing: Literal["clearance", "smooth", "linear"] = "clearance"
+    clearance: PositiveReal | None = None
+    clearance_phase: Real = Field(0.075, gt=0.0, lt=0.25)
     standing_knots: StrictBool = True
 
     @field_validator("step_width", mode="before")
@@ -448,6 +456,18 @@ def _check_phases(scenario: Scenario, source: str) -> None:
     )
 
 
+def _check_clearance(scenario: Scenario, source: str) -> None:
+    """The swing clearance lies below the apex (``gait.clearance < gait.lift``)."""
+    g = scenario.gait
+    if g.clearance is not None and not g.clearance < g.lift:
+        raise InputError(
+            f"got {g.clearance:g} m; must be below gait.lift = {g.lift:g} m (the sole keeps this "
+            "height in mid-swing, under its apex)",
+            source=source,
+            field="gait.clearance",
+        )
+
+
 def _knots_culprit(g: GaitSection, moving: int, standing: int) -> str:
     """The gait field that makes the knot count large: the factor furthest above its default.
 
@@ -476,6 +496,7 @@ def _check_sizes(scenario: Scenario, source: str) -> None:
     bound of what the planner makes); each bound is checked before anything is planned.
     """
     _check_phases(scenario, source)
+    _check_clearance(scenario, source)
     g, c = scenario.gait, scenario.com
     period = g.single_support + g.double_support
     standing = math.ceil((g.start_standing + g.end_standing) * g.knots_per_step / period)

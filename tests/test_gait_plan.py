@@ -240,7 +240,7 @@ def test_smooth_swing_timing_has_no_acceleration_step(preview):
     """Velocity and acceleration of the swing sole vanish at lift-off and touch-down (smooth), not
     with the chapter's linear timing; both follow the same path in space."""
     fp = plan_footsteps(GaitParameters(steps=3, yaw_per_step=0.1))
-    smooth = build_gait_plan(fp, preview)
+    smooth = build_gait_plan(fp, preview, swing_timing="smooth")
     linear = build_gait_plan(fp, preview, **CHAPTER_PLAN)
     h = 1e-4
     for sp_s, sp_l in zip(smooth.swing_plans, linear.swing_plans):

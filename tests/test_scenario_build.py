@@ -163,13 +163,15 @@ def test_outputs_of_an_empty_result(tmp_path, paper24_setup):
 
 
 def test_a_walk_with_failed_knots_says_the_second_stage_was_not_applied(tmp_path):
-    """paper24 at 0.25 x leg steps in 0.42 s: its knee reaches the velocity bound and knots fail;
+    """paper24 at 0.25 x leg steps in 0.42 s, smooth swing timing: its knee reaches the velocity
+    bound and knots fail;
     the second preview stage then corrects nothing, and the run's summary and verdict say so
     (a review read 'TIPS' without knowing the balance correction had been skipped)."""
     from qpgait.scenario import execute, load_scenario, prepare_run
 
     doc = Path("scenarios/paper24.yaml").read_text()
     doc = doc.replace("steps: 9 ", "steps: 4 ").replace("step_length: -0.05", "step_length: 0.070")
+    doc = doc.replace("  tension: 2.0", "  swing_timing: smooth\n  tension: 2.0")
     path = tmp_path / "fast.yaml"
     path.write_text(doc)
     res = execute(prepare_run(load_scenario(path)))

@@ -141,7 +141,8 @@ def clearance_profile(
     A scalar tension spline (:func:`~qpgait.gait.spline.rest_to_rest`) in plain time through
     ``0`` at lift-off, ``clearance`` at ``phase · T`` after it, ``lift`` at mid single support,
     ``clearance`` at ``phase · T`` before touch-down and ``0`` at touch-down (``T`` the single
-    support), with one free knot 0.3 of the way to each clearance point whose value makes the velocity
+    support; a clearance lower than the height ``lift (3v² − 2v³)``, ``v = 2 phase``, of a plain
+    cubic rise at that time is raised to it), with one free knot 0.3 of the way to each clearance point whose value makes the velocity
     and the acceleration zero at lift-off and touch-down. The end segments have the normalised
     tension ``tension``; the two segments around the apex start at it and are doubled until the
     height rises monotonically to the apex and falls monotonically after it (a stiff clearance
@@ -172,7 +173,11 @@ def clearance_profile(
     T = t_touchdown - t_liftoff
     tc = phase * T
     t = t_liftoff + np.array([0.0, _FREE_AT * tc, tc, 0.5 * T, T - tc, T - _FREE_AT * tc, T])
-    y = np.array([0.0, 0.0, clearance, lift, clearance, 0.0, 0.0])
+    # a clearance below what a plain cubic rise reaches by then would bend the height down: the
+    # clearance point is at least that high
+    v = 2.0 * phase
+    y_c = max(clearance, lift * v * v * (3.0 - 2.0 * v))
+    y = np.array([0.0, 0.0, y_c, lift, y_c, 0.0, 0.0])
     apex = float(tension)
     while True:
         tau = np.array([tension, tension, apex, apex, tension, tension], dtype=float)

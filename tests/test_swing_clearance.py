@@ -17,11 +17,11 @@ from qpgait.errors import InputError, ParameterError
 from qpgait.gait import GaitParameters, PreviewController, build_gait_plan, plan_footsteps
 from qpgait.gait.footsteps import Foothold
 from qpgait.gait.plan import (
-    CLEARANCE_PER_LIFT,
     CLEARANCE_PHASE,
     NEAR_FLOOR_HEIGHT,
     SwingPlan,
     clearance_profile,
+    default_clearance,
 )
 from qpgait.gait.spline import normalised_tension, rest_to_rest
 from qpgait.scenario import parse_scenario
@@ -172,7 +172,9 @@ def test_bad_clearance():
         SwingPlan(step, 0.04, 2.0, "clearance", 0.01, 0.3)
     with pytest.raises(ParameterError, match="lift"):
         clearance_profile(0.0, 1.0, 0.0, 0.01, 0.075, 2.0)
-    assert SwingPlan(step, 0.04, 2.0).clearance == pytest.approx(CLEARANCE_PER_LIFT * 0.04)
+    assert SwingPlan(step, 0.04, 2.0).clearance == pytest.approx(0.04 / 6)  # a sixth of the lift
+    assert default_clearance(0.02) == NEAR_FLOOR_HEIGHT  # ... and at least 5 mm
+    assert default_clearance(0.006) == 0.003  # ... and at most half a tiny lift
 
 
 def test_scenario_clearance_fields():

@@ -41,6 +41,7 @@ __all__ = [
     "SwingPlan",
     "build_gait_plan",
     "clearance_profile",
+    "default_clearance",
     "smooth_time",
     "track_from_rest",
 ]
@@ -97,9 +98,9 @@ class Knot:
 SWING_TIMINGS = ("clearance", "smooth", "linear")
 """How the swing spline is timed along a single support (see :class:`SwingPlan`)."""
 
-CLEARANCE_PER_LIFT = 0.25
-"""Default swing clearance ``h`` as a fraction of the lift (the apex height, itself scaled to the
-robot's leg in the shipped scenarios)."""
+CLEARANCE_PER_LIFT = 1.0 / 6.0
+"""Default swing clearance ``h``: this fraction of the lift (the apex height, itself scaled to the
+robot's leg in the shipped scenarios), and at least :data:`NEAR_FLOOR_HEIGHT`."""
 CLEARANCE_PHASE = 0.075
 """Default time after lift-off (and before touch-down) from which the sole is at least the
 clearance above the floor, as a fraction of the single support."""
@@ -124,6 +125,12 @@ def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
     return t0 + (t1 - t0) * u * u * (3.0 - 2.0 * u)
 
 
+def default_clearance(lift: float) -> float:
+    """The default swing clearance [m] for an apex ``lift`` [m]: ``max(lift / 6, 5 mm)``, capped
+    at half the lift (a tiny lift)."""
+    return min(max(CLEARANCE_PER_LIFT * lift, NEAR_FLOOR_HEIGHT), 0.5 * lift)
+
+
 def _monotone_halves(spline: TensionSpline, t0: float, t1: float) -> bool:
     """Whether the spline rises on ``[t0, mid]`` and falls on ``[mid, t1]`` (sampled)."""
     mid = 0.5 * (t0 + t1)
@@ -142,13 +149,13 @@ def clearance_profile(
     ``0`` at lift-off, ``clearance`` at ``phase · T`` after it, ``lift`` at mid single support,
     ``clearance`` at ``phase · T`` before touch-down and ``0`` at touch-down (``T`` the single
     support; a clearance lower than the height ``lift (3v² − 2v³)``, ``v = 2 phase``, of a plain
-    cubic rise at that time is raised to it), with one free knot 0.3 of the way to each clearance point whose value makes the velocity
-    and the acceleration zero at lift-off and touch-down. The end segments have the normalised
-    tension ``tension``; the two segments around the apex start at it and are doubled until the
-    height rises monotonically to the apex and falls monotonically after it (a stiff clearance
-    point would otherwise carry the spline over the apex). Hence ``0 <= z <= lift``, and
-    ``z >= clearance`` from ``phase · T`` after lift-off to ``phase · T`` before touch-down
-    (docs/derivations.md, *Swing clearance*).
+    cubic rise at that time is raised to it), with one free knot 0.3 of the way to each
+    clearance point whose values make the velocity and the acceleration zero at lift-off and
+    touch-down. The end segments have the normalised tension ``tension``; the two segments
+    around the apex start at it and are doubled until the height rises monotonically to the
+    apex and falls monotonically after it (a stiff clearance point would otherwise carry the
+    spline over the apex). Hence ``0 <= z <= lift``, and ``z >= clearance`` from ``phase · T``
+    after lift-off to ``phase · T`` before touch-down (docs/derivations.md, *Swing clearance*).
 
     Args:
         t_liftoff, t_touchdown: the single support [s].
@@ -208,7 +215,7 @@ class SwingPlan:
             support within 5 mm at each end on the shipped walks); ``linear`` follows it in time
             itself, as the chapter does (zero velocity, a jump of acceleration at both ends).
         clearance: ``clearance`` timing only: height the sole keeps in the middle of the swing
-            [m]; None: :data:`CLEARANCE_PER_LIFT` × ``lift``.
+            [m]; None: :func:`default_clearance` (a sixth of the lift, at least 5 mm).
         clearance_phase: ``clearance`` timing only: the time from lift-off (and to touch-down)
             outside which the sole keeps it, as a fraction of the single support.
 
@@ -231,7 +238,7 @@ class SwingPlan:
             raise ParameterError(f"got {timing!r}; allowed: {', '.join(SWING_TIMINGS)}", field="swing_timing")
         self.step = step
         self.timing = timing
-        self.clearance = CLEARANCE_PER_LIFT * lift if clearance is None else float(clearance)
+        self.clearance = default_clearance(lift) if clearance is None else float(clearance)
         self.clearance_phase = float(clearance_phase)
         x0, y0, yaw0 = step.swing_from.in_frame_of(step.stance_foot)
         x1, y1, yaw1 = step.swing_to.in_frame_of(step.stance_foot)
@@ -562,7 +569,7 @@ def build_gait_plan(
             stance soles). ``shifted``: the chapter-era plan, ZMP reference from the feet midpoint
             and ``com_offset`` added to every CoM knot (which moves the real ZMP by the offset).
         clearance: ``clearance`` timing: height [m] the swing sole keeps in the middle of each
-            swing; None: :data:`CLEARANCE_PER_LIFT` × the lift.
+            swing; None: :func:`default_clearance` (a sixth of the lift, at least 5 mm).
         clearance_phase: ``clearance`` timing: from this fraction of the single support after
             lift-off to the same before touch-down (:func:`clearance_profile`).
 

@@ -182,8 +182,9 @@ class Walker:
             standing ZMP, ``balanced`` plan).
         tension: swing spline tension (normalised σh).
         swing_timing: ``clearance``, ``smooth`` or ``linear`` (see :class:`~qpgait.gait.SwingPlan`).
-        clearance, clearance_phase: the swing clearance of ``clearance`` timing [m] (None: 0.25 ×
-            lift) and its phase (fraction of the single support; see :class:`~qpgait.gait.SwingPlan`).
+        clearance, clearance_phase: the swing clearance of ``clearance`` timing [m] (None: a sixth
+            of the lift, at least 5 mm) and its phase (fraction of the single support; see
+            :class:`~qpgait.gait.SwingPlan`).
         solver: solver name for :func:`~qpgait.ik.make_solver` (or a ready ``WalkingIK``).
         solver_options: its options.
         settings: :class:`WalkerSettings`.

@@ -130,10 +130,7 @@ def test_paper24_balanced_run(paper24_balanced, capsys):
     for key in BALANCE_FIELDS:
         assert key in s, key
     assert s["balanced"] is True and s["tipping_steps"] == []
-    # the multibody ZMP follows the reference (goal 5 mm; paper24's steep swing lift-off and
-    # touch-down, 5 mm in 7.5 % of its 0.42 s swing, move it by up to ~10 mm for a few ms: the
-    # swing leg's vertical inertia force, docs/derivations.md, *Swing clearance*)
-    assert s["zmp_error_max_m"] <= 0.010
+    assert s["zmp_error_max_m"] <= 0.005  # the multibody ZMP follows the reference (goal 5 mm)
     near = s["swing_near_floor"]  # each swing sole within 5 mm of the floor <= 8 % of its swing
     assert near["height_m"] == 0.005 and len(near["after_liftoff_s"]) == len(near["before_touchdown_s"]) == 9
     for end in ("after_liftoff", "before_touchdown"):
@@ -225,7 +222,7 @@ def test_paper24_turn(tmp_path):
     status, s = run(tmp_path, SCENARIOS / "paper24_turn.yaml", "--no-figures")
     assert status == 0 and s["failed_knots"] == []
     assert s["iterations_per_moving_knot"] <= 1.5  # smooth x, y timing: 1.5x faster mid-swing
-    assert s["zmp_error_max_m"] <= 0.010 and s["balanced"] is True  # steep swing: see above
+    assert s["zmp_error_max_m"] <= 0.005 and s["balanced"] is True
     plan = json.loads((tmp_path / "plan.json").read_text())
     assert plan["footholds"][-1]["yaw"] == pytest.approx(0.8)
     assert s["distance_walked_m"][1] < -0.1  # an arc, not a line
@@ -338,11 +335,11 @@ def test_default_out_dir(tmp_path, monkeypatch):
             "--solver",
             "rdls",
             "--jacobian",
-            "fjacobian",
+            "conventional",
         ]
     )
     assert status == 0
-    assert (tmp_path / "runs" / "paper24-rdls-fjacobian" / "summary.json").is_file()
+    assert (tmp_path / "runs" / "paper24-rdls-conventional" / "summary.json").is_file()
 
 
 @pytest.mark.parametrize(

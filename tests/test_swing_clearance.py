@@ -172,8 +172,8 @@ def test_bad_clearance():
         SwingPlan(step, 0.04, 2.0, "clearance", 0.01, 0.3)
     with pytest.raises(ParameterError, match="lift"):
         clearance_profile(0.0, 1.0, 0.0, 0.01, 0.075, 2.0)
-    assert SwingPlan(step, 0.04, 2.0).clearance == pytest.approx(0.04 / 6)  # a sixth of the lift
-    assert default_clearance(0.02) == NEAR_FLOOR_HEIGHT  # ... and at least 5 mm
+    assert SwingPlan(step, 0.04, 2.0).clearance == NEAR_FLOOR_HEIGHT  # at least 5 mm ...
+    assert default_clearance(0.08) == pytest.approx(0.01)  # ... else an eighth of the lift
     assert default_clearance(0.006) == 0.003  # ... and at most half a tiny lift
 
 

@@ -98,7 +98,7 @@ class Knot:
 SWING_TIMINGS = ("clearance", "smooth", "linear")
 """How the swing spline is timed along a single support (see :class:`SwingPlan`)."""
 
-CLEARANCE_PER_LIFT = 1.0 / 6.0
+CLEARANCE_PER_LIFT = 1.0 / 8.0
 """Default swing clearance ``h``: this fraction of the lift (the apex height, itself scaled to the
 robot's leg in the shipped scenarios), and at least :data:`NEAR_FLOOR_HEIGHT`."""
 CLEARANCE_PHASE = 0.075
@@ -106,7 +106,7 @@ CLEARANCE_PHASE = 0.075
 clearance above the floor, as a fraction of the single support."""
 NEAR_FLOOR_HEIGHT = 0.005
 """Height [m] below which a swing sole counts as near the floor (:meth:`SwingPlan.near_floor`)."""
-_FREE_AT = 0.3  # the free knot's place on the way from the floor to the clearance point [-]
+_FREE_AT = 0.2  # the free knot's place on the way from the floor to the clearance point [-]
 _MAX_APEX_TENSION = 1e3  # the apex segments' tension is raised up to this σh to make z monotone
 _CHECK_SAMPLES = 401  # samples per half single support of the monotonicity check
 
@@ -126,7 +126,7 @@ def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
 
 
 def default_clearance(lift: float) -> float:
-    """The default swing clearance [m] for an apex ``lift`` [m]: ``max(lift / 6, 5 mm)``, capped
+    """The default swing clearance [m] for an apex ``lift`` [m]: ``max(lift / 8, 5 mm)``, capped
     at half the lift (a tiny lift)."""
     return min(max(CLEARANCE_PER_LIFT * lift, NEAR_FLOOR_HEIGHT), 0.5 * lift)
 
@@ -149,7 +149,7 @@ def clearance_profile(
     ``0`` at lift-off, ``clearance`` at ``phase · T`` after it, ``lift`` at mid single support,
     ``clearance`` at ``phase · T`` before touch-down and ``0`` at touch-down (``T`` the single
     support; a clearance lower than the height ``lift (3v² − 2v³)``, ``v = 2 phase``, of a plain
-    cubic rise at that time is raised to it), with one free knot 0.3 of the way to each
+    cubic rise at that time is raised to it), with one free knot 0.2 of the way to each
     clearance point whose values make the velocity and the acceleration zero at lift-off and
     touch-down. The end segments have the normalised tension ``tension``; the two segments
     around the apex start at it and are doubled until the height rises monotonically to the
@@ -215,7 +215,7 @@ class SwingPlan:
             support within 5 mm at each end on the shipped walks); ``linear`` follows it in time
             itself, as the chapter does (zero velocity, a jump of acceleration at both ends).
         clearance: ``clearance`` timing only: height the sole keeps in the middle of the swing
-            [m]; None: :func:`default_clearance` (a sixth of the lift, at least 5 mm).
+            [m]; None: :func:`default_clearance` (an eighth of the lift, at least 5 mm).
         clearance_phase: ``clearance`` timing only: the time from lift-off (and to touch-down)
             outside which the sole keeps it, as a fraction of the single support.
 
@@ -569,7 +569,7 @@ def build_gait_plan(
             stance soles). ``shifted``: the chapter-era plan, ZMP reference from the feet midpoint
             and ``com_offset`` added to every CoM knot (which moves the real ZMP by the offset).
         clearance: ``clearance`` timing: height [m] the swing sole keeps in the middle of each
-            swing; None: :func:`default_clearance` (a sixth of the lift, at least 5 mm).
+            swing; None: :func:`default_clearance` (an eighth of the lift, at least 5 mm).
         clearance_phase: ``clearance`` timing: from this fraction of the single support after
             lift-off to the same before touch-down (:func:`clearance_profile`).
 

@@ -182,7 +182,7 @@ class Walker:
             standing ZMP, ``balanced`` plan).
         tension: swing spline tension (normalised σh).
         swing_timing: ``clearance``, ``smooth`` or ``linear`` (see :class:`~qpgait.gait.SwingPlan`).
-        clearance, clearance_phase: the swing clearance of ``clearance`` timing [m] (None: a sixth
+        clearance, clearance_phase: the swing clearance of ``clearance`` timing [m] (None: an eighth
             of the lift, at least 5 mm) and its phase (fraction of the single support; see
             :class:`~qpgait.gait.SwingPlan`).
         solver: solver name for :func:`~qpgait.ik.make_solver` (or a ready ``WalkingIK``).

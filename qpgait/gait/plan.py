@@ -31,6 +31,7 @@ from qpgait.gait.spline import TensionSpline, _check_tension_value, normalised_t
 
 __all__ = [
     "CHAPTER_PLAN",
+    "CLEARANCE_PER_LEG",
     "CLEARANCE_PER_LIFT",
     "CLEARANCE_PHASE",
     "COM_MODES",
@@ -99,8 +100,8 @@ SWING_TIMINGS = ("clearance", "smooth", "linear")
 """How the swing spline is timed along a single support (see :class:`SwingPlan`)."""
 
 CLEARANCE_PER_LIFT = 1.0 / 8.0
-"""Default swing clearance ``h``: this fraction of the lift (the apex height, itself scaled to the
-robot's leg in the shipped scenarios), and at least :data:`NEAR_FLOOR_HEIGHT`."""
+"""Default swing clearance ``h`` without a robot: this fraction of the lift, and at least
+:data:`NEAR_FLOOR_HEIGHT` (:func:`default_clearance`)."""
 CLEARANCE_PHASE = 0.075
 """Default time after lift-off (and before touch-down) from which the sole is at least the
 clearance above the floor, as a fraction of the single support."""
@@ -125,10 +126,18 @@ def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
     return t0 + (t1 - t0) * u * u * (3.0 - 2.0 * u)
 
 
-def default_clearance(lift: float) -> float:
-    """The default swing clearance [m] for an apex ``lift`` [m]: ``max(lift / 8, 5 mm)``, capped
-    at half the lift (a tiny lift)."""
-    return min(max(CLEARANCE_PER_LIFT * lift, NEAR_FLOOR_HEIGHT), 0.5 * lift)
+CLEARANCE_PER_LEG = 0.009
+"""Default swing clearance per metre of leg for a robot of known size (:func:`default_clearance`):
+the sag and tracking lag of position servos whose stiffness scales with mass × leg length grow
+with the leg."""
+
+
+def default_clearance(lift: float, leg_length: float | None = None) -> float:
+    """The default swing clearance [m] for an apex ``lift`` [m]: ``0.009 × leg_length`` when the
+    robot's leg length [m] is given (the scenarios), else ``lift / 8``; at least 5 mm
+    (:data:`NEAR_FLOOR_HEIGHT`) and at most half the lift (a tiny lift)."""
+    scaled = CLEARANCE_PER_LIFT * lift if leg_length is None else CLEARANCE_PER_LEG * float(leg_length)
+    return min(max(scaled, NEAR_FLOOR_HEIGHT), 0.5 * lift)
 
 
 def _monotone_halves(spline: TensionSpline, t0: float, t1: float) -> bool:

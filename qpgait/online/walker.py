@@ -368,7 +368,7 @@ class Walker:
             com_offset=setup.com_offset,
             tension=scenario.gait.tension,
             swing_timing=scenario.gait.swing_timing,
-            clearance=scenario.gait.clearance,
+            clearance=setup.plan.swing_plans[0].clearance if setup.plan.swing_plans else None,
             clearance_phase=scenario.gait.clearance_phase,
             solver=setup.solver_name,
             solver_options=setup.solver_options,

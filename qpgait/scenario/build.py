@@ -26,6 +26,7 @@ from qpgait.gait import (
     build_gait_plan,
     plan_footsteps,
 )
+from qpgait.gait.plan import default_clearance
 from qpgait.ik import TaskStack, available_solvers, load_task_stack, make_solver
 from qpgait.robot import Robot, builtin_robot_names, load_robot
 from qpgait.scenario.schema import AUTO_STACK, FROM_HOME, Scenario, auto_stack
@@ -317,7 +318,7 @@ def _plan(
         swing_timing=g.swing_timing,
         standing_knots=g.standing_knots,
         com_mode=c.mode,
-        clearance=g.clearance,
+        clearance=default_clearance(g.lift, robot.leg_length) if g.clearance is None else g.clearance,
         clearance_phase=g.clearance_phase,
     )
     return plan, z_c, offset, preview

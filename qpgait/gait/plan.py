@@ -126,14 +126,14 @@ def smooth_time(t: float | np.ndarray, t0: float, t1: float) -> np.ndarray:
     return t0 + (t1 - t0) * u * u * (3.0 - 2.0 * u)
 
 
-CLEARANCE_PER_LEG = 0.009
+CLEARANCE_PER_LEG = 0.0085
 """Default swing clearance per metre of leg for a robot of known size (:func:`default_clearance`):
 the sag and tracking lag of position servos whose stiffness scales with mass × leg length grow
 with the leg."""
 
 
 def default_clearance(lift: float, leg_length: float | None = None) -> float:
-    """The default swing clearance [m] for an apex ``lift`` [m]: ``0.009 × leg_length`` when the
+    """The default swing clearance [m] for an apex ``lift`` [m]: ``0.0085 × leg_length`` when the
     robot's leg length [m] is given (the scenarios), else ``lift / 8``; at least 5 mm
     (:data:`NEAR_FLOOR_HEIGHT`) and at most half the lift (a tiny lift)."""
     scaled = CLEARANCE_PER_LIFT * lift if leg_length is None else CLEARANCE_PER_LEG * float(leg_length)

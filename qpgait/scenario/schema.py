@@ -198,7 +198,7 @@ class GaitSection(_Section):
             ``smooth`` (velocity and acceleration zero at both ends, but slow off the floor) or
             ``linear`` (the chapter's: the spline in plain time).
         clearance: ``clearance`` timing: height the swing sole keeps in mid-swing [m], below
-            ``lift``; None (the default): 0.009 × the robot's leg length, at least 5 mm
+            ``lift``; None (the default): 0.0085 × the robot's leg length, at least 5 mm
             (at most half the lift).
         clearance_phase: ``clearance`` timing: the sole is at least ``clearance`` high from this
             fraction of the single support after lift-off to the same before touch-down.

@@ -20,11 +20,16 @@ SCENARIO = "scenarios/paper24.yaml"
 @pytest.fixture(scope="module", params=["tick", "knots"])
 def offline_walk(request):
     """A 3-step constant-command walk (each mode) and the scenario's offline plan of the same 3
-    steps (its first preview stage: the walker's ZMP learning is off)."""
+    steps (its first preview stage: the walker's ZMP learning is off). Smooth swing timing: the
+    default clearance swing rises 5 mm in 32 ms, which the knots mode's 45 ms knots interpolate
+    only to ~1 mm at the sole (tick mode follows it to the tolerance)."""
     from qpgait.scenario import load_scenario, prepare_run
 
     settings = WalkerSettings(mode=request.param, zmp_learning=False)
-    walker, setup = Walker.from_scenario(SCENARIO, settings=settings)
+    scenario = load_scenario(SCENARIO)
+    smooth = scenario.gait.model_copy(update={"swing_timing": "smooth"})
+    scenario = scenario.model_copy(update={"gait": smooth})
+    walker, setup = Walker.from_scenario(scenario, settings=settings)
     p = setup.plan.footsteps.params
     walker.command(p.step_length / p.step_period)
     walker.start()
@@ -32,7 +37,7 @@ def offline_walk(request):
     out = []
     while walker.walking or walker.t < 1.0:
         out.append(walker.tick())
-    offline = prepare_run(load_scenario(SCENARIO), max_steps=3).plan
+    offline = prepare_run(scenario, max_steps=3).plan
     return walker, setup, out, offline
 
 

@@ -235,7 +235,8 @@ def test_predicted_initial_guess_needs_one_update_per_knot():
     from qpgait.scenario import execute as run_scenario
     from qpgait.scenario import parse_scenario, prepare_run
 
-    doc = {"robot": "paper24", "gait": {"steps": 3}, "predict": True, "balance": {"analyse": False}}
+    gait = {"steps": 3, "swing_timing": "smooth"}
+    doc = {"robot": "paper24", "gait": gait, "predict": True, "balance": {"analyse": False}}
     predicted = run_scenario(prepare_run(parse_scenario(doc, "p.yaml"))).summary()
     doc["predict"] = False
     plain = run_scenario(prepare_run(parse_scenario(doc, "p.yaml"))).summary()

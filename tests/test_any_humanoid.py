@@ -139,7 +139,11 @@ def test_an_infeasible_swing_target_fails_only_its_knots_and_says_which_limit_bi
     """The right knee may bend to 1.0 rad only; the first right swing asks for 1.09 rad: the knots
     near its apex fail, no double-support knot does, the hands stay near their targets, and each
     failed knot's record names the task that is off and the joint on its limit."""
-    doc = {"robot": {"name": "paper24", "limits": {"r_knee": [0.0, 1.0]}}, "balance": {"second_stage": False}}
+    doc = {
+        "robot": {"name": "paper24", "limits": {"r_knee": [0.0, 1.0]}},
+        "gait": {"swing_timing": "smooth"},  # (the clearance swing stays near its apex longer)
+        "balance": {"second_stage": False},
+    }
     setup = prepare_run(parse_scenario(doc, "knee.yaml"))
     result = execute(setup)
     failed = [k for k in result.knots if not k.converged]

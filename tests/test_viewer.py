@@ -473,7 +473,11 @@ def test_replayed_skeleton_stays_with_the_robot_while_playing(browser, simulated
     tab.wait_for(_READY)
     duration = float(data.times[-1])
     clock, gap = [], []
-    while len(clock) < 400 and int(np.sum(np.diff(clock) < 0)) < 3:  # until it looped three times
+    def enough() -> bool:  # looped three times, and the samples cover the walk (a loaded machine
+        # samples sparsely: keep sampling until they do)
+        return int(np.sum(np.diff(clock) < 0)) >= 3 and np.ptp(clock) > 0.8 * duration
+
+    while len(clock) < 1200 and not (clock and enough()):
         t, d = tab.evaluate(_pelvis_gap_js())
         clock.append(t)
         gap.append(d)

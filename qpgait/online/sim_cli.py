@@ -71,6 +71,12 @@ def add_online_arguments(parser: argparse.ArgumentParser) -> None:
 
     def dispatch(args: argparse.Namespace) -> int:
         if args.online:
+            if getattr(args, "compliance_compensation", False):
+                raise InputError(
+                    "--compliance-compensation is of the offline replay (the plan's postures); "
+                    "not with --online",
+                    field="--compliance-compensation",
+                )
             return cmd_simulate_online(args)
         for name in ("commands", "mode", "controller", "push"):
             if getattr(args, name) is not None:
@@ -88,7 +94,10 @@ def _settings(args: argparse.Namespace):
     from qpgait.online.sim import OnlineSimSettings
     from qpgait.sim import ModelSettings
 
-    model = ModelSettings() if args.timestep is None else ModelSettings(timestep=args.timestep)
+    model_changes = {
+        k: getattr(args, k) for k in ("timestep", "stiffness_bound") if getattr(args, k, None) is not None
+    }
+    model = ModelSettings(**model_changes)  # --stiffness-bound as offline: kp capped, kd = 20 ms x kp
     settings = OnlineSimSettings(model=model, feedforward=not args.no_feedforward)
     if args.no_stabilizer and args.stabilizer:
         raise InputError("--stabilizer and --no-stabilizer: give one", field="--no-stabilizer")

@@ -71,6 +71,13 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         help="cap every servo's stiffness at K x mass x leg length [N m/rad per kg m] (e.g. 200), "
         "with kd = 20 ms x kp (softer position servos than the default gains rule)",
     )
+    p.add_argument(
+        "--compliance-compensation",
+        action="store_true",
+        help="with --no-feedforward: move each servo's target by its static deflection under the "
+        "plan's quasi-static joint torques (tau_static / kp; docs/simulate.md), as position-"
+        "controlled humanoids compensate their joints' sag",
+    )
     p.add_argument("--no-figures", action="store_true", help="do not draw sim.png")
     p.add_argument(
         "--no-feedforward",
@@ -98,7 +105,17 @@ def _settings(args: argparse.Namespace):
         k: getattr(args, k) for k in ("timestep", "stiffness_bound") if getattr(args, k, None) is not None
     }
     model = ModelSettings(**model_changes)
-    settings = SimSettings(model=model, feedforward=not getattr(args, "no_feedforward", False))
+    compensation = "static" if getattr(args, "compliance_compensation", False) else "none"
+    if compensation != "none" and not getattr(args, "no_feedforward", False):
+        raise InputError(
+            "--compliance-compensation replaces the torque feedforward: give --no-feedforward too",
+            field="--compliance-compensation",
+        )
+    settings = SimSettings(
+        model=model,
+        feedforward=not getattr(args, "no_feedforward", False),
+        compliance_compensation=compensation,
+    )
     if getattr(args, "stabilizer", False):
         from qpgait.sim.stabilizer import StabilizerSettings
 

@@ -118,6 +118,20 @@ class TickFeedforward:
         self.times_s.append(_clock() - c0)
         return T1, out[0], out[1]
 
+    def at_rest(self, q_joints: np.ndarray, stance: str) -> np.ndarray:
+        """Joint torques [N·m] (nq,) holding posture ``q_joints`` [rad] at rest, ``stance`` held
+        where it is (switched at landing, as :meth:`push`): gravity balanced by the soles on the
+        floor (the quasi-static torques of :func:`qpgait.sim.compliance.static_torques`). Call it
+        in tick order; do not mix it with :meth:`push` on one instance."""
+        q_joints = np.asarray(q_joints, dtype=float)
+        T = self.base_pose(q_joints, stance)
+        qf = np.empty(self.model.nq)
+        qf[:3] = T[:3, 3]
+        qf[3:7] = pin.Quaternion(T[:3, :3]).coeffs()
+        qf[7:] = q_joints
+        self._window = [(qf, T)]
+        return self.inverse_dynamics(qf, qf, qf)[1]
+
     def inverse_dynamics(self, q0: np.ndarray, q1: np.ndarray, q2: np.ndarray):
         """Joint velocity [rad/s] and feedforward torque [N·m] at the middle of three free-flyer
         configurations ``dt`` apart."""

@@ -63,6 +63,11 @@ class SimSettings:
         stabilizer: the balance stabilizer (:mod:`qpgait.sim.stabilizer`); off by default: the
             replay checks the plan open loop (``qpgait simulate --stabilizer`` turns it on).
         control_period: the stabilizer's period [s] (a whole number of physics steps).
+        compliance_compensation: ``none``, or ``static``: each servo's target moved by its static
+            deflection ``τ_static / kp`` under the plan's quasi-static torques
+            (:mod:`qpgait.sim.compliance`), so that position servos without feedforward hold the
+            planned posture under the robot's weight; needs ``feedforward`` off (the feedforward
+            already carries those torques).
     """
 
     settle: float = 0.5
@@ -77,6 +82,7 @@ class SimSettings:
     feedforward: bool = True
     stabilizer: StabilizerSettings = field(default_factory=lambda: StabilizerSettings(enabled=False))
     control_period: float = 0.005
+    compliance_compensation: str = "none"
 
     def __post_init__(self) -> None:
         positive = ("tilt_limit", "height_ratio_limit", "record_period", "cop_period", "control_period")
@@ -84,6 +90,19 @@ class SimSettings:
         if self.interpolation not in INTERPOLATIONS:
             raise InputError(
                 f"got {self.interpolation!r}; allowed: {', '.join(INTERPOLATIONS)}", field="interpolation"
+            )
+        from qpgait.sim.compliance import COMPENSATIONS
+
+        if self.compliance_compensation not in COMPENSATIONS:
+            raise InputError(
+                f"got {self.compliance_compensation!r}; allowed: {', '.join(COMPENSATIONS)}",
+                field="compliance_compensation",
+            )
+        if self.compliance_compensation != "none" and self.feedforward:
+            raise InputError(
+                "compliance compensation replaces the torque feedforward (both would carry the "
+                "robot's weight twice): turn the feedforward off (--no-feedforward)",
+                field="compliance_compensation",
             )
 
 
@@ -322,6 +341,11 @@ def replay(
     tau_ff = _feedforward(run, robot, t) if settings.feedforward else None
     if tau_ff is not None:
         ctrl = ctrl + tau_ff / sim.gains.kp
+    if settings.compliance_compensation == "static":  # the servos' sag under the planned loads
+        from qpgait.sim.compliance import compensated_targets, static_torques
+
+        tau_static = static_torques(robot, run, Q, times, t, settings.control_period)
+        ctrl = compensated_targets(ctrl, tau_static, sim.gains.kp)
 
     # planned base, per sample (linear between knots, held outside): position and z axis
     p_base_knots = motion.T_base[:, :3, 3]
@@ -757,6 +781,7 @@ def replay_metrics(
             "after_fall_s": settings.after_fall,
             "record_period_s": settings.record_period,
             "feedforward": settings.feedforward and _feedforward(run, sim.robot, t[:1]) is not None,
+            "compliance_compensation": settings.compliance_compensation,
             "model": sim.describe(),
         },
         "versions": {"mujoco": mujoco.__version__, "qpgait": __version__},

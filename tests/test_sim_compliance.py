@@ -39,7 +39,8 @@ def test_the_option_needs_the_feedforward_off(tmp_path, capsys):
         SimSettings(compliance_compensation="static")  # feedforward on by default
     with pytest.raises(InputError, match="allowed: none, static"):
         SimSettings(feedforward=False, compliance_compensation="dynamic")
-    assert SimSettings(feedforward=False, compliance_compensation="static").compliance_compensation == "static"
+    on = SimSettings(feedforward=False, compliance_compensation="static")
+    assert on.compliance_compensation == "static"
     pytest.importorskip("mujoco")
     run = str(tmp_path / "nowhere")  # the options are checked before the run is read
     assert main(["simulate", run, "--compliance-compensation"]) == 2
@@ -58,7 +59,8 @@ def test_online_takes_the_stiffness_bound():
         controller=None, mode=None, push=None, settle=None, hold=None,
     )  # fmt: skip
     assert _settings(args).model.stiffness_bound == 200.0
-    assert _settings(argparse.Namespace(**{**vars(args), "stiffness_bound": None})).model.stiffness_bound is None
+    rule = argparse.Namespace(**{**vars(args), "stiffness_bound": None})
+    assert _settings(rule).model.stiffness_bound is None
 
 
 @pytest.mark.heavy

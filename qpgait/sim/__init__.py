@@ -20,6 +20,7 @@ Example::
 
 from __future__ import annotations
 
+from qpgait.sim.compliance import compensated_targets, static_torques
 from qpgait.sim.gains import ServoGains, joint_loads, servo_gains
 from qpgait.sim.model import (
     MUJOCO_HINT,
@@ -51,6 +52,7 @@ __all__ = [
     "SoleBox",
     "StabilizerSettings",
     "build_sim_model",
+    "compensated_targets",
     "joint_loads",
     "joint_targets",
     "plot_sim",
@@ -59,5 +61,6 @@ __all__ = [
     "servo_gains",
     "simulate_run",
     "sole_geometry",
+    "static_torques",
     "write_sim_outputs",
 ]

@@ -108,3 +108,26 @@ def test_g1_default_walk_stands_open_loop_at_the_bound_with_compensation(tmp_pat
     assert abs(m["lateral_drift_m"]) < 0.03 and m["tilt_max_rad"] < 0.05
     assert m["stance_sole_off_floor_s"] < 0.05 and m["foot_slip_max_m"] < 0.005
     assert m["settings"]["compliance_compensation"] == "static" and not m["settings"]["feedforward"]
+
+
+@pytest.mark.heavy
+def test_online_replay_at_the_stiffness_bound(tmp_path, capsys):
+    """``simulate --online --stiffness-bound 200``: the walker's stream on the bounded servos."""
+    pytest.importorskip("mujoco")
+    cmd = tmp_path / "cmd.yaml"
+    cmd.write_text("events:\n  - {t: 0.0, start: true, vx: 0.09}\n  - {t: 1.2, stop: true}\n")
+    out = tmp_path / "out"
+    argv = ["simulate", "--online", "scenarios/paper24.yaml", "--commands", str(cmd), "--out", str(out)]
+    assert main([*argv, "--no-figures", "--settle", "0.2", "--hold", "0.3", "--stiffness-bound", "200"]) == 0
+    capsys.readouterr()
+    m = json.loads((out / "sim.json").read_text())
+    model = m["settings"]["model"]
+    assert model["stiffness_bound"] == 200.0 and "stiffness_bound * mass" in model["servo"]["rule"]
+    from qpgait.robot import load_robot
+
+    robot = load_robot("paper24")
+    cap = 200.0 * robot.mass * robot.leg_length
+    kp, kd = model["servo"]["kp"], model["servo"]["kd"]
+    assert max(kp.values()) == pytest.approx(cap)
+    assert all(kd[j] == pytest.approx(0.02 * kp[j]) for j in kp)
+    assert m["settings"]["compliance_compensation"] == "none"

@@ -781,7 +781,8 @@ def replay_metrics(
             "after_fall_s": settings.after_fall,
             "record_period_s": settings.record_period,
             "feedforward": settings.feedforward and _feedforward(run, sim.robot, t[:1]) is not None,
-            "compliance_compensation": settings.compliance_compensation,
+            # (the online loop's settings have none: its targets are the walker's)
+            "compliance_compensation": getattr(settings, "compliance_compensation", "none"),
             "model": sim.describe(),
         },
         "versions": {"mujoco": mujoco.__version__, "qpgait": __version__},

@@ -91,8 +91,7 @@ def test_standing_joints_land_where_planned_under_their_weight(tmp_path):
     assert errors["static"].max() < 1e-3
 
 
-@pytest.mark.heavy
-@pytest.mark.slow
+@pytest.mark.heavy  # (~30 s: the G1 plan and its 12 s replay at 0.25 ms)
 def test_g1_default_walk_stands_open_loop_at_the_bound_with_compensation(tmp_path):
     """The G1's default walk, open loop, position servos only (kp <= 200 mass leg, kd = 20 ms kp,
     0.25 ms): it falls without the compensation (docs/simulate.md), and walks with it."""

@@ -8,8 +8,11 @@ the planned motion fed forward: ``ctrl = q_ref + (kd / kp) q̇_ref + τ_ff / kp`
 position actuator gives ``τ = τ_ff + kp (q_ref − q) + kd (q̇_ref − q̇)``, clipped at the URDF's
 effort limit. Without the feedforward the servos must deflect to produce every torque of the walk
 (up to 10 mrad at the gains' rule), which lags the weight transfers by ~20 ms: on the G1 the
-multibody ZMP then trails the plan by 25 mm and its 60 mm sole rolls. No balance feedback either
-way: whether the robot stays up is the plan's dynamic soundness.
+multibody ZMP then trails the plan by 25 mm and its 60 mm sole rolls. Without the feedforward,
+``compliance_compensation="static"`` moves the targets by the servos' static deflection under the
+plan's quasi-static torques instead (:mod:`qpgait.sim.compliance`: what a position-controlled
+robot that knows its joints' stiffness does). No balance feedback either way: whether the robot
+stays up is the plan's dynamic soundness.
 
 Timeline, on the plan's clock (``t`` of ``joints.csv``; sim.csv uses the same clock): the robot
 starts at rest in the first knot's posture, its base placed by stance-rooted forward kinematics

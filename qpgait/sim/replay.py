@@ -8,8 +8,11 @@ the planned motion fed forward: ``ctrl = q_ref + (kd / kp) q̇_ref + τ_ff / kp`
 position actuator gives ``τ = τ_ff + kp (q_ref − q) + kd (q̇_ref − q̇)``, clipped at the URDF's
 effort limit. Without the feedforward the servos must deflect to produce every torque of the walk
 (up to 10 mrad at the gains' rule), which lags the weight transfers by ~20 ms: on the G1 the
-multibody ZMP then trails the plan by 25 mm and its 60 mm sole rolls. No balance feedback either
-way: whether the robot stays up is the plan's dynamic soundness.
+multibody ZMP then trails the plan by 25 mm and its 60 mm sole rolls. Without the feedforward,
+``compliance_compensation="static"`` moves the targets by the servos' static deflection under the
+plan's quasi-static torques instead (:mod:`qpgait.sim.compliance`: what a position-controlled
+robot that knows its joints' stiffness does). No balance feedback either way: whether the robot
+stays up is the plan's dynamic soundness.
 
 Timeline, on the plan's clock (``t`` of ``joints.csv``; sim.csv uses the same clock): the robot
 starts at rest in the first knot's posture, its base placed by stance-rooted forward kinematics
@@ -63,6 +66,11 @@ class SimSettings:
         stabilizer: the balance stabilizer (:mod:`qpgait.sim.stabilizer`); off by default: the
             replay checks the plan open loop (``qpgait simulate --stabilizer`` turns it on).
         control_period: the stabilizer's period [s] (a whole number of physics steps).
+        compliance_compensation: ``none``, or ``static``: each servo's target moved by its static
+            deflection ``τ_static / kp`` under the plan's quasi-static torques
+            (:mod:`qpgait.sim.compliance`), so that position servos without feedforward hold the
+            planned posture under the robot's weight; needs ``feedforward`` off (the feedforward
+            already carries those torques).
     """
 
     settle: float = 0.5
@@ -77,6 +85,7 @@ class SimSettings:
     feedforward: bool = True
     stabilizer: StabilizerSettings = field(default_factory=lambda: StabilizerSettings(enabled=False))
     control_period: float = 0.005
+    compliance_compensation: str = "none"
 
     def __post_init__(self) -> None:
         positive = ("tilt_limit", "height_ratio_limit", "record_period", "cop_period", "control_period")
@@ -84,6 +93,19 @@ class SimSettings:
         if self.interpolation not in INTERPOLATIONS:
             raise InputError(
                 f"got {self.interpolation!r}; allowed: {', '.join(INTERPOLATIONS)}", field="interpolation"
+            )
+        from qpgait.sim.compliance import COMPENSATIONS
+
+        if self.compliance_compensation not in COMPENSATIONS:
+            raise InputError(
+                f"got {self.compliance_compensation!r}; allowed: {', '.join(COMPENSATIONS)}",
+                field="compliance_compensation",
+            )
+        if self.compliance_compensation != "none" and self.feedforward:
+            raise InputError(
+                "compliance compensation replaces the torque feedforward (both would carry the "
+                "robot's weight twice): turn the feedforward off (--no-feedforward)",
+                field="compliance_compensation",
             )
 
 
@@ -322,6 +344,11 @@ def replay(
     tau_ff = _feedforward(run, robot, t) if settings.feedforward else None
     if tau_ff is not None:
         ctrl = ctrl + tau_ff / sim.gains.kp
+    if settings.compliance_compensation == "static":  # the servos' sag under the planned loads
+        from qpgait.sim.compliance import compensated_targets, static_torques
+
+        tau_static = static_torques(robot, run, Q, times, t, settings.control_period)
+        ctrl = compensated_targets(ctrl, tau_static, sim.gains.kp)
 
     # planned base, per sample (linear between knots, held outside): position and z axis
     p_base_knots = motion.T_base[:, :3, 3]
@@ -757,6 +784,8 @@ def replay_metrics(
             "after_fall_s": settings.after_fall,
             "record_period_s": settings.record_period,
             "feedforward": settings.feedforward and _feedforward(run, sim.robot, t[:1]) is not None,
+            # (the online loop's settings have none: its targets are the walker's)
+            "compliance_compensation": getattr(settings, "compliance_compensation", "none"),
             "model": sim.describe(),
         },
         "versions": {"mujoco": mujoco.__version__, "qpgait": __version__},

@@ -50,25 +50,27 @@ CONTACT_HEIGHT = 1e-3
 
 
 def _hull(points: np.ndarray) -> np.ndarray:
-    """Convex hull of 2-D points, counter-clockwise (Andrew's monotone chain), shape (m, 2)."""
-    pts = np.unique(np.round(points, 12), axis=0)
+    """Convex hull of 2-D points, counter-clockwise (Andrew's monotone chain), shape (m, 2).
+
+    The points are rounded to 1e-12 m and sorted (x, then y); the chain runs on Python floats (the
+    few corners of two soles: faster than on numpy scalars, the same arithmetic).
+    """
+    pts = sorted(set(map(tuple, np.round(np.asarray(points, dtype=float), 12).tolist())))
     if len(pts) < 3:
-        return pts
+        return np.array(pts, dtype=float).reshape(-1, 2)
 
-    def cross(o, a, b) -> float:
-        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    def chain(seq) -> list:
+        out: list = []
+        for p in seq:
+            while len(out) >= 2:
+                (ox, oy), (ax, ay) = out[-2], out[-1]
+                if (ax - ox) * (p[1] - oy) - (ay - oy) * (p[0] - ox) > 0:
+                    break
+                out.pop()
+            out.append(p)
+        return out
 
-    lower: list[np.ndarray] = []
-    for p in pts:
-        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
-            lower.pop()
-        lower.append(p)
-    upper: list[np.ndarray] = []
-    for p in pts[::-1]:
-        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
-            upper.pop()
-        upper.append(p)
-    return np.array(lower[:-1] + upper[:-1])
+    return np.array(chain(pts)[:-1] + chain(pts[::-1])[:-1], dtype=float)
 
 
 def load_shares(p: np.ndarray, centres: list[np.ndarray]) -> np.ndarray:
@@ -212,6 +214,107 @@ class BalanceReport:
         }
 
 
+def _margins(polygon: np.ndarray, edges: tuple | None, P: np.ndarray) -> np.ndarray:
+    """:func:`_margin` of each point of ``P`` (n, 2) at once (the same arithmetic, per point)."""
+    if edges is None:
+        if not len(polygon):
+            return np.full(len(P), -np.inf)
+        gap = P[:, None, :] - polygon[None, :, :]
+        return -np.sqrt(gap[..., 0] ** 2 + gap[..., 1] ** 2).min(axis=1)
+    a, e, L2, inward = edges
+    d = P[:, None, :] - a[None, :, :]  # (n, m, 2)
+    signed = inward[:, 0] * d[..., 0] + inward[:, 1] * d[..., 1]
+    out = signed.min(axis=1)
+    outside = out < 0
+    if outside.any():
+        do = d[outside]
+        s = np.clip((e[:, 0] * do[..., 0] + e[:, 1] * do[..., 1]) / L2, 0.0, 1.0)
+        gap = do - s[..., None] * e
+        out[outside] = -np.sqrt((gap[..., 0] ** 2 + gap[..., 1] ** 2).min(axis=1))
+    return out
+
+
+def _contact_polygons(
+    p_sole: dict[str, np.ndarray], R_sole: dict[str, np.ndarray], corners: dict | None
+) -> tuple[np.ndarray, np.ndarray, list[tuple[np.ndarray, tuple | None]]]:
+    """Soles in contact per sample and the support polygon of each distinct contact set.
+
+    Returns ``(in_contact (N, 2) bool [left, right], group (N,) polygon index, [(polygon, edges)])``;
+    a polygon is built once per distinct set of sole placements (a sole in contact stays put, to
+    10 µm), from the first sample that has it.
+    """
+    sides = ("left", "right")
+    in_contact = np.stack(
+        [(p_sole[s][:, 2] < CONTACT_HEIGHT) & (R_sole[s][:, 2, 2] > np.cos(0.05)) for s in sides], axis=1
+    )
+    cols = []
+    for k, s in enumerate(sides):
+        pose = np.round(np.c_[p_sole[s][:, :2], R_sole[s][:, 0, 0], R_sole[s][:, 1, 0]], 5)
+        cols.append(np.c_[in_contact[:, k], np.where(in_contact[:, [k]], pose, 0.0)])
+    keys = np.hstack(cols)
+    _, first, group = np.unique(keys, axis=0, return_index=True, return_inverse=True)
+    hulls = []
+    for i in first:
+        world_corners = []
+        for k, s in enumerate(sides if corners is not None else ()):
+            if in_contact[i, k]:
+                world_corners.append(corners[s] @ R_sole[s][i, :2, :2].T + p_sole[s][i, :2])
+        poly = support_polygon(world_corners) if world_corners else np.zeros((0, 2))
+        hulls.append((poly, _edges(poly)))
+    return in_contact, np.asarray(group).reshape(-1), hulls
+
+
+def _contact_torques(
+    model: pin.Model,
+    data: pin.Data,
+    motion: WholeBodyMotion,
+    sole_ids: dict[str, int],
+    in_contact: np.ndarray,
+    zmp: np.ndarray,
+    p_sole: dict[str, np.ndarray],
+) -> np.ndarray:
+    """Joint torques of the inverse dynamics with the least-norm contact wrenches, (N, nq).
+
+    Per sample: RNEA and the soles' Jacobians (pinocchio); then, for all samples of one kind at
+    once, the contact wrenches balancing the base's six equations (weighted by the load shares in
+    double support) and the joint torques ``τ - J_cᵀ λ``.
+    """
+    sides = ("left", "right")
+    N, nv = len(motion.t), model.nv
+    tau = np.empty((N, nv))
+    J = {s: np.zeros((N, 6, nv)) for s in sides}
+    for i in range(N):
+        q = motion.q[i]
+        tau[i] = pin.rnea(model, data, q, motion.v[i], motion.a[i])
+        if in_contact[i, 0] or in_contact[i, 1]:
+            pin.computeJointJacobians(model, data, q)
+            for k, s in enumerate(sides):
+                if in_contact[i, k]:
+                    J[s][i] = pin.getFrameJacobian(model, data, sole_ids[s], pin.LOCAL_WORLD_ALIGNED)
+    tau_j = tau[:, 6:].copy()
+    for k, s in enumerate(sides):  # single support: the six base equations fix the sole's wrench
+        one = in_contact[:, k] & ~in_contact[:, 1 - k]
+        if one.any():
+            Jc = J[s][one]
+            lam = np.linalg.solve(np.swapaxes(Jc[:, :, :6], 1, 2), tau[one, :6, None])[..., 0]
+            tau_j[one] -= np.einsum("nkj,nk->nj", Jc[:, :, 6:], lam)
+    two = in_contact[:, 0] & in_contact[:, 1]
+    if two.any():
+        Jc = np.concatenate([J["left"][two], J["right"][two]], axis=1)  # (n, 12, nv)
+        a, b = p_sole["left"][two, :2], p_sole["right"][two, :2]
+        d = b - a
+        L2 = np.einsum("ij,ij->i", d, d)
+        s_share = np.clip(np.einsum("ij,ij->i", zmp[two] - a, d) / np.where(L2 < 1e-12, 1.0, L2), 0.0, 1.0)
+        s_share = np.where(L2 < 1e-12, 0.5, s_share)
+        w = np.repeat(np.maximum(np.c_[1.0 - s_share, s_share], 1e-3), 6, axis=1)  # (n, 12)
+        A = np.swapaxes(Jc[:, :, :6], 1, 2)  # (n, 6, 12): the base rows of Jcᵀ
+        AWAt = np.einsum("nik,nk,njk->nij", A, w, A)  # λ = W Aᵀ (A W Aᵀ)⁻¹ b minimises Σ |λ_k|² / w_k
+        y = np.linalg.solve(AWAt, tau[two, :6, None])[..., 0]
+        lam = w * np.einsum("nik,ni->nk", A, y)
+        tau_j[two] -= np.einsum("nkj,nk->nj", Jc[:, :, 6:], lam)
+    return tau_j
+
+
 def analyse_balance(
     robot: Robot,
     motion: WholeBodyMotion,
@@ -222,6 +325,10 @@ def analyse_balance(
     torques: bool = True,
 ) -> BalanceReport:
     """Multibody ZMP, support polygon, contacts, friction and limits along ``motion``.
+
+    One pinocchio pass per sample (centroidal dynamics, the two soles' placements; RNEA and the
+    soles' Jacobians when ``torques``); everything else for all samples at once, and one support
+    polygon per distinct set of sole placements.
 
     Args:
         robot: the robot.
@@ -235,85 +342,54 @@ def analyse_balance(
     data = model.createData()
     mass = float(sum(I.mass for I in model.inertias))
     g = -model.gravity.linear  # (0, 0, 9.81)
-    sole_ids = {s: frame_id(model, robot.frames[f"{s}_foot"]) for s in ("left", "right")}
-    corners = {s: robot.soles[s].corners() for s in ("left", "right")} if robot.soles else None
+    sides = ("left", "right")
+    sole_ids = {s: frame_id(model, robot.frames[f"{s}_foot"]) for s in sides}
+    corners = {s: robot.soles[s].corners() for s in sides} if robot.soles else None
     v_lim = np.asarray(model.velocityLimit[6:], dtype=float)
     tau_lim = np.asarray(model.effortLimit[6:], dtype=float)
     v_lim = np.where(v_lim > 0, v_lim, np.inf)
     tau_lim = np.where(tau_lim > 0, tau_lim, np.inf)
     N = len(motion.t)
-    zmp = np.empty((N, 2))
-    zmp_pm = np.empty((N, 2))
     com = np.empty((N, 3))
-    com_v = np.empty((N, 3))
+    dh = np.empty((N, 6))  # rate of the centroidal momentum: linear, angular
+    h_lin = np.empty((N, 3))
+    p_sole = {s: np.empty((N, 3)) for s in sides}
+    R_sole = {s: np.empty((N, 3, 3)) for s in sides}
+    ccmtv, update_frame = pin.computeCentroidalMomentumTimeVariation, pin.updateFramePlacement
+    fid_l, fid_r = sole_ids["left"], sole_ids["right"]
+    p_l, p_r, R_l, R_r = p_sole["left"], p_sole["right"], R_sole["left"], R_sole["right"]
+    for i, (q, v, a) in enumerate(zip(motion.q, motion.v, motion.a)):
+        ccmtv(model, data, q, v, a)
+        com[i] = data.com[0]
+        dh[i] = data.dhg.vector
+        h_lin[i] = data.hg.linear
+        M = update_frame(model, data, fid_l)
+        p_l[i], R_l[i] = M.translation, M.rotation
+        M = update_frame(model, data, fid_r)
+        p_r[i], R_r[i] = M.translation, M.rotation
+    f = dh[:, :3] + mass * g
+    dk = dh[:, 3:]
+    fz = np.where(np.abs(f[:, 2]) > 1e-9, f[:, 2], 1e-9)
+    support = f[:, 2] / (mass * g[2]) if g[2] else np.ones(N)  # the ground's vertical force / the weight
+    c = com
+    zmp_pm = np.c_[c[:, 0] - c[:, 2] * f[:, 0] / fz, c[:, 1] - c[:, 2] * f[:, 1] / fz]
+    zmp = np.c_[c[:, 0] - (c[:, 2] * f[:, 0] + dk[:, 1]) / fz, c[:, 1] - (c[:, 2] * f[:, 1] - dk[:, 0]) / fz]
+    com_v = h_lin / mass
+    friction = np.where(f[:, 2] > 0, np.hypot(f[:, 0], f[:, 1]) / fz, np.inf)
+    in_contact, group, hulls = _contact_polygons(p_sole, R_sole, corners)
+    contacts = in_contact.sum(axis=1).astype(int)
     margin = np.empty(N)
-    contacts = np.zeros(N, dtype=int)
-    friction = np.zeros(N)
-    support = np.ones(N)  # the ground's vertical force / the weight
-    tau_ratio = np.zeros(N)
-    polygons: list[np.ndarray] = []
-    worst_tau = np.zeros(robot.nq)
-    hulls: dict[tuple, tuple[np.ndarray, tuple | None]] = {}
-    tau_all = np.zeros((N, robot.nq)) if torques else None
-    for i in range(N):
-        q, v, a = motion.q[i], motion.v[i], motion.a[i]
-        pin.computeCentroidalMomentumTimeVariation(model, data, q, v, a)
-        pin.updateFramePlacements(model, data)
-        c = data.com[0].copy()
-        dh = data.dhg
-        f = dh.linear + mass * g
-        dk = dh.angular
-        fz = f[2] if abs(f[2]) > 1e-9 else 1e-9
-        support[i] = f[2] / (mass * g[2]) if g[2] else 1.0
-        zmp_pm[i] = c[0] - c[2] * f[0] / fz, c[1] - c[2] * f[1] / fz
-        zmp[i] = c[0] - (c[2] * f[0] + dk[1]) / fz, c[1] - (c[2] * f[1] - dk[0]) / fz
-        com[i] = c
-        com_v[i] = data.hg.linear / mass
-        friction[i] = float(np.hypot(f[0], f[1]) / fz) if f[2] > 0 else np.inf
-        # contacts and support polygon
-        in_contact, key = [], []
-        for side, fid in sole_ids.items():
-            M = data.oMf[fid]
-            if M.translation[2] < CONTACT_HEIGHT and M.rotation[2, 2] > np.cos(0.05):
-                in_contact.append(side)
-                key.append((side, *np.round([*M.translation[:2], M.rotation[0, 0], M.rotation[1, 0]], 5)))
-        contacts[i] = len(in_contact)
-        # the polygon changes only when the contacts do (a sole in contact stays put, to 10 µm)
-        cached = hulls.get(tuple(key))
-        if cached is None:
-            world_corners = []
-            for side in in_contact if corners is not None else ():
-                M = data.oMf[sole_ids[side]]
-                world_corners.append(corners[side] @ M.rotation[:2, :2].T + M.translation[:2])
-            poly = support_polygon(world_corners) if world_corners else np.zeros((0, 2))
-            cached = hulls[tuple(key)] = (poly, _edges(poly))
-        poly, edges = cached
-        polygons.append(poly)
-        margin[i] = _margin(poly, edges, zmp[i])
-        if not torques:
-            continue
-        # inverse dynamics: least-norm contact wrenches balancing the base, then joint torques
-        tau = pin.rnea(model, data, q, v, a)
-        if in_contact:
-            pin.computeJointJacobians(model, data, q)
-            Jc = np.vstack(
-                [pin.getFrameJacobian(model, data, sole_ids[s], pin.LOCAL_WORLD_ALIGNED) for s in in_contact]
-            )
-            A = Jc[:, :6].T  # (6, 6 n_contacts): the base rows of Jcᵀ
-            if len(in_contact) == 2:
-                share = load_shares(zmp[i], [data.oMf[sole_ids[s]].translation[:2] for s in in_contact])
-                w = np.repeat(np.maximum(share, 1e-3), 6)  # weight of each contact's wrench
-                AW = A * w  # = A W, W = diag(w): λ = W Aᵀ (A W Aᵀ)⁻¹ b minimises Σ |λ_k|² / w_k
-                lam = w * (A.T @ np.linalg.lstsq(AW @ A.T, tau[:6], rcond=None)[0])
-            else:
-                lam = np.linalg.lstsq(A, tau[:6], rcond=None)[0]
-            tau_j = tau[6:] - Jc[:, 6:].T @ lam
-        else:
-            tau_j = tau[6:]
-        tau_all[i] = tau_j
-        r = np.abs(tau_j) / tau_lim
-        tau_ratio[i] = r.max()
-        worst_tau = np.maximum(worst_tau, r)
+    for k, (poly, edges) in enumerate(hulls):
+        rows = group == k
+        margin[rows] = _margins(poly, edges, zmp[rows])
+    polygons = [hulls[k][0] for k in group]
+    if torques:
+        tau_all = _contact_torques(model, data, motion, sole_ids, in_contact, zmp, p_sole)
+        r = np.abs(tau_all) / tau_lim
+        tau_ratio = r.max(axis=1)
+        worst_tau = r.max(axis=0)
+    else:
+        tau_all, tau_ratio, worst_tau = None, np.zeros(N), np.zeros(robot.nq)
     vel_r = np.abs(motion.qd_joints) / v_lim
     ref = (
         np.full((N, 2), np.nan) if zmp_reference is None else np.asarray(zmp_reference(motion.t), dtype=float)

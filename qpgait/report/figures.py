@@ -9,14 +9,15 @@ next to it), and returns the path. Axes are in mm and s; results are in SI units
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-import matplotlib
 import numpy as np
-from matplotlib.figure import Figure
 
 from qpgait.gait import GaitPlan
-from qpgait.gait.figures import FIGURE_STYLE, SIDE_COLORS
 from qpgait.walk import WalkResult
+
+if TYPE_CHECKING:  # matplotlib is imported when a figure is drawn, not with the module
+    from matplotlib.figure import Figure
 
 __all__ = [
     "FIGURE_FILES",
@@ -32,8 +33,6 @@ __all__ = [
 HUMAN_STEP_S = 0.55
 _MM = 1e3
 _DPI = 150
-_COLORS = SIDE_COLORS
-_STYLE = FIGURE_STYLE
 
 #: File names written by :func:`write_run_figures`, keyed by the chapter's figure number.
 FIGURE_FILES = {
@@ -46,7 +45,18 @@ FIGURE_FILES = {
 }
 
 
+def _style():
+    """The figures' matplotlib style, as a context."""
+    import matplotlib
+
+    from qpgait.gait.figures import FIGURE_STYLE
+
+    return matplotlib.rc_context(FIGURE_STYLE)
+
+
 def _figure(size: tuple[float, float]) -> Figure:
+    from matplotlib.figure import Figure
+
     return Figure(figsize=size, layout="constrained")
 
 
@@ -83,7 +93,7 @@ def plot_time_per_step(result: WalkResult, path: str | Path) -> Path:
         result: the walk.
         path: output file (.png or .pdf).
     """
-    with matplotlib.rc_context(_STYLE):
+    with _style():
         fig = _figure((6.0, 3.4))
         ax = fig.add_subplot()
         times = np.array(result.per_step("compute_time_s")) if result.steps else np.zeros(0)
@@ -128,7 +138,7 @@ def plot_updates_per_step(result: WalkResult, path: str | Path) -> Path:
         result: the walk.
         path: output file (.png or .pdf).
     """
-    with matplotlib.rc_context(_STYLE):
+    with _style():
         fig = _figure((6.0, 3.4))
         ax = fig.add_subplot()
         updates = np.array(result.per_step("updates"), dtype=float) if result.steps else np.zeros(0)
@@ -170,13 +180,15 @@ def plot_solved_ankle(result: WalkResult, plan: GaitPlan, path: str | Path) -> P
         plan: its gait plan.
         path: output file (.png or .pdf).
     """
-    with matplotlib.rc_context(_STYLE):
+    from qpgait.gait.figures import SIDE_COLORS
+
+    with _style():
         fig = _figure((7.0, 5.4))
         side, err = fig.add_subplot(2, 1, 1), fig.add_subplot(2, 1, 2)
         for sp in plan.swing_plans:
             ts = np.linspace(sp.step.t_liftoff, sp.step.t_touchdown, 120)
             p = sp.world(ts) * _MM
-            side.plot(p[:, 0], p[:, 2], color=_COLORS[sp.step.swing], lw=0.8, alpha=0.5)
+            side.plot(p[:, 0], p[:, 2], color=SIDE_COLORS[sp.step.swing], lw=0.8, alpha=0.5)
         recs = [k for k in result.knots if k.p_world_swing is not None]
         seen: set[str] = set()
         for side_name in ("left", "right"):
@@ -187,7 +199,7 @@ def plot_solved_ankle(result: WalkResult, plan: GaitPlan, path: str | Path) -> P
             ok = np.array([k.converged for k in sel])
             label = f"solved {side_name} ankle" if side_name not in seen else None
             seen.add(side_name)
-            side.plot(p[ok, 0], p[ok, 2], "o", ms=2.2, color=_COLORS[side_name], label=label)
+            side.plot(p[ok, 0], p[ok, 2], "o", ms=2.2, color=SIDE_COLORS[side_name], label=label)
             if (~ok).any():
                 side.plot(p[~ok, 0], p[~ok, 2], "x", ms=4, color="k")
         side.plot([], [], color="0.5", lw=0.8, label="planned")
@@ -220,7 +232,7 @@ def plot_error_per_update(result: WalkResult, path: str | Path) -> Path:
         result: the walk.
         path: output file (.png or .pdf).
     """
-    with matplotlib.rc_context(_STYLE):
+    with _style():
         fig = _figure((7.0, 3.6))
         ax = fig.add_subplot()
         after = [e for k in result.knots for e in k.error_history[1:]]

@@ -95,6 +95,14 @@ def add_commands(sub) -> None:
                    help="also run the online bench (the walker against placo's walk pattern generator, "
                    "per tick and per replan, on scenarios/talos_walk.yaml or the first scenario given, "
                    "--repeat rounds) and put it in bench.json, bench.md and the table")
+    b.add_argument("--end-to-end", action="store_true",
+                   help="the whole walk in process (plan, every IK pass, the second stage, the balance "
+                   "analysis, the outputs without figures) against placo's walk pattern generator and its "
+                   "IK on the same walk, --repeat interleaved rounds, each phase's share; start-up "
+                   "(import + prepare) in a fresh interpreter; sweep throughput on the quick sweep; "
+                   "default scenarios talos_walk, paper24, g1_walk; in end_to_end.json and end_to_end.md")
+    b.add_argument("--sweep", metavar="FILE", help="with --end-to-end: the sweep whose points/s are measured "
+                   f"(default {_QUICK_SWEEP}; 'none' for no sweep)")
     b.add_argument("--second-stage", action="store_true",
                    help="also time the second preview stage of each scenario in its own plan (the default "
                    "mode of qpgait run): time per pass (walk + whole-body analysis + correction) and the "
@@ -267,6 +275,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if not scaling:
             raise InputError("--second-stage: not an option of --online")
         return cmd_bench_scaling(args)
+    if getattr(args, "end_to_end", False):
+        return cmd_bench_end_to_end(args)
+    if getattr(args, "sweep", None) is not None:
+        raise InputError("--sweep: only an option of --end-to-end")
     if getattr(args, "online", False):
         from qpgait.online.bench_cli import cmd_bench_online
 
@@ -355,6 +367,53 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 # ------------------------------------------------------------------ --second-stage
+#: the quick sweep ``--end-to-end`` measures by default
+_QUICK_SWEEP = "examples/sweeps/paper24_quick.yaml"
+END_TO_END_FILES = ("end_to_end.json", "end_to_end.md")
+
+
+def cmd_bench_end_to_end(args: argparse.Namespace) -> int:
+    """``qpgait bench --end-to-end``: exit 0 (the table is the result; the goals are reported)."""
+    flags = [f for f, on in (("--online", getattr(args, "online", False)),
+                             ("--scaling", getattr(args, "scaling", False)),
+                             ("--second-stage", getattr(args, "second_stage", False)),
+                             ("--with-online", getattr(args, "with_online", False))) if on]  # fmt: skip
+    if flags:
+        raise InputError(f"{', '.join(flags)}: not with --end-to-end (it times the whole walk on its own)")
+    from qpgait.report import html
+    from qpgait.report.end_to_end import DEFAULT_SCENARIOS, end_to_end_bench, end_to_end_markdown
+
+    _check_int(args.repeat, "--repeat", 1)
+    say = _progress(args)
+    paths = list(args.scenarios or [])
+    for p in paths:
+        if not Path(p).is_file():
+            raise InputError(f"scenario file {p!r} does not exist")
+    if not paths:
+        paths = [p for p in DEFAULT_SCENARIOS if Path(p).is_file()]
+        if not paths:
+            raise InputError(f"no scenario given and none of {', '.join(DEFAULT_SCENARIOS)} exists here "
+                             "(run from the project's top folder or name the files)")
+    sweep = args.sweep if args.sweep is not None else (_QUICK_SWEEP if Path(_QUICK_SWEEP).is_file() else None)
+    if sweep is not None and str(sweep).lower() == "none":
+        sweep = None
+    if sweep is not None and not Path(sweep).is_file():
+        raise InputError(f"--sweep: {sweep!r} does not exist")
+    out_arg = args.out if args.out != "runs/bench" else "runs/bench-end-to-end"
+    inputs = {f"scenario {i + 1}": p for i, p in enumerate(paths)}
+    out = OutputDir(out_arg, replaces=END_TO_END_FILES, inputs=inputs).open()
+    try:
+        data = end_to_end_bench(paths, rounds=args.repeat, sweep=sweep, progress=say)
+        with _deferred(), out.replacing(first="end_to_end.json"):
+            html.write_json(out.file("end_to_end.json"), data)
+            out.write_text("end_to_end.md", end_to_end_markdown(data))
+    finally:
+        out.close(keep=out.has_files())
+    print(end_to_end_markdown(data), end="")
+    print(f"results in {out.path}")
+    return 0
+
+
 def _add_second_stage(data: dict[str, Any], paths: list[str], args: argparse.Namespace, say) -> None:
     """Time the second preview stage of each benched scenario (its own plan) into ``data``."""
     from qpgait.report.second_stage_bench import second_stage_bench

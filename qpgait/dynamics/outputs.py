@@ -38,6 +38,7 @@ def write_balance_csv(report: BalanceReport, path: str | Path) -> Path:
     """Write one row per sample (SI units, named in the header); atomic (temporary name, rename)."""
     path = Path(path)
     speed = np.linalg.norm(report.com_velocity, axis=1)
+    err = report.zmp_error  # (a property: computed once, not per row)
     with atomic_path(path) as tmp, tmp.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(_COLUMNS)
@@ -48,7 +49,7 @@ def write_balance_csv(report: BalanceReport, path: str | Path) -> Path:
                     *(f"{v:.6g}" for v in report.zmp[i]),
                     *(f"{v:.6g}" for v in report.zmp_point_mass[i]),
                     *(f"{v:.6g}" for v in report.zmp_ref[i]),
-                    f"{report.zmp_error[i]:.6g}",
+                    f"{err[i]:.6g}",
                     f"{report.margin[i]:.6g}",
                     int(report.contacts[i]),
                     *(f"{v:.6g}" for v in report.com[i]),

@@ -92,9 +92,9 @@ def _edges(polygon: np.ndarray) -> tuple | None:
     if len(polygon) < 3:
         return None
     a = polygon
-    e = np.roll(polygon, -1, axis=0) - a
+    e = np.concatenate((polygon[1:], polygon[:1])) - a
     L2 = np.einsum("ij,ij->i", e, e)
-    inward = np.c_[-e[:, 1], e[:, 0]] / np.sqrt(L2)[:, None]
+    inward = np.stack((-e[:, 1], e[:, 0]), axis=1) / np.sqrt(L2)[:, None]
     return a, e, L2, inward
 
 

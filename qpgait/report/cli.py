@@ -261,6 +261,10 @@ def _print_rows(data: dict[str, Any]) -> None:
 def cmd_bench(args: argparse.Namespace) -> int:
     """``qpgait bench``: exit 0 (the table is the result; targets are reported, not enforced)."""
     scaling, second = getattr(args, "scaling", False), getattr(args, "second_stage", False)
+    if getattr(args, "end_to_end", False):
+        return cmd_bench_end_to_end(args)
+    if getattr(args, "sweep", None) is not None:
+        raise InputError("--sweep: only an option of --end-to-end")
     if getattr(args, "robots", None) is not None and not scaling:
         raise InputError("--robots: only an option of --scaling")
     if getattr(args, "with_online", False) and (scaling or getattr(args, "online", False)):
@@ -275,10 +279,6 @@ def cmd_bench(args: argparse.Namespace) -> int:
         if not scaling:
             raise InputError("--second-stage: not an option of --online")
         return cmd_bench_scaling(args)
-    if getattr(args, "end_to_end", False):
-        return cmd_bench_end_to_end(args)
-    if getattr(args, "sweep", None) is not None:
-        raise InputError("--sweep: only an option of --end-to-end")
     if getattr(args, "online", False):
         from qpgait.online.bench_cli import cmd_bench_online
 

@@ -4,7 +4,8 @@ For each scenario, in one process, rounds interleaved (the order alternates from
 so drift of a shared machine hits both alike):
 
 * **qpgait** — what ``qpgait run SCENARIO --no-figures`` computes, in process: the plan
-  (:func:`~qpgait.scenario.prepare_run`, the robot from a warm :class:`~qpgait.scenario.build.RunCache`),
+  (:func:`~qpgait.scenario.prepare_run`, the robot and preview controller from a warm cache, as a
+  sweep worker or a library of walks keeps them: :class:`~qpgait.sweep.worker.WorkerCache`),
   every IK pass, the second preview stage, the balance analysis (:func:`~qpgait.scenario.execute`)
   and the output files without figures (:func:`~qpgait.scenario.write_outputs`, into a temporary
   directory). The phases' shares come from the second stage's own timers
@@ -210,10 +211,10 @@ def end_to_end_bench(
         "sweep": {...} or None, "environment": {...}}``.
     """
     from qpgait.report.environment import collect_environment
-    from qpgait.scenario.build import RunCache
+    from qpgait.sweep.worker import WorkerCache
 
     say = progress or (lambda _msg: None)
-    cache = RunCache()
+    cache = WorkerCache()  # robots and preview controllers built once, as a sweep worker keeps them
     entries = []
     for path in paths:
         name = Path(path).stem

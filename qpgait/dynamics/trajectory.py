@@ -25,7 +25,7 @@ import pinocchio as pin
 from scipy.interpolate import CubicSpline
 
 from qpgait.errors import ParameterError
-from qpgait.kinematics import world_state
+from qpgait.kinematics import base_and_swing_poses
 from qpgait.robot import Robot
 
 __all__ = ["WholeBodyMotion", "knot_base_poses", "whole_body_motion"]
@@ -80,9 +80,9 @@ def knot_base_poses(
     stance = stances[0]
     for k, (q, side) in enumerate(zip(q_knots, stances, strict=True)):
         if side != stance:  # the swing foot landed at knot k-1: it becomes the root where it is
-            T_root = world_state(robot, q_knots[k - 1], stance, T_root).T_world_swing
+            T_root = base_and_swing_poses(robot, q_knots[k - 1], stance, T_root)[1]
             stance = side
-        out[k] = world_state(robot, q, side, T_root).T_world_base
+        out[k] = base_and_swing_poses(robot, q, side, T_root)[0]
     return out
 
 

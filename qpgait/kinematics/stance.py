@@ -572,6 +572,16 @@ def row_blocks(
     return kin.row_blocks(kind)
 
 
+def base_and_swing_poses(
+    robot: Robot, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """``(T_world_base, T_world_swing)`` (4×4) of :func:`world_state`, without its other points."""
+    kin = _kin(robot)
+    kin.update(np.asarray(q, dtype=float), stance, T_world_stance)
+    T_wb = kin.T_world_base
+    return T_wb, T_wb @ kin.data.oMf[kin._foot_id[kin.swing]].homogeneous
+
+
 def world_state(
     robot: Robot, q: np.ndarray, stance: str, T_world_stance: np.ndarray | None = None
 ) -> WorldState:

@@ -52,7 +52,8 @@ def _assert_same_report(new, ref) -> None:
     assert len(new.polygons) == len(ref.polygons)
     for p_new, p_ref in zip(new.polygons, ref.polygons, strict=True):
         np.testing.assert_allclose(p_new, p_ref, rtol=0, atol=ATOL)
-    assert (new.worst_velocity_joint, new.worst_torque_joint) == (ref.worst_velocity_joint, ref.worst_torque_joint)
+    assert new.worst_velocity_joint == ref.worst_velocity_joint
+    assert new.worst_torque_joint == ref.worst_torque_joint
     assert new.acceleration_max == pytest.approx(ref.acceleration_max, abs=ATOL)
     s_new, s_ref = new.summary(), ref.summary()
     assert s_new.keys() == s_ref.keys()

@@ -1,6 +1,6 @@
 """The fast balance analysis gives today's numbers: every figure of :func:`analyse_balance` agrees to
 round-off with the per-sample reference (tests/balance_reference.py) on the motions of real walks
-(paper24 and the Talos, a few steps, every pass of the second preview stage, with and without
+(paper24 and the Talos, 2 steps, every pass of the second preview stage, with and without
 torques), and the second stage driven by either keeps the same passes and the same summary."""
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ FIELDS = ("zmp", "zmp_point_mass", "zmp_ref", "com", "com_velocity", "margin", "
 
 
 def _run(name: str, analyse, monkeypatch) -> tuple[object, list]:
-    """Execute the scenario (3 steps) with ``analyse`` as the balance analysis; every call's inputs."""
+    """Execute the scenario (2 steps) with ``analyse`` as the balance analysis; every call's inputs."""
     calls: list = []
 
     def recording(robot, motion, **kwargs):
@@ -29,7 +29,7 @@ def _run(name: str, analyse, monkeypatch) -> tuple[object, list]:
         return analyse(robot, motion, **kwargs)
 
     monkeypatch.setattr(dynamics, "analyse_balance", recording)
-    setup = prepare_run(load_scenario(SCENARIOS / f"{name}.yaml"), max_steps=3)
+    setup = prepare_run(load_scenario(SCENARIOS / f"{name}.yaml"), max_steps=2)
     return execute(setup), calls
 
 

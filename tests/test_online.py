@@ -413,3 +413,48 @@ def test_commanded_heading_stops_at_a_stop():
                                         {"t": 2.0, "stop": True}]}, "c")  # fmt: skip
     _, yaw = _command_displacement(script, walker, 0.0, 5.0)
     assert yaw == pytest.approx(0.4, abs=1e-9)
+
+
+@pytest.mark.parametrize("converge", [True, False])
+def test_the_walker_and_the_knot_loop_judge_masked_and_frame_tasks_alike(converge):
+    """One convergence check: with a frame task in the stack (qpgait's solver then measures
+    through ``measure()``'s dictionary), the walker's check ignores the swing foot's masked-out
+    row, checks the frame task exactly when it is marked ``converge``, and gives the knot loop's
+    verdict and error on the same posture and targets."""
+    from qpgait.ik.convergence import ConvergenceCheck
+    from qpgait.ik.stack import parse_task_stack
+    from qpgait.scenario import load_scenario, prepare_run
+    from qpgait.walk import WalkSettings
+    from qpgait.walk.loop import _solve_knot
+    from qpgait.walk.records import KnotRecord
+
+    setup = prepare_run(load_scenario(SCENARIO))
+    doc = setup.stack.model_dump(exclude={"name"})
+    doc["tasks"]["swing_foot"]["mask"] = [0, 1, 3, 4, 5]  # z of the swing foot not controlled
+    doc["frames"] = {"elbow": {"frame": "l_forearm", "type": "position", "weight": 1e-9, "mask": [2],
+                               "converge": converge}}  # fmt: skip
+    stack = parse_task_stack(doc)
+    walker = Walker(setup.robot, stack, setup.plan.footsteps.params, setup.preview,
+                    com_offset=setup.com_offset, settings=WalkerSettings(zmp_learning=False))  # fmt: skip
+    base = walker.targets_at(0.0)[0]
+    T_swing = base.T_world_swing.copy()
+    T_swing[2, 3] += 0.05  # 50 mm off in the masked row only
+    elbow = walker.ik.configuration().frame_pose("l_forearm")[:3, 3]
+    near = base.replace(T_world_swing=T_swing, frames={"elbow": elbow + [0.0, 0.0, 1e-5]})
+    far = base.replace(T_world_swing=T_swing, frames={"elbow": elbow + [0.0, 0.0, 0.02]})
+    assert walker.ik.error_norms(near) is None  # the measure() path
+    ok_near, worst_near = walker._check(near)
+    assert ok_near and worst_near < 1e-4  # neither the masked 50 mm nor a 10 µm elbow fails
+    ok_far, worst_far = walker._check(far)
+    assert ok_far is (not converge)  # a 20 mm elbow (weight ~0: no update removes it)
+    assert worst_far == pytest.approx(0.02 if converge else worst_near, rel=1e-6, abs=1e-12)
+    # the knot loop, on the walker's solver at the same posture: one update, then both judge
+    for targets in (near, far):
+        rec = KnotRecord(index=0, step=0, knot_in_step=0, time=0.0, stance=walker._stance, stationary=True)
+        settings = WalkSettings(max_updates_per_knot=1, tolerance_m=walker.settings.tolerance_m)
+        checker = ConvergenceCheck.for_solver(  # as walk() builds its check
+            walker.ik, stack, settings.tolerance_m, settings.tolerance_m / setup.robot.leg_length
+        )
+        _solve_knot(walker.ik, targets, checker, settings, rec)
+        ok, worst = walker._check(targets)
+        assert ok is rec.converged and worst == pytest.approx(rec.error_history[-1], rel=1e-12, abs=1e-15)

@@ -45,6 +45,7 @@ from qpgait.gait import Foothold, GaitParameters, PreviewController
 from qpgait.gait.footsteps import yaw_matrix
 from qpgait.gait.plan import CLEARANCE_PHASE, SwingPlan
 from qpgait.ik import make_solver
+from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.online.interpolation import evaluate as evaluate_quintic
@@ -60,7 +61,6 @@ __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings", "latency_stats"]
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
 MODES = ("knots", "tick")
-_ANGULAR = ("base_orientation", "swing_foot_rot")
 #: ``knots`` mode's initial guess: the last knot plus this fraction of the last knot-to-knot
 #: change. The whole change (1.0) would also carry on, for ever, whatever the redundant joints
 #: did in the tasks' null space (the update does not pull it back): at rest after a walk the
@@ -253,9 +253,7 @@ class Walker:
         )
         self._v_min = None if self._v_max is None else -self._v_max
         self._ang_tol = settings.tolerance_m / robot.leg_length
-        self._converge = {n for n, s in stack.tasks.items() if s.converge}
-        self._thr: tuple | None = None
-        self._thr_names: tuple | None = None
+        self._checker = ConvergenceCheck.for_solver(self.ik, stack, settings.tolerance_m, self._ang_tol)
         # preview: at rest over the standing point
         self.pv = OnlinePreview(preview, self.plan.standing_point())
         self._N = self.pv.N
@@ -737,42 +735,10 @@ class Walker:
         return Targets._owned(R_base, A @ T_ss, p_com, points), stance, phase, index
 
     def _check(self, targets: Targets) -> tuple[bool, float]:
-        res = self.ik.error_norms(targets) if hasattr(self.ik, "error_norms") else None
-        if res is None:
-            errs = self.ik.measure(targets)
-            names, vals = [], []
-            for n, e in errs.items():
-                if n == "posture":
-                    continue
-                if n == "swing_foot":
-                    names += ["swing_foot", "swing_foot_rot"]
-                    vals += [float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))]
-                else:
-                    names.append(n)
-                    vals.append(float(np.linalg.norm(e)))
-            names, norms = tuple(names), vals
-        else:
-            names, norms = res[0], res[1].tolist()
-        if names is not self._thr_names:
-            thr = []
-            for n in names:
-                base = "swing_foot" if n == "swing_foot_rot" else n
-                checked = base in self._converge
-                thr.append(
-                    (self._ang_tol if n in _ANGULAR else self.settings.tolerance_m) if checked else math.inf
-                )
-            self._thr_names, self._thr = (
-                names,
-                (tuple(thr), tuple(n not in _ANGULAR and t < math.inf for n, t in zip(names, thr))),
-            )
-        thr, pos = self._thr
-        ok, worst = True, 0.0
-        for v, t, p in zip(norms, thr, pos):
-            if not v <= t:
-                ok = False
-            if p and v > worst:
-                worst = v
-        return ok, worst
+        """(converged, largest checked position error [m]) at ``targets``: the one convergence
+        check (:class:`~qpgait.ik.convergence.ConvergenceCheck`, as the knot loop's: masks,
+        frame tasks and user tasks honoured, on the vectorised and the ``measure()`` path)."""
+        return self._checker.evaluate(self.ik, targets)
 
     def _solve(self, targets: Targets, period: float) -> tuple[int, float]:
         """IK updates towards ``targets`` (>= 1, until under the tolerance); (updates, error [m])."""

@@ -45,7 +45,7 @@ import numpy as np
 
 from qpgait.errors import InputError
 from qpgait.gait.footsteps import mean_heading, wrap_angle
-from qpgait.online.walker import latency_stats
+from qpgait.online.latency import TimeRecord, latency_stats
 
 __all__ = [
     "DEFAULT_COMMANDS",
@@ -267,7 +267,7 @@ class PlacoWalker:
         self._replanned_in: float | None = None  # t_start of the support last replanned in
         self._supports_seen: set[float] = set()
         self.steps = 0
-        self.replan_times_s: list[float] = []
+        self.replan_times_s = TimeRecord()
         self.replanned = False
 
     # ------------------------------------------------------------------ commands
@@ -426,13 +426,13 @@ def _drive(walker: Any, script: Any, *, settle: float, error: Callable[[Any], fl
     c_run = _clock()
     try:
         while True:
-            n0 = len(replans)
+            r0 = replans.total_s
             c0 = _clock()
             t_next = walker.t + walker.dt
             apply_due_events(walker, events, t_next)
             out = walker.tick()
             ticks.append(_clock() - c0)
-            in_replans.append(sum(replans[n0:]) if len(replans) > n0 else 0.0)
+            in_replans.append(replans.total_s - r0)
             err = error(out)
             if math.isfinite(err) and err > worst:
                 worst = err

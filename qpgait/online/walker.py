@@ -50,6 +50,7 @@ from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.online.interpolation import evaluate as evaluate_quintic
 from qpgait.online.interpolation import quintic_segment
+from qpgait.online.latency import TimeRecord, latency_stats
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
@@ -311,11 +312,17 @@ class Walker:
                 self.pv._batch(n)
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
-        # timing records
-        self.tick_times_s: list[float] = []
-        self.replan_times_s: list[float] = []
+        # timing records: constant memory however long the walker runs
+        #: wall time of every tick [s] (:class:`~qpgait.online.latency.TimeRecord`: count, sum,
+        #: max, quantiles to 0.5 %, the last TIMES_WINDOW times)
+        self.tick_times_s = TimeRecord(self.TIMES_WINDOW)
+        #: wall time of every replan [s] (as ``tick_times_s``)
+        self.replan_times_s = TimeRecord(self.TIMES_WINDOW)
         self._replanned = False
         self.log_steps: list = []  # (t_commit, Step) of every committed step, for tests/plots
+
+    #: how many of the latest tick and replan times the records keep as they are
+    TIMES_WINDOW = 4096
 
     #: updates at most, and the step [rad] under which the standing posture counts as settled
     SETTLE_UPDATES, SETTLE_STEP = 30, 1e-9
@@ -931,19 +938,8 @@ class Walker:
 
     # ------------------------------------------------------------------ reports
     def latency(self) -> dict:
-        """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each."""
+        """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each (of every tick
+        and replan since construction; quantiles to
+        :data:`~qpgait.online.latency.QUANTILE_REL_ERROR`)."""
         return {"tick": latency_stats(self.tick_times_s), "replan": latency_stats(self.replan_times_s)}
 
-
-def latency_stats(values) -> dict:
-    """``count``, ``p50_s``, ``p99_s``, ``max_s``, ``mean_s`` of wall times [s] (None when empty)."""
-    a = np.asarray(values, dtype=float)
-    if a.size == 0:
-        return {"count": 0, "p50_s": None, "p99_s": None, "max_s": None, "mean_s": None}
-    return {
-        "count": int(a.size),
-        "p50_s": float(np.percentile(a, 50)),
-        "p99_s": float(np.percentile(a, 99)),
-        "max_s": float(a.max()),
-        "mean_s": float(a.mean()),
-    }

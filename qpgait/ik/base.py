@@ -38,16 +38,44 @@ class Pose:
     p_world_com: np.ndarray
 
 
+#: the optional parts of :class:`WalkingIK` a solver declares in its ``capabilities``: the knot
+#: loop and the online walker call a part only when the solver declares it
+MOTION_BOUNDS = "motion_bounds"  # set_motion_bounds: hard posture bounds (joint velocity limits)
+POSTURE_PULL = "posture_pull"  # set_posture_pull: a pull towards a reference posture
+WARM_START = "warm_start"  # warm_start: continue from an initial guess
+ERROR_RECORD = "error_record"  # error_record: the per-task norms of the last check, kept
+STANCE_KINEMATICS = "stance_kinematics"  # kin: the StanceKinematics of the last check
+CAPABILITIES = frozenset({MOTION_BOUNDS, POSTURE_PULL, WARM_START, ERROR_RECORD, STANCE_KINEMATICS})
+
+
+def capabilities_of(ik) -> frozenset[str]:
+    """The optional parts a solver declares (:attr:`WalkingIK.capabilities`; none for an object
+    that is not a :class:`WalkingIK` and declares nothing)."""
+    return frozenset(getattr(ik, "capabilities", ()))
+
+
 class WalkingIK(ABC):
     """A solver the knot loop can drive: start, switch stance, measure errors, update.
 
     Errors are ``target − current`` in the world frame, per task name: ``base_orientation`` (3,
     rad), ``swing_foot`` (6: m then rad), ``com`` (3, m), ``left_hand``/``right_hand``/``head`` (3,
     m), ``posture`` (nq, rad) — only the tasks the solver has.
+
+    Besides the required methods, the protocol has optional parts, each declared by name in
+    :attr:`capabilities` (:data:`CAPABILITIES`): :meth:`set_motion_bounds`,
+    :meth:`set_posture_pull`, :meth:`warm_start`, :meth:`error_record` and ``kin`` (the
+    :class:`~qpgait.kinematics.StanceKinematics` of the last check, for the online ZMP learner).
+    Callers test ``X in ik.capabilities`` instead of probing for attributes; an undeclared part
+    raises :class:`NotImplementedError` (``error_record``: returns None). :meth:`error_norms`,
+    :meth:`set_tolerance` and :meth:`T_world_stance_now` have working defaults.
     """
 
     name: str = "?"
     jacobian: str = "?"
+    #: the optional parts this solver implements (names from :data:`CAPABILITIES`)
+    capabilities: frozenset[str] = frozenset()
+    #: user tasks and constraints (:mod:`qpgait.ik.contract`) the solver takes besides its stack
+    extra_tasks: tuple = ()
 
     @abstractmethod
     def start(self, q0: np.ndarray, stance: str, T_world_stance: np.ndarray) -> None:
@@ -71,6 +99,30 @@ class WalkingIK(ABC):
 
     def set_tolerance(self, tolerance_m: float | None) -> None:  # noqa: B027 - optional hook
         """Optional hint: the acceptable position error [m] the caller checks (default: ignored)."""
+
+    def set_motion_bounds(self, q_lo: np.ndarray | None, q_hi: np.ndarray | None) -> None:
+        """Optional (:data:`MOTION_BOUNDS`): hard bounds [rad] on the posture for the next updates,
+        inside the joint limits; ``(None, None)`` restores the joint limits."""
+        raise NotImplementedError(f"{self.name} has no motion bounds")
+
+    def set_posture_pull(self, weight: float, q_ref: np.ndarray | None = None) -> None:
+        """Optional (:data:`POSTURE_PULL`): a pull of weight ``weight`` >= 0 of every joint towards
+        ``q_ref`` [rad] in every update (0 removes it)."""
+        raise NotImplementedError(f"{self.name} has no posture pull")
+
+    def warm_start(self, q: np.ndarray) -> None:
+        """Optional (:data:`WARM_START`): continue from posture ``q`` [rad], same stance foot pose."""
+        raise NotImplementedError(f"{self.name} has no warm start")
+
+    def error_record(self, targets: Targets) -> dict[str, float] | None:
+        """Optional (:data:`ERROR_RECORD`): the per-task error norms [m or rad] of the last check
+        if it was for ``targets`` at the current posture, else None (the default: always None,
+        the caller measures)."""
+        return None
+
+    def T_world_stance_now(self) -> np.ndarray:
+        """The stance foot's world pose (4×4) at the current posture; default from :meth:`pose`."""
+        return self.pose().T_world_stance
 
     @abstractmethod
     def update(self, targets: Targets) -> UpdateInfo:

@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from qpgait.errors import ParameterError
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.base import CAPABILITIES, Pose, UpdateInfo, WalkingIK
 from qpgait.ik.checks import check_start, check_step
 from qpgait.ik.contract import Configuration, Task, constraint_rows
 from qpgait.ik.convergence import ConvergenceCheck
@@ -52,6 +52,10 @@ class StanceIK(WalkingIK):
         errors = ik.measure(targets)
         ik.update(targets)
     """
+
+    #: every optional part of the protocol (motion bounds, posture pull, warm start, error
+    #: record, its stance kinematics ``kin``)
+    capabilities = CAPABILITIES
 
     def __init__(
         self,
@@ -237,6 +241,10 @@ class StanceIK(WalkingIK):
         self.T_world_stance = T_new
         self._fresh = False
         self._forget()
+
+    def T_world_stance_now(self) -> np.ndarray:
+        """The stance foot's world pose (4×4): where the last ``start`` or ``set_stance`` rooted it."""
+        return self.T_world_stance
 
     def pose(self) -> Pose:
         self._refresh()

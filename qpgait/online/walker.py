@@ -45,6 +45,7 @@ from qpgait.gait import Foothold, GaitParameters, PreviewController
 from qpgait.gait.footsteps import yaw_matrix
 from qpgait.gait.plan import CLEARANCE_PHASE, SwingPlan
 from qpgait.ik import make_solver
+from qpgait.ik.base import MOTION_BOUNDS, POSTURE_PULL, STANCE_KINEMATICS, WARM_START, capabilities_of
 from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
@@ -245,10 +246,9 @@ class Walker:
         self.ik = (
             make_solver(solver, robot, stack, solver_options or {}) if isinstance(solver, str) else solver
         )
-        hint = getattr(self.ik, "set_tolerance", None)
-        if hint is not None:
-            hint(settings.tolerance_m)
-        self._bounds = getattr(self.ik, "set_motion_bounds", None)
+        self.ik.set_tolerance(settings.tolerance_m)
+        caps = capabilities_of(self.ik)  # the optional parts of WalkingIK it declares
+        self._bounds = self.ik.set_motion_bounds if MOTION_BOUNDS in caps else None
         self._v_max = (
             None if settings.velocity_limits is None else np.asarray(settings.velocity_limits, float)
         )
@@ -280,9 +280,8 @@ class Walker:
         self.t = 0.0
         self._stance = self._idle_stance
         self.ik.start(self.q0, self._stance, self.plan.feet[self._stance].T)
-        pull = getattr(self.ik, "set_posture_pull", None)
-        if pull is not None and posture_weight > 0:
-            pull(float(posture_weight), self.q0)
+        if POSTURE_PULL in caps and posture_weight > 0:
+            self.ik.set_posture_pull(float(posture_weight), self.q0)
         self._T_corr = np.eye(4)
         self._settle()
         self._q = self.q0.copy()
@@ -299,11 +298,11 @@ class Walker:
         self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=8)
         self._next_knot = 1
         self._job: _KnotJob | None = None
-        self._warm = getattr(self.ik, "warm_start", None)
+        self._warm = self.ik.warm_start if WARM_START in caps else None
         self._segments: dict[int, tuple] = {}
         self.zmp_learner: ZmpLearner | None = None
         self._to_learn: tuple | None = None
-        if settings.mode == "knots" and settings.zmp_learning and hasattr(self.ik, "kin"):
+        if settings.mode == "knots" and settings.zmp_learning and STANCE_KINEMATICS in caps:
             self.zmp_learner = ZmpLearner(robot, self._h)
         if settings.mode == "knots":
             # the preview's batch matrices for every batch a knot's plan can step (up to a knot
@@ -686,9 +685,7 @@ class Walker:
         """Re-root the IK at ``stance`` (planned sole ``foot``), keeping the actual foot pose."""
         self.ik.set_stance(stance)
         self._stance = stance
-        T_root = getattr(self.ik, "T_world_stance", None)
-        if T_root is None:
-            T_root = self.ik.pose().T_world_stance
+        T_root = self.ik.T_world_stance_now()
         self._T_corr = T_root @ foot.T_inverse
 
     def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
@@ -942,4 +939,3 @@ class Walker:
         and replan since construction; quantiles to
         :data:`~qpgait.online.latency.QUANTILE_REL_ERROR`)."""
         return {"tick": latency_stats(self.tick_times_s), "replan": latency_stats(self.replan_times_s)}
-

@@ -27,7 +27,7 @@ import numpy as np
 
 from qpgait.errors import InputError, UnknownNameError
 from qpgait.ik import METHODS, make_solver, qp_backend_names
-from qpgait.ik.base import Pose, UpdateInfo, WalkingIK
+from qpgait.ik.base import Pose, UpdateInfo, WalkingIK, capabilities_of
 from qpgait.report.environment import collect_environment, known_qp_backends, not_installed_reason
 from qpgait.walk import WalkResult, walk
 
@@ -190,9 +190,33 @@ class TimedIK(WalkingIK):
     def q(self) -> np.ndarray:
         return self.inner.q
 
+    # the inner solver's optional parts (WalkingIK.capabilities), so that a timed walk runs
+    # with the settings of an untimed one
+    @property
+    def capabilities(self) -> frozenset[str]:  # type: ignore[override]
+        return capabilities_of(self.inner)
+
+    @property
+    def extra_tasks(self) -> tuple:  # type: ignore[override]
+        return tuple(getattr(self.inner, "extra_tasks", ()))
+
+    def set_motion_bounds(self, q_lo, q_hi) -> None:
+        self.inner.set_motion_bounds(q_lo, q_hi)
+
+    def set_posture_pull(self, weight: float, q_ref=None) -> None:
+        self.inner.set_posture_pull(weight, q_ref)
+
+    def warm_start(self, q) -> None:
+        self.inner.warm_start(q)
+
+    def error_record(self, targets):
+        return self.inner.error_record(targets)
+
+    def T_world_stance_now(self) -> np.ndarray:
+        return self.inner.T_world_stance_now()
+
     def __getattr__(self, name: str) -> Any:
-        """The inner solver's optional hooks (``warm_start``, ``set_motion_bounds``,
-        ``set_posture_pull``, ...), so that a timed walk runs with the settings of an untimed one."""
+        """The inner solver's other attributes (``kin``, ``reused_updates``, ...)."""
         if name == "inner":
             raise AttributeError(name)
         return getattr(self.inner, name)

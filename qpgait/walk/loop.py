@@ -19,7 +19,7 @@ import numpy as np
 import pinocchio as pin
 
 from qpgait.errors import ParameterError, SolverError
-from qpgait.ik.base import WalkingIK
+from qpgait.ik.base import ERROR_RECORD, MOTION_BOUNDS, POSTURE_PULL, WARM_START, WalkingIK, capabilities_of
 from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
@@ -185,23 +185,24 @@ def walk(
     if not knots:
         return result
     first = knots[0]
-    hint = getattr(ik, "set_tolerance", None)
-    if hint is not None:
-        hint(settings.tolerance_m)
+    ik.set_tolerance(settings.tolerance_m)
     ik.start(q0, first.stance, first.T_world_stance)
-    pull = getattr(ik, "set_posture_pull", None) if settings.posture_weight else None
+    caps = capabilities_of(ik)  # the optional parts of WalkingIK the solver declares
+    pull = ik.set_posture_pull if settings.posture_weight and POSTURE_PULL in caps else None
     if pull is not None:
         pull(settings.posture_weight, q0)
     T_corr = np.eye(4)
     T_root = np.array(first.T_world_stance, dtype=float)
     stance = first.stance
     q_posture = q0 if posture else None
-    bounds = getattr(ik, "set_motion_bounds", None) if settings.joint_velocity_limits is not None else None
+    bounds = (
+        ik.set_motion_bounds if settings.joint_velocity_limits is not None and MOTION_BOUNDS in caps else None
+    )
     if settings.joint_velocity_limits is not None and bounds is None:
         log.warning("%s has no set_motion_bounds: joint velocity limits are not enforced", result.solver)
     v_max = None if bounds is None else np.asarray(settings.joint_velocity_limits, dtype=float)
     q_prev, t_prev = q0.copy(), None
-    warm = getattr(ik, "warm_start", None) if settings.predict else None
+    warm = ik.warm_start if settings.predict and WARM_START in caps else None
     solved: list[tuple[float, np.ndarray]] = []  # (time, q) of the last two converged knots
     try:
         for knot in knots:
@@ -373,8 +374,7 @@ def _solve_knot(
     rec.converged = ok
     # the per-task record, outside the timed path: the last check's norms when the solver keeps
     # them (qpgait's own), else measured again
-    record = getattr(ik, "error_record", None)
-    errors = None if record is None else record(targets)
+    errors = ik.error_record(targets) if ERROR_RECORD in capabilities_of(ik) else None
     rec.errors = errors if errors is not None else checker.norms(ik.measure(targets))
 
 

@@ -13,7 +13,9 @@ PACKAGE = Path(__file__).resolve().parents[1] / "qpgait"
 
 #: lowest first; a module may import its own layer and those below it
 LAYERS: tuple[frozenset[str], ...] = (
-    frozenset({"errors", "limits", "messages", "yamlio", "interrupts", "outdir", "display", "data"}),
+    frozenset(
+        {"errors", "limits", "messages", "yamlio", "interrupts", "outdir", "display", "data", "timing"}
+    ),
     frozenset({"gait"}),
     frozenset({"robot"}),
     frozenset({"kinematics"}),

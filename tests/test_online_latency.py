@@ -1,4 +1,4 @@
-"""Bounded tick and replan statistics (qpgait.online.latency): constant memory, quantiles to a
+"""Bounded tick and replan statistics (qpgait.timing): constant memory, quantiles to a
 stated tolerance of the exact ones."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import tracemalloc
 import numpy as np
 import pytest
 
-from qpgait.online.latency import QUANTILE_REL_ERROR, TimeRecord, latency_stats
+from qpgait.timing import QUANTILE_REL_ERROR, TimeRecord, latency_stats
 
 
 def _times(n: int, seed: int = 0) -> np.ndarray:

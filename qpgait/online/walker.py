@@ -51,7 +51,7 @@ from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.online.interpolation import evaluate as evaluate_quintic
 from qpgait.online.interpolation import quintic_segment
-from qpgait.online.latency import TimeRecord, latency_stats
+from qpgait.timing import TimeRecord, latency_stats
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
@@ -312,7 +312,7 @@ class Walker:
             self._knots.append((-self._h, self.q0.copy()))
             self._knots.append((0.0, self.q0.copy()))
         # timing records: constant memory however long the walker runs
-        #: wall time of every tick [s] (:class:`~qpgait.online.latency.TimeRecord`: count, sum,
+        #: wall time of every tick [s] (:class:`~qpgait.timing.TimeRecord`: count, sum,
         #: max, quantiles to 0.5 %, the last TIMES_WINDOW times)
         self.tick_times_s = TimeRecord(self.TIMES_WINDOW)
         #: wall time of every replan [s] (as ``tick_times_s``)
@@ -937,5 +937,5 @@ class Walker:
     def latency(self) -> dict:
         """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each (of every tick
         and replan since construction; quantiles to
-        :data:`~qpgait.online.latency.QUANTILE_REL_ERROR`)."""
+        :data:`~qpgait.timing.QUANTILE_REL_ERROR`)."""
         return {"tick": latency_stats(self.tick_times_s), "replan": latency_stats(self.replan_times_s)}

@@ -14,7 +14,8 @@ PACKAGE = Path(__file__).resolve().parents[1] / "qpgait"
 #: lowest first; a module may import its own layer and those below it
 LAYERS: tuple[frozenset[str], ...] = (
     frozenset(
-        {"errors", "limits", "messages", "yamlio", "interrupts", "outdir", "display", "data", "timing"}
+        {"errors", "limits", "messages", "yamlio", "interrupts", "outdir", "display", "data"}
+        | {"timing", "rundir"}
     ),
     frozenset({"gait"}),
     frozenset({"robot"}),
@@ -125,3 +126,35 @@ def test_the_core_imports_and_solves_without_the_peers():
                          cwd=PACKAGE.parent)  # fmt: skip
     assert out.returncode == 0, out.stderr[-2000:]
     assert "needs the package placo" in out.stdout and "qpgait[peers]" in out.stdout
+
+
+def _full_imports(path: Path) -> set[str]:
+    """The full names of the qpgait modules ``path`` imports (``from qpgait.x import y``: both
+    ``qpgait.x`` and ``qpgait.x.y``, a submodule or a name in it), function-level ones included."""
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and not node.level and node.module:
+            out.add(node.module)
+            out.update(f"{node.module}.{a.name}" for a in node.names)
+    return {n for n in out if n.startswith("qpgait.")}
+
+
+def test_the_walker_is_a_library_object_and_run_directories_have_one_reader():
+    """Beyond the layer order: the online walker imports nothing of the scenario layer (the
+    factory ``qpgait.online.factory`` builds it from a scenario), and every reader of run
+    directories (viewer, MuJoCo replay, robustness) uses ``qpgait.rundir``, not the viewer's
+    old module (kept as an alias, imported by nothing in the package)."""
+    walker = _full_imports(PACKAGE / "online" / "walker.py")
+    assert not {n for n in walker if n.startswith("qpgait.scenario")}, walker
+    users = sorted(
+        str(p.relative_to(PACKAGE))
+        for p in PACKAGE.rglob("*.py")
+        if p != PACKAGE / "viewer" / "run.py" and "qpgait.viewer.run" in _full_imports(p)
+    )
+    assert users == []
+    readers = {
+        str(p.relative_to(PACKAGE)) for p in PACKAGE.rglob("*.py") if "qpgait.rundir" in _full_imports(p)
+    }
+    assert {"viewer/core.py", "sim/replay.py"} <= readers

@@ -246,6 +246,7 @@ def bench_online(
         InputError: bad rounds, rate, settle or command script; a scenario that cannot be loaded.
     """
     from qpgait.online import Walker, WalkerSettings
+    from qpgait.online.factory import walker_from_scenario
     from qpgait.report.environment import collect_environment
     from qpgait.scenario import load_scenario
 
@@ -258,7 +259,7 @@ def bench_online(
     script = _load_script(commands)
     sc = scenario if hasattr(scenario, "gait") else load_scenario(scenario)
     base = WalkerSettings(dt=1.0 / float(rate_hz))
-    walker0, setup = Walker.from_scenario(sc, settings=base if mode is None else replace(base, mode=mode))
+    walker0, setup = walker_from_scenario(sc, settings=base if mode is None else replace(base, mode=mode))
     settings = walker0.settings
     horizon = walker0._horizon  # preview horizon + one step + 2 samples [s]
     say = progress or (lambda msg: None)

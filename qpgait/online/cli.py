@@ -80,8 +80,8 @@ def _settings(args: argparse.Namespace):
 def cmd_stream(args: argparse.Namespace) -> int:
     """Run ``qpgait stream``; returns the exit status."""
     from qpgait import __version__, interrupts
-    from qpgait.online import Walker
     from qpgait.online.commands import load_commands, play
+    from qpgait.online.factory import walker_from_scenario
     from qpgait.outdir import OutputDir, safe_component
     from qpgait.scenario import load_scenario
 
@@ -93,7 +93,7 @@ def cmd_stream(args: argparse.Namespace) -> int:
     # input one of the files the stream replaces
     out = OutputDir(out_path, replaces=STREAM_FILES, inputs={"--commands": args.commands,
                                                                "SCENARIO": args.scenario})
-    walker, setup = Walker.from_scenario(scenario, settings=settings)
+    walker, setup = walker_from_scenario(scenario, settings=settings)
     rows: list = []
     stopped = None
 

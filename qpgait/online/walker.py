@@ -51,11 +51,11 @@ from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
 from qpgait.online.interpolation import evaluate as evaluate_quintic
 from qpgait.online.interpolation import quintic_segment
-from qpgait.timing import TimeRecord, latency_stats
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
 from qpgait.robot import Robot
+from qpgait.timing import TimeRecord, latency_stats
 from qpgait.walk import HomeReference, initial_footholds
 
 __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings", "latency_stats"]
@@ -349,40 +349,15 @@ class Walker:
     # ------------------------------------------------------------------ construction helpers
     @classmethod
     def from_scenario(cls, scenario, *, settings: WalkerSettings | None = None, solver: str | None = None):
-        """A walker for a scenario (path or :class:`~qpgait.scenario.Scenario`): its robot, task
-        stack, gait timing, preview controller, solver, tolerance and joint velocity limits.
+        """A walker for a scenario: :func:`qpgait.online.factory.walker_from_scenario` (the
+        factory that reads the scenario; this name is kept for existing callers).
 
         Returns:
-            ``(walker, setup)``: the walker and the scenario's :class:`~qpgait.scenario.RunSetup`
-            (whose ``plan`` is the offline plan of the scenario's own walk).
+            ``(walker, setup)``: the walker and the scenario's :class:`~qpgait.scenario.RunSetup`.
         """
-        from dataclasses import replace
+        from qpgait.online.factory import walker_from_scenario
 
-        from qpgait.scenario import load_scenario, prepare_run
-
-        if not hasattr(scenario, "gait"):
-            scenario = load_scenario(scenario)
-        setup = prepare_run(scenario, solver=solver)
-        s = settings or WalkerSettings()
-        if s.velocity_limits is None and setup.settings.joint_velocity_limits is not None:
-            s = replace(s, velocity_limits=setup.settings.joint_velocity_limits)
-        s = replace(s, tolerance_m=setup.settings.tolerance_m)
-        walker = cls(
-            setup.robot,
-            setup.stack,
-            setup.plan.footsteps.params,
-            setup.preview,
-            com_offset=setup.com_offset,
-            tension=scenario.gait.tension,
-            swing_timing=scenario.gait.swing_timing,
-            clearance=setup.plan.swing_plans[0].clearance if setup.plan.swing_plans else None,
-            clearance_phase=scenario.gait.clearance_phase,
-            solver=setup.solver_name,
-            solver_options=setup.solver_options,
-            settings=s,
-            posture_weight=setup.settings.posture_weight,
-        )
-        return walker, setup
+        return walker_from_scenario(scenario, settings=settings, solver=solver, cls=cls)
 
     # ------------------------------------------------------------------ commands
     @property

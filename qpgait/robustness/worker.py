@@ -50,8 +50,8 @@ class _Context:
 
     def __init__(self, task: TrialTask):
         from qpgait.robot import load_robot
+        from qpgait.rundir import load_run
         from qpgait.sim import ModelSettings, SimSettings, build_sim_model
-        from qpgait.viewer.run import load_run
 
         self.dir = tempfile.TemporaryDirectory(prefix="qpgait-robustness-")
         for name, data in task.files.items():

@@ -245,7 +245,7 @@ def simulate_run(
     """
     require_mujoco()
     from qpgait.robot import load_robot
-    from qpgait.viewer.run import load_run
+    from qpgait.rundir import load_run
 
     settings = settings or SimSettings()
     run = load_run(run_dir)
@@ -289,12 +289,12 @@ class PlantHooks:
 def replay(
     sim: SimModel, run: Any, settings: SimSettings | None = None, plant: PlantHooks | None = None
 ) -> SimResult:
-    """Replay ``run`` (a :class:`qpgait.viewer.run.RunData`) on ``sim`` and measure it; ``plant``
+    """Replay ``run`` (a :class:`qpgait.rundir.RunData`) on ``sim`` and measure it; ``plant``
     perturbs the simulated robot and its sensors (:class:`PlantHooks`; None: nothing)."""
     import mujoco
 
+    from qpgait.rundir import RunData, check_run_robot
     from qpgait.viewer.motion import compute_motion, q_in_model_order
-    from qpgait.viewer.run import RunData, check_run_robot
 
     settings = settings or SimSettings()
     robot, model = sim.robot, sim.model

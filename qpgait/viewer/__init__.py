@@ -13,8 +13,8 @@ Example::
 
 from __future__ import annotations
 
+from qpgait.rundir import RunData, load_run
 from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME, write_html
 from qpgait.viewer.page import MissingViewerError
-from qpgait.viewer.run import RunData, load_run
 
 __all__ = ["DEFAULT_MAX_TRIANGLES", "HTML_NAME", "MissingViewerError", "RunData", "load_run", "write_html"]

@@ -11,8 +11,8 @@ from qpgait.viewer.core import DEFAULT_MAX_TRIANGLES, HTML_NAME
 
 def _cmd_view(args: argparse.Namespace) -> int:
     from qpgait.outdir import WRITE_ERRNOS, check_output_file, write_error
+    from qpgait.rundir import check_run_dir
     from qpgait.viewer import write_html
-    from qpgait.viewer.run import check_run_dir
 
     # a scenario file given for a run directory: say so, not "-o: ..." (the rest after the -o check)
     check_run_dir(args.run_dir, summary=False)

@@ -6,10 +6,10 @@ import logging
 from pathlib import Path
 
 from qpgait.errors import InputError
+from qpgait.rundir import RunData, load_run
 from qpgait.viewer.motion import compute_motion
 from qpgait.viewer.page import meshcat_assets, render_page, write_page
 from qpgait.viewer.robot_visuals import load_visuals
-from qpgait.viewer.run import RunData, load_run
 from qpgait.viewer.scene import build_scene
 
 log = logging.getLogger(__name__)
@@ -23,7 +23,7 @@ DEFAULT_MAX_TRIANGLES = 80_000
 
 def _load_robot(run: RunData):
     from qpgait.robot import load_robot
-    from qpgait.viewer.run import check_run_robot
+    from qpgait.rundir import check_run_robot
 
     robot = load_robot(run.robot_source)
     check_run_robot(run, robot)  # another robot's joints would be shown at home: refused

@@ -15,7 +15,7 @@ import numpy as np
 
 from qpgait.kinematics import StanceKinematics, other_side
 from qpgait.robot import Robot
-from qpgait.viewer.run import RunData
+from qpgait.rundir import RunData
 
 log = logging.getLogger(__name__)
 

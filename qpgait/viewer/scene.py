@@ -23,11 +23,11 @@ from typing import Any
 import numpy as np
 
 from qpgait.robot import Robot
+from qpgait.rundir import RunData
 from qpgait.viewer import mesh
 from qpgait.viewer.motion import Motion, sim_joint_poses, yaw_pose
 from qpgait.viewer.objects import f32, material, mesh_object, mg_module, part_object
 from qpgait.viewer.robot_visuals import RX90, RobotVisuals, skeleton
-from qpgait.viewer.run import RunData
 
 log = logging.getLogger(__name__)
 

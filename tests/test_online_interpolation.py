@@ -63,3 +63,26 @@ def test_matrix_form_matches_the_formulas():
     rng = np.random.default_rng(3)
     Q = list(rng.normal(size=(6, 7)))
     assert np.allclose(quintic_segment(Q), _coefficients(Q), rtol=0, atol=1e-12)
+
+
+def test_the_walkers_knot_interpolator_reproduces_a_quartic_and_clamps():
+    """KnotInterpolator (the walker's output between knots): a quartic through knots h apart is
+    reproduced between them, and q, q̇ are clamped to the limits and speed bounds."""
+    from qpgait.online.interpolation import KnotInterpolator
+
+    h = 0.045
+    f = lambda t: np.array([0.3 + t - 2 * t**2 + 5 * t**4, -t])  # noqa: E731
+    df = lambda t: np.array([1 - 4 * t + 20 * t**3, -1.0])  # noqa: E731
+    wide = np.array([10.0, 10.0])
+    interp = KnotInterpolator(h, -wide, wide, None, keep=8)
+    for k in range(-2, 6):
+        interp.add(k * h, f(k * h))
+    t = 2.4 * h
+    q, qd = interp.at(t, 2)
+    np.testing.assert_allclose(q, f(t), atol=1e-12)
+    np.testing.assert_allclose(qd, df(t), atol=1e-9)
+    tight = KnotInterpolator(h, np.array([0.0, -0.05]), np.array([0.31, 0.0]), np.array([0.5, 0.5]))
+    for k in range(-2, 6):
+        tight.add(k * h, f(k * h))
+    q, qd = tight.at(t, 2)
+    assert q[0] <= 0.31 and q[1] >= -0.05 and np.all(np.abs(qd) <= 0.5)

@@ -14,9 +14,11 @@ O(h⁵) in position for a smooth motion). The interval needs the knots ``j − 2
 
 from __future__ import annotations
 
+from collections import deque
+
 import numpy as np
 
-__all__ = ["Quintic", "evaluate", "quintic_segment"]
+__all__ = ["KnotInterpolator", "Quintic", "evaluate", "quintic_segment"]
 
 #: the segment's coefficients, one row per power of ``s``:
 #: q(s) = C[0] + s (C[1] + s (C[2] + s (C[3] + s (C[4] + s C[5])))) [rad], shape (6, n)
@@ -61,3 +63,60 @@ def evaluate(seg: Quintic, s: float, h: float) -> tuple[np.ndarray, np.ndarray]:
     )
     out = np.dot(P, seg)
     return out[0], out[1]
+
+
+class KnotInterpolator:
+    """The online walker's output between its IK knots: the last knots (``h`` apart, the first
+    at ``t0``), the quintic of each interval computed once, and the posture between knots
+    clamped to the joint limits and the speed bounds the knots were solved with.
+
+    Args:
+        h: knot spacing [s].
+        q_min, q_max: joint limits [rad] (nq,).
+        v_max: joint speed bounds [rad/s] (nq,), or None.
+        keep: knots kept (the interval ``j`` needs ``j − 2 .. j + 3``; knots before the first
+            kept or after the last repeat them).
+    """
+
+    def __init__(
+        self, h: float, q_min: np.ndarray, q_max: np.ndarray, v_max: np.ndarray | None = None, keep: int = 8
+    ) -> None:
+        self.h = float(h)
+        self.q_min, self.q_max = q_min, q_max
+        self.v_max = v_max
+        self._v_min = None if v_max is None else -v_max
+        #: ``(t [s], q [rad])`` of the last knots, oldest first
+        self.knots: deque[tuple[float, np.ndarray]] = deque(maxlen=keep)
+        self._segments: dict[int, Quintic] = {}
+
+    def add(self, t: float, q: np.ndarray) -> None:
+        """Append the knot at time ``t`` [s] (the next on the grid) with posture ``q`` [rad]."""
+        self.knots.append((t, q))
+
+    def last_two(self) -> tuple[np.ndarray, np.ndarray]:
+        """The postures of the last two knots (older first)."""
+        return self.knots[-2][1], self.knots[-1][1]
+
+    def segment(self, j: int) -> Quintic:
+        """The quintic of the interval between knots j and j + 1, computed once; kept for the
+        interval before, the one and the one after."""
+        seg = self._segments.get(j)
+        if seg is not None:
+            return seg
+        ks = self.knots
+        base = j - int(round(ks[0][0] / self.h))
+        seg = quintic_segment([ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)])
+        self._segments = {k: v for k, v in self._segments.items() if k >= j - 1}
+        self._segments[j] = seg
+        return seg
+
+    def at(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(q, q̇)`` at time ``t`` [s] between knots j and j + 1 (C²: no acceleration steps for
+        a torque feedforward)."""
+        q, qd = evaluate(self.segment(j), t / self.h - j, self.h)
+        # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and
+        # hold the velocity inside the speed bounds the knots were solved with
+        np.minimum(np.maximum(q, self.q_min, out=q), self.q_max, out=q)
+        if self.v_max is not None:
+            np.minimum(np.maximum(qd, self._v_min, out=qd), self.v_max, out=qd)
+        return q, qd

@@ -34,7 +34,6 @@ from __future__ import annotations
 import logging
 import math
 import time
-from collections import deque
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -49,8 +48,7 @@ from qpgait.ik.base import MOTION_BOUNDS, POSTURE_PULL, STANCE_KINEMATICS, WARM_
 from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
-from qpgait.online.interpolation import evaluate as evaluate_quintic
-from qpgait.online.interpolation import quintic_segment
+from qpgait.online.interpolation import KnotInterpolator
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
@@ -252,7 +250,6 @@ class Walker:
         self._v_max = (
             None if settings.velocity_limits is None else np.asarray(settings.velocity_limits, float)
         )
-        self._v_min = None if self._v_max is None else -self._v_max
         self._ang_tol = settings.tolerance_m / robot.leg_length
         self._checker = ConvergenceCheck.for_solver(self.ik, stack, settings.tolerance_m, self._ang_tol)
         # preview: at rest over the standing point
@@ -295,11 +292,11 @@ class Walker:
         #: how far the plan runs ahead of the output [s]: a command reaches the footsteps not yet
         #: started this much later (``knots`` mode: four knots; ``tick`` mode: 0)
         self.lead_s = 4 * self._h if settings.mode == "knots" else 0.0
-        self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=8)
+        #: the knots and the output between them (``knots`` mode)
+        self.interpolator = KnotInterpolator(self._h, robot.q_min, robot.q_max, self._v_max)
         self._next_knot = 1
         self._job: _KnotJob | None = None
         self._warm = self.ik.warm_start if WARM_START in caps else None
-        self._segments: dict[int, tuple] = {}
         self.zmp_learner: ZmpLearner | None = None
         self._to_learn: tuple | None = None
         if settings.mode == "knots" and settings.zmp_learning and STANCE_KINEMATICS in caps:
@@ -309,8 +306,8 @@ class Walker:
             # spacing of samples): built now, not in the first ticks that need them
             for n in range(2, int(math.ceil(self._h / self.dt_p)) + 2):
                 self.pv._batch(n)
-            self._knots.append((-self._h, self.q0.copy()))
-            self._knots.append((0.0, self.q0.copy()))
+            self.interpolator.add(-self._h, self.q0.copy())
+            self.interpolator.add(0.0, self.q0.copy())
         # timing records: constant memory however long the walker runs
         #: wall time of every tick [s] (:class:`~qpgait.timing.TimeRecord`: count, sum,
         #: max, quantiles to 0.5 %, the last TIMES_WINDOW times)
@@ -762,7 +759,7 @@ class Walker:
                 updates += max(self._knot_work(need), 0)
             step, phase = self.plan.current(t)
             stance, index = (self._stance, -1) if step is None else (step.stance, step.index)
-            q, qd = self._interpolate(t, j)
+            q, qd = self.interpolator.at(t, j)
         self._q = q
         elapsed = _clock() - c0
         self.tick_times_s.append(elapsed)
@@ -829,7 +826,7 @@ class Walker:
             job.stage = _GUESS
             return 1 if job.learn and self._learn() else 0
         if stage == _GUESS:  # (5)
-            (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
+            q_a, q_b = self.interpolator.last_two()
             lo, hi = self.robot.q_min, self.robot.q_max
             if self._v_max is not None:
                 dq = self._v_max * self._h
@@ -858,11 +855,11 @@ class Walker:
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             q = self.ik.q.copy()
-            self._knots.append((job.t, q))
+            self.interpolator.add(job.t, q)
             if self.zmp_learner is not None:  # (its base pose: the check's fresh kinematics)
                 kin = self.ik.kin
                 self._to_learn = (job.t, kin.R_world_base.copy(), kin.p_world_base.copy(), q)
-            self._segment_for(self._next_knot - 3)  # the quintic whose last knot this is
+            self.interpolator.segment(self._next_knot - 3)  # the quintic whose last knot this is
             self._next_knot += 1
             self._job = None
         else:
@@ -883,30 +880,6 @@ class Walker:
         tau = (t1 - step.t_start) / max(step.t_end - step.t_start, 1e-9)
         learner.learn(p_mb, self._ref_raw[a], step.swing, tau, step.stance_foot.yaw)
         return True
-
-    def _segment_for(self, j: int) -> tuple:
-        """The quintic of the interval between knots j and j + 1 (see :meth:`_interpolate`),
-        computed once; kept for the interval before, the one and the one after."""
-        seg = self._segments.get(j)
-        if seg is not None:
-            return seg
-        ks = self._knots
-        base = j - int(round(ks[0][0] / self._h))
-        seg = quintic_segment([ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)])
-        self._segments = {k: v for k, v in self._segments.items() if k >= j - 1}
-        self._segments[j] = seg
-        return seg
-
-    def _interpolate(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
-        """The C² quintic Hermite between knots j and j + 1 (t in between): (q, qd)
-        (:mod:`qpgait.online.interpolation`: no acceleration steps for a torque feedforward)."""
-        q, qd = evaluate_quintic(self._segment_for(j), t / self._h - j, self._h)
-        # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and hold
-        # the velocity inside the speed bounds the knots were solved with
-        np.minimum(np.maximum(q, self.robot.q_min, out=q), self.robot.q_max, out=q)
-        if self._v_max is not None:
-            np.minimum(np.maximum(qd, self._v_min, out=qd), self._v_max, out=qd)
-        return q, qd
 
     # ------------------------------------------------------------------ reports
     def latency(self) -> dict:

@@ -34,6 +34,7 @@ from __future__ import annotations
 import logging
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -137,6 +138,14 @@ class _KnotJob:
     moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
     stage: int = _TARGETS  # the next stage of its work
     learn: bool = False  # the ZMP learner observed a knot: learn from it in the next slice
+
+
+class KnotStage(NamedTuple):
+    """One stage of a knot's work in ``knots`` mode: its name and what it does with the knot's
+    job (returns 0: nothing to do, 1: worked, 2: worked and the period's slice ends)."""
+
+    name: str
+    run: Callable[[_KnotJob], int]
 
 
 class TickOutput(NamedTuple):
@@ -296,6 +305,18 @@ class Walker:
         self.interpolator = KnotInterpolator(self._h, robot.q_min, robot.q_max, self._v_max)
         self._next_knot = 1
         self._job: _KnotJob | None = None
+        #: the stages of a knot's work in order (see :meth:`_knot_work`), indexed by a job's
+        #: ``stage``; (1) takes no job and makes one
+        self.stages: tuple[KnotStage, ...] = (
+            KnotStage("plan", self._plan_stage),
+            KnotStage("targets", self._targets_stage),
+            KnotStage("observe", self._observe_stage),
+            KnotStage("learn", self._learn_stage),
+            KnotStage("guess", self._guess_stage),
+            KnotStage("measure", self._measure_stage),
+            KnotStage("update", self._update_stage),
+            KnotStage("check", self._check_stage),
+        )
         self._warm = self.ik.warm_start if WARM_START in caps else None
         self.zmp_learner: ZmpLearner | None = None
         self._to_learn: tuple | None = None
@@ -800,58 +821,71 @@ class Walker:
     SLICE_ENDS = frozenset({_PLAN, _TARGETS, _OBSERVE, _LEARN, _GUESS, _MEASURE, _UPDATE, _CHECK})
 
     def _stage(self, job: _KnotJob | None, stage: int) -> int:
-        """One stage of a knot's work (see :meth:`_knot_work`): 0 if it had nothing to do, 1 if it
-        worked, 2 if it worked and the period's slice must end (a change of stance foot)."""
-        if job is None:  # (1)
-            tk = self._next_knot * self._h
-            self._advance_plan(tk)
-            self._job = _KnotJob(tk)
-            return 1
-        if stage == _TARGETS:  # (2)
-            _step, _phase, stance, foot = self._stance_at(job.t)
-            if stance != self._stance:  # a new stance foot: re-rooting the IK takes a slice
-                self._switch_stance(stance, foot)
-                return 2
-            targets, _stance, phase, _index = self.targets_at(job.t)
-            job.targets, job.moving, job.stage = targets, phase in ("start", "step"), _OBSERVE
-            return 1
-        if stage == _OBSERVE:  # (3)
-            job.stage = _LEARN
-            seen, self._to_learn = self._to_learn, None
-            if seen is None:
-                return 0
-            job.learn = self.zmp_learner.observe(*seen)
-            return 1
-        if stage == _LEARN:  # (4)
-            job.stage = _GUESS
-            return 1 if job.learn and self._learn() else 0
-        if stage == _GUESS:  # (5)
-            q_a, q_b = self.interpolator.last_two()
-            lo, hi = self.robot.q_min, self.robot.q_max
-            if self._v_max is not None:
-                dq = self._v_max * self._h
-                lo, hi = np.maximum(lo, q_b - dq), np.minimum(hi, q_b + dq)
-                if self._bounds is not None:
-                    self._bounds(lo, hi)
-            if self._warm is not None and job.moving:
-                self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
-            job.stage = _MEASURE
-            return 1
-        if stage == _MEASURE:  # (6)
-            self._check(job.targets)  # the kinematics and errors at the guess, for the update
-            job.stage = _UPDATE
-            return 1
-        if stage == _UPDATE:  # (7)
-            job.stage = _CHECK
-            try:
-                self.ik.update(job.targets)
-            except SolverError as exc:
-                log.warning("t = %.3f s: %s", job.t, exc)
-                job.updates = self.settings.max_updates
-            else:
-                job.updates += 1
-            return 1
-        ok, worst = self._check(job.targets)  # (8)
+        """One stage of a knot's work (see :meth:`_knot_work`, :attr:`stages`): 0 if it had
+        nothing to do, 1 if it worked, 2 if it worked and the period's slice must end (a change
+        of stance foot)."""
+        if job is None:
+            return self._plan_stage()
+        return self.stages[stage].run(job)
+
+    def _plan_stage(self, job: _KnotJob | None = None) -> int:  # (1): makes the job
+        tk = self._next_knot * self._h
+        self._advance_plan(tk)
+        self._job = _KnotJob(tk)
+        return 1
+
+    def _targets_stage(self, job: _KnotJob) -> int:  # (2)
+        _step, _phase, stance, foot = self._stance_at(job.t)
+        if stance != self._stance:  # a new stance foot: re-rooting the IK takes a slice
+            self._switch_stance(stance, foot)
+            return 2
+        targets, _stance, phase, _index = self.targets_at(job.t)
+        job.targets, job.moving, job.stage = targets, phase in ("start", "step"), _OBSERVE
+        return 1
+
+    def _observe_stage(self, job: _KnotJob) -> int:  # (3)
+        job.stage = _LEARN
+        seen, self._to_learn = self._to_learn, None
+        if seen is None:
+            return 0
+        job.learn = self.zmp_learner.observe(*seen)
+        return 1
+
+    def _learn_stage(self, job: _KnotJob) -> int:  # (4)
+        job.stage = _GUESS
+        return 1 if job.learn and self._learn() else 0
+
+    def _guess_stage(self, job: _KnotJob) -> int:  # (5)
+        q_a, q_b = self.interpolator.last_two()
+        lo, hi = self.robot.q_min, self.robot.q_max
+        if self._v_max is not None:
+            dq = self._v_max * self._h
+            lo, hi = np.maximum(lo, q_b - dq), np.minimum(hi, q_b + dq)
+            if self._bounds is not None:
+                self._bounds(lo, hi)
+        if self._warm is not None and job.moving:
+            self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
+        job.stage = _MEASURE
+        return 1
+
+    def _measure_stage(self, job: _KnotJob) -> int:  # (6)
+        self._check(job.targets)  # the kinematics and errors at the guess, for the update
+        job.stage = _UPDATE
+        return 1
+
+    def _update_stage(self, job: _KnotJob) -> int:  # (7)
+        job.stage = _CHECK
+        try:
+            self.ik.update(job.targets)
+        except SolverError as exc:
+            log.warning("t = %.3f s: %s", job.t, exc)
+            job.updates = self.settings.max_updates
+        else:
+            job.updates += 1
+        return 1
+
+    def _check_stage(self, job: _KnotJob) -> int:  # (8)
+        ok, worst = self._check(job.targets)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             q = self.ik.q.copy()

@@ -248,3 +248,25 @@ def test_foothold_inverse_transform():
     for x, y, yaw in ((0.3, -0.2, 0.7), (-1.0, 2.0, -3.0), (0.0, 0.0, 0.0)):
         f = Foothold("left", x, y, yaw)
         assert np.allclose(f.T_inverse @ f.T, np.eye(4), atol=1e-14)
+
+
+@pytest.mark.parametrize("psi", [0.0, 0.1, -0.3])
+def test_the_step_by_step_placement_rule_is_the_closed_form_one(psi):
+    """advance_midline (the online walker's rule, one step at a time) walked k steps lands where
+    plan_footsteps' closed-form chords do; step_times / make_step give plan_footsteps' timing."""
+    from qpgait.gait.footsteps import _midline, advance_midline, make_step, midline_of, step_times
+
+    params = GaitParameters(steps=6, yaw_per_step=psi)
+    plan = plan_footsteps(params)
+    mid, theta = midline_of(plan.left0, plan.right0)
+    mid0, theta0 = mid.copy(), theta
+    for k in range(1, 6):
+        mid, theta = advance_midline(mid, theta, params.step_length, 0.0, psi)
+        closed, heading = _midline(mid0, theta0, params.step_length, psi, k)
+        np.testing.assert_allclose(mid, closed, atol=1e-12)
+        assert theta == pytest.approx(heading, abs=1e-12)
+    feet = {"left": plan.left0, "right": plan.right0}
+    for step in plan.steps:
+        assert step == make_step(params, step.index, step.swing, feet, step.swing_to)
+        assert step_times(params, step.index, 2.5)[0] == pytest.approx(step.t_start + 2.5, abs=1e-12)
+        feet[step.swing] = step.swing_to

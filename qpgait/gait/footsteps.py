@@ -35,6 +35,10 @@ __all__ = [
     "GaitParameters",
     "FootstepPlan",
     "plan_footsteps",
+    "advance_midline",
+    "make_step",
+    "midline_of",
+    "step_times",
     "zmp_reference",
     "zmp_breakpoints",
     "wrap_angle",
@@ -347,11 +351,9 @@ def plan_footsteps(
     _check_lateral(right0, left0, "left0")
 
     n, L, psi = params.steps, params.step_length, params.yaw_per_step
-    theta0 = theta = mean_heading(left0.yaw, right0.yaw)
-    mid0 = mid = np.array([left0.x + right0.x, left0.y + right0.y]) / 2
+    mid0, theta0 = mid, theta = midline_of(left0, right0)
     feet = {"left": left0, "right": right0}
     swing = params.first_swing
-    period, ds = params.step_period, params.double_support
     steps: list[Step] = []
     for k in range(n):
         stance = _other(swing)
@@ -363,24 +365,10 @@ def plan_footsteps(
         else:  # closing half step: alongside the last foothold
             target = offset_foothold(swing, mid, theta, w)
         _check_lateral(feet[stance], target, f"footholds[{k}]" if params.footholds else "steps")
-        t0 = params.start_standing + k * period
-        steps.append(
-            Step(
-                index=k,
-                swing=swing,
-                stance=stance,
-                stance_foot=feet[stance],
-                swing_from=feet[swing],
-                swing_to=target,
-                t_start=t0,
-                t_end=t0 + period,
-                t_liftoff=t0 + ds / 2,
-                t_touchdown=t0 + ds / 2 + params.single_support,
-            )
-        )
+        steps.append(make_step(params, k, swing, feet, target))
         feet[swing] = target
         swing = stance
-    duration = params.start_standing + n * period + params.end_standing
+    duration = params.start_standing + n * params.step_period + params.end_standing
     return FootstepPlan(
         params=params,
         left0=left0,
@@ -414,6 +402,57 @@ def offset_foothold(side: str, mid: np.ndarray, theta: float, width: float) -> F
     lateral = np.array([-math.sin(theta), math.cos(theta)]) * (sign * width / 2)
     p = mid + lateral
     return Foothold(side, float(p[0]), float(p[1]), wrap_angle(theta))
+
+
+def midline_of(a: Foothold, b: Foothold) -> tuple[np.ndarray, float]:
+    """The midline point [m] (2,) and heading [rad] of two feet: their midpoint and mean yaw."""
+    return np.array([a.x + b.x, a.y + b.y]) / 2, mean_heading(a.yaw, b.yaw)
+
+
+def advance_midline(
+    mid: np.ndarray, theta: float, dx: float, dy: float, psi: float
+) -> tuple[np.ndarray, float]:
+    """One step of the placement rule from midline point ``mid`` [m] heading ``theta`` [rad]:
+    ``m + R(θ + ψ/2) (dx, dy)`` and ``θ + ψ`` (the online walker's, step by step from its
+    command; :func:`plan_footsteps` sums the same chords in closed form, see :func:`_midline`)."""
+    a = theta + psi / 2
+    c, s = math.cos(a), math.sin(a)
+    return mid + np.array([c * dx - s * dy, s * dx + c * dy]), theta + psi
+
+
+def step_times(params: GaitParameters, k: int, t_walk0: float = 0.0) -> tuple[float, float, float, float]:
+    """``(t_start, t_end, t_liftoff, t_touchdown)`` [s] of step ``k`` of a walk whose t = 0 is
+    ``t_walk0``: after ``start_standing``, one step period each, lift-off half the double
+    support after the start, touch-down one single support later."""
+    t0 = t_walk0 + params.start_standing + k * params.step_period
+    t_lo = t0 + params.double_support / 2
+    return t0, t0 + params.step_period, t_lo, t_lo + params.single_support
+
+
+def make_step(
+    params: GaitParameters,
+    k: int,
+    swing: str,
+    feet: dict[str, Foothold],
+    target: Foothold,
+    t_walk0: float = 0.0,
+) -> Step:
+    """Step ``k`` (timing :func:`step_times`) that swings ``swing`` from ``feet[swing]`` to
+    ``target`` over the other foot of ``feet``."""
+    stance = _other(swing)
+    t0, t1, t_lo, t_td = step_times(params, k, t_walk0)
+    return Step(
+        index=k,
+        swing=swing,
+        stance=stance,
+        stance_foot=feet[stance],
+        swing_from=feet[swing],
+        swing_to=target,
+        t_start=t0,
+        t_end=t1,
+        t_liftoff=t_lo,
+        t_touchdown=t_td,
+    )
 
 
 def _rotated(offset: Sequence[float] | np.ndarray | None, heading: float) -> np.ndarray:

@@ -27,7 +27,14 @@ import numpy as np
 
 from qpgait.errors import InputError, ParameterError, check_finite
 from qpgait.gait import Foothold, FootstepPlan, GaitParameters, Step
-from qpgait.gait.footsteps import mean_heading, offset_foothold, zmp_at
+from qpgait.gait.footsteps import (
+    advance_midline,
+    make_step,
+    mean_heading,
+    midline_of,
+    offset_foothold,
+    zmp_at,
+)
 
 __all__ = ["Command", "CommandLimits", "RollingPlan"]
 
@@ -185,11 +192,6 @@ class RollingPlan:
             self.stop_at = first_free
 
     # ------------------------------------------------------------ planning
-    def _step_times(self, k: int) -> tuple[float, float, float, float]:
-        p = self.params
-        t0 = self.walk_start + p.start_standing + k * p.step_period
-        return t0, t0 + p.step_period, t0 + p.double_support / 2, t0 + p.double_support / 2 + p.single_support
-
     def _clamped(self, cmd: Command) -> tuple[float, float, float]:
         T, lim = self.params.step_period, self.limits
         lx = float(np.clip(cmd.vx * T, -lim.step_length, lim.step_length))
@@ -225,14 +227,12 @@ class RollingPlan:
             mid, theta, closed = last.mid_after, last.theta_after, last.closing
         else:
             feet = dict(self.feet)
-            mid = 0.5 * np.array([feet["left"].x + feet["right"].x, feet["left"].y + feet["right"].y])
-            theta = mean_heading(feet["left"].yaw, feet["right"].yaw)
+            mid, theta = midline_of(feet["left"], feet["right"])
             closed = False
         queue = list(self.queue)
         w = self.params.step_width
         while not closed:
             k = len(self.planned)
-            t0, t1, t_lo, t_td = self._step_times(k)
             if k > 0 and self.planned[-1].step.t_touchdown >= t_now + horizon:
                 break
             swing = self.params.first_swing if k == 0 else _other(self.planned[-1].step.swing)
@@ -243,28 +243,11 @@ class RollingPlan:
                 mid_next, theta_next = mid, theta
             elif queue and queue[0].side == swing and _lateral_ok(feet[stance], queue[0]):
                 target = queue.pop(0)
-                mid_next = 0.5 * np.array([target.x + feet[stance].x, target.y + feet[stance].y])
-                theta_next = mean_heading(target.yaw, feet[stance].yaw)
+                mid_next, theta_next = midline_of(target, feet[stance])
             else:
-                lx, ly, psi = self._clamped(cmd)
-                a = theta + psi / 2
-                mid_next = mid + np.array(
-                    [math.cos(a) * lx - math.sin(a) * ly, math.sin(a) * lx + math.cos(a) * ly]
-                )
-                theta_next = theta + psi
+                mid_next, theta_next = advance_midline(mid, theta, *self._clamped(cmd))
                 target = offset_foothold(swing, mid_next, theta_next, w)
-            step = Step(
-                index=k,
-                swing=swing,
-                stance=stance,
-                stance_foot=feet[stance],
-                swing_from=feet[swing],
-                swing_to=target,
-                t_start=t0,
-                t_end=t1,
-                t_liftoff=t_lo,
-                t_touchdown=t_td,
-            )
+            step = make_step(self.params, k, swing, feet, target, self.walk_start)
             self.planned.append(_Planned(step, dict(feet), mid_next, theta_next, closing))
             feet[swing] = target
             mid, theta, closed = mid_next, theta_next, closing
@@ -286,8 +269,7 @@ class RollingPlan:
         stance = p.step.stance_foot
         step = replace(p.step, swing_to=foothold)
         p.step = step
-        p.mid_after = 0.5 * np.array([foothold.x + stance.x, foothold.y + stance.y])
-        p.theta_after = mean_heading(foothold.yaw, stance.yaw)
+        p.mid_after, p.theta_after = midline_of(foothold, stance)
         self.feet[step.swing] = foothold
         del self.planned[self.n_committed :]
         self.version += 1

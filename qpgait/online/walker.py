@@ -34,7 +34,7 @@ from __future__ import annotations
 import logging
 import math
 import time
-from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -45,14 +45,16 @@ from qpgait.gait import Foothold, GaitParameters, PreviewController
 from qpgait.gait.footsteps import yaw_matrix
 from qpgait.gait.plan import CLEARANCE_PHASE, SwingPlan
 from qpgait.ik import make_solver
+from qpgait.ik.base import MOTION_BOUNDS, POSTURE_PULL, STANCE_KINEMATICS, WARM_START, capabilities_of
+from qpgait.ik.convergence import ConvergenceCheck
 from qpgait.ik.stack import TaskStack
 from qpgait.ik.targets import Targets
-from qpgait.online.interpolation import evaluate as evaluate_quintic
-from qpgait.online.interpolation import quintic_segment
+from qpgait.online.interpolation import KnotInterpolator
 from qpgait.online.planner import Command, CommandLimits, RollingPlan
 from qpgait.online.preview import OnlinePreview
 from qpgait.online.zmp_learning import ZmpLearner
 from qpgait.robot import Robot
+from qpgait.timing import TimeRecord, latency_stats
 from qpgait.walk import HomeReference, initial_footholds
 
 __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings", "latency_stats"]
@@ -60,7 +62,6 @@ __all__ = ["MODES", "TickOutput", "Walker", "WalkerSettings", "latency_stats"]
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
 MODES = ("knots", "tick")
-_ANGULAR = ("base_orientation", "swing_foot_rot")
 #: ``knots`` mode's initial guess: the last knot plus this fraction of the last knot-to-knot
 #: change. The whole change (1.0) would also carry on, for ever, whatever the redundant joints
 #: did in the tasks' null space (the update does not pull it back): at rest after a walk the
@@ -137,6 +138,14 @@ class _KnotJob:
     moving: bool = True  # a walk's knot before its end: predicted (else from the last knot)
     stage: int = _TARGETS  # the next stage of its work
     learn: bool = False  # the ZMP learner observed a knot: learn from it in the next slice
+
+
+class KnotStage(NamedTuple):
+    """One stage of a knot's work in ``knots`` mode: its name and what it does with the knot's
+    job (returns 0: nothing to do, 1: worked, 2: worked and the period's slice ends)."""
+
+    name: str
+    run: Callable[[_KnotJob], int]
 
 
 class TickOutput(NamedTuple):
@@ -244,18 +253,14 @@ class Walker:
         self.ik = (
             make_solver(solver, robot, stack, solver_options or {}) if isinstance(solver, str) else solver
         )
-        hint = getattr(self.ik, "set_tolerance", None)
-        if hint is not None:
-            hint(settings.tolerance_m)
-        self._bounds = getattr(self.ik, "set_motion_bounds", None)
+        self.ik.set_tolerance(settings.tolerance_m)
+        caps = capabilities_of(self.ik)  # the optional parts of WalkingIK it declares
+        self._bounds = self.ik.set_motion_bounds if MOTION_BOUNDS in caps else None
         self._v_max = (
             None if settings.velocity_limits is None else np.asarray(settings.velocity_limits, float)
         )
-        self._v_min = None if self._v_max is None else -self._v_max
         self._ang_tol = settings.tolerance_m / robot.leg_length
-        self._converge = {n for n, s in stack.tasks.items() if s.converge}
-        self._thr: tuple | None = None
-        self._thr_names: tuple | None = None
+        self._checker = ConvergenceCheck.for_solver(self.ik, stack, settings.tolerance_m, self._ang_tol)
         # preview: at rest over the standing point
         self.pv = OnlinePreview(preview, self.plan.standing_point())
         self._N = self.pv.N
@@ -281,9 +286,8 @@ class Walker:
         self.t = 0.0
         self._stance = self._idle_stance
         self.ik.start(self.q0, self._stance, self.plan.feet[self._stance].T)
-        pull = getattr(self.ik, "set_posture_pull", None)
-        if pull is not None and posture_weight > 0:
-            pull(float(posture_weight), self.q0)
+        if POSTURE_PULL in caps and posture_weight > 0:
+            self.ik.set_posture_pull(float(posture_weight), self.q0)
         self._T_corr = np.eye(4)
         self._settle()
         self._q = self.q0.copy()
@@ -297,27 +301,45 @@ class Walker:
         #: how far the plan runs ahead of the output [s]: a command reaches the footsteps not yet
         #: started this much later (``knots`` mode: four knots; ``tick`` mode: 0)
         self.lead_s = 4 * self._h if settings.mode == "knots" else 0.0
-        self._knots: deque[tuple[float, np.ndarray]] = deque(maxlen=8)
+        #: the knots and the output between them (``knots`` mode)
+        self.interpolator = KnotInterpolator(self._h, robot.q_min, robot.q_max, self._v_max)
         self._next_knot = 1
         self._job: _KnotJob | None = None
-        self._warm = getattr(self.ik, "warm_start", None)
-        self._segments: dict[int, tuple] = {}
+        #: the stages of a knot's work in order (see :meth:`_knot_work`), indexed by a job's
+        #: ``stage``; (1) takes no job and makes one
+        self.stages: tuple[KnotStage, ...] = (
+            KnotStage("plan", self._plan_stage),
+            KnotStage("targets", self._targets_stage),
+            KnotStage("observe", self._observe_stage),
+            KnotStage("learn", self._learn_stage),
+            KnotStage("guess", self._guess_stage),
+            KnotStage("measure", self._measure_stage),
+            KnotStage("update", self._update_stage),
+            KnotStage("check", self._check_stage),
+        )
+        self._warm = self.ik.warm_start if WARM_START in caps else None
         self.zmp_learner: ZmpLearner | None = None
         self._to_learn: tuple | None = None
-        if settings.mode == "knots" and settings.zmp_learning and hasattr(self.ik, "kin"):
+        if settings.mode == "knots" and settings.zmp_learning and STANCE_KINEMATICS in caps:
             self.zmp_learner = ZmpLearner(robot, self._h)
         if settings.mode == "knots":
             # the preview's batch matrices for every batch a knot's plan can step (up to a knot
             # spacing of samples): built now, not in the first ticks that need them
             for n in range(2, int(math.ceil(self._h / self.dt_p)) + 2):
                 self.pv._batch(n)
-            self._knots.append((-self._h, self.q0.copy()))
-            self._knots.append((0.0, self.q0.copy()))
-        # timing records
-        self.tick_times_s: list[float] = []
-        self.replan_times_s: list[float] = []
+            self.interpolator.add(-self._h, self.q0.copy())
+            self.interpolator.add(0.0, self.q0.copy())
+        # timing records: constant memory however long the walker runs
+        #: wall time of every tick [s] (:class:`~qpgait.timing.TimeRecord`: count, sum,
+        #: max, quantiles to 0.5 %, the last TIMES_WINDOW times)
+        self.tick_times_s = TimeRecord(self.TIMES_WINDOW)
+        #: wall time of every replan [s] (as ``tick_times_s``)
+        self.replan_times_s = TimeRecord(self.TIMES_WINDOW)
         self._replanned = False
         self.log_steps: list = []  # (t_commit, Step) of every committed step, for tests/plots
+
+    #: how many of the latest tick and replan times the records keep as they are
+    TIMES_WINDOW = 4096
 
     #: updates at most, and the step [rad] under which the standing posture counts as settled
     SETTLE_UPDATES, SETTLE_STEP = 30, 1e-9
@@ -345,40 +367,15 @@ class Walker:
     # ------------------------------------------------------------------ construction helpers
     @classmethod
     def from_scenario(cls, scenario, *, settings: WalkerSettings | None = None, solver: str | None = None):
-        """A walker for a scenario (path or :class:`~qpgait.scenario.Scenario`): its robot, task
-        stack, gait timing, preview controller, solver, tolerance and joint velocity limits.
+        """A walker for a scenario: :func:`qpgait.online.factory.walker_from_scenario` (the
+        factory that reads the scenario; this name is kept for existing callers).
 
         Returns:
-            ``(walker, setup)``: the walker and the scenario's :class:`~qpgait.scenario.RunSetup`
-            (whose ``plan`` is the offline plan of the scenario's own walk).
+            ``(walker, setup)``: the walker and the scenario's :class:`~qpgait.scenario.RunSetup`.
         """
-        from dataclasses import replace
+        from qpgait.online.factory import walker_from_scenario
 
-        from qpgait.scenario import load_scenario, prepare_run
-
-        if not hasattr(scenario, "gait"):
-            scenario = load_scenario(scenario)
-        setup = prepare_run(scenario, solver=solver)
-        s = settings or WalkerSettings()
-        if s.velocity_limits is None and setup.settings.joint_velocity_limits is not None:
-            s = replace(s, velocity_limits=setup.settings.joint_velocity_limits)
-        s = replace(s, tolerance_m=setup.settings.tolerance_m)
-        walker = cls(
-            setup.robot,
-            setup.stack,
-            setup.plan.footsteps.params,
-            setup.preview,
-            com_offset=setup.com_offset,
-            tension=scenario.gait.tension,
-            swing_timing=scenario.gait.swing_timing,
-            clearance=setup.plan.swing_plans[0].clearance if setup.plan.swing_plans else None,
-            clearance_phase=scenario.gait.clearance_phase,
-            solver=setup.solver_name,
-            solver_options=setup.solver_options,
-            settings=s,
-            posture_weight=setup.settings.posture_weight,
-        )
-        return walker, setup
+        return walker_from_scenario(scenario, settings=settings, solver=solver, cls=cls)
 
     # ------------------------------------------------------------------ commands
     @property
@@ -681,9 +678,7 @@ class Walker:
         """Re-root the IK at ``stance`` (planned sole ``foot``), keeping the actual foot pose."""
         self.ik.set_stance(stance)
         self._stance = stance
-        T_root = getattr(self.ik, "T_world_stance", None)
-        if T_root is None:
-            T_root = self.ik.pose().T_world_stance
+        T_root = self.ik.T_world_stance_now()
         self._T_corr = T_root @ foot.T_inverse
 
     def targets_at(self, t: float) -> tuple[Targets, str, str, int]:
@@ -737,42 +732,10 @@ class Walker:
         return Targets._owned(R_base, A @ T_ss, p_com, points), stance, phase, index
 
     def _check(self, targets: Targets) -> tuple[bool, float]:
-        res = self.ik.error_norms(targets) if hasattr(self.ik, "error_norms") else None
-        if res is None:
-            errs = self.ik.measure(targets)
-            names, vals = [], []
-            for n, e in errs.items():
-                if n == "posture":
-                    continue
-                if n == "swing_foot":
-                    names += ["swing_foot", "swing_foot_rot"]
-                    vals += [float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))]
-                else:
-                    names.append(n)
-                    vals.append(float(np.linalg.norm(e)))
-            names, norms = tuple(names), vals
-        else:
-            names, norms = res[0], res[1].tolist()
-        if names is not self._thr_names:
-            thr = []
-            for n in names:
-                base = "swing_foot" if n == "swing_foot_rot" else n
-                checked = base in self._converge
-                thr.append(
-                    (self._ang_tol if n in _ANGULAR else self.settings.tolerance_m) if checked else math.inf
-                )
-            self._thr_names, self._thr = (
-                names,
-                (tuple(thr), tuple(n not in _ANGULAR and t < math.inf for n, t in zip(names, thr))),
-            )
-        thr, pos = self._thr
-        ok, worst = True, 0.0
-        for v, t, p in zip(norms, thr, pos):
-            if not v <= t:
-                ok = False
-            if p and v > worst:
-                worst = v
-        return ok, worst
+        """(converged, largest checked position error [m]) at ``targets``: the one convergence
+        check (:class:`~qpgait.ik.convergence.ConvergenceCheck`, as the knot loop's: masks,
+        frame tasks and user tasks honoured, on the vectorised and the ``measure()`` path)."""
+        return self._checker.evaluate(self.ik, targets)
 
     def _solve(self, targets: Targets, period: float) -> tuple[int, float]:
         """IK updates towards ``targets`` (>= 1, until under the tolerance); (updates, error [m])."""
@@ -817,7 +780,7 @@ class Walker:
                 updates += max(self._knot_work(need), 0)
             step, phase = self.plan.current(t)
             stance, index = (self._stance, -1) if step is None else (step.stance, step.index)
-            q, qd = self._interpolate(t, j)
+            q, qd = self.interpolator.at(t, j)
         self._q = q
         elapsed = _clock() - c0
         self.tick_times_s.append(elapsed)
@@ -858,66 +821,79 @@ class Walker:
     SLICE_ENDS = frozenset({_PLAN, _TARGETS, _OBSERVE, _LEARN, _GUESS, _MEASURE, _UPDATE, _CHECK})
 
     def _stage(self, job: _KnotJob | None, stage: int) -> int:
-        """One stage of a knot's work (see :meth:`_knot_work`): 0 if it had nothing to do, 1 if it
-        worked, 2 if it worked and the period's slice must end (a change of stance foot)."""
-        if job is None:  # (1)
-            tk = self._next_knot * self._h
-            self._advance_plan(tk)
-            self._job = _KnotJob(tk)
-            return 1
-        if stage == _TARGETS:  # (2)
-            _step, _phase, stance, foot = self._stance_at(job.t)
-            if stance != self._stance:  # a new stance foot: re-rooting the IK takes a slice
-                self._switch_stance(stance, foot)
-                return 2
-            targets, _stance, phase, _index = self.targets_at(job.t)
-            job.targets, job.moving, job.stage = targets, phase in ("start", "step"), _OBSERVE
-            return 1
-        if stage == _OBSERVE:  # (3)
-            job.stage = _LEARN
-            seen, self._to_learn = self._to_learn, None
-            if seen is None:
-                return 0
-            job.learn = self.zmp_learner.observe(*seen)
-            return 1
-        if stage == _LEARN:  # (4)
-            job.stage = _GUESS
-            return 1 if job.learn and self._learn() else 0
-        if stage == _GUESS:  # (5)
-            (_, q_a), (_, q_b) = self._knots[-2], self._knots[-1]
-            lo, hi = self.robot.q_min, self.robot.q_max
-            if self._v_max is not None:
-                dq = self._v_max * self._h
-                lo, hi = np.maximum(lo, q_b - dq), np.minimum(hi, q_b + dq)
-                if self._bounds is not None:
-                    self._bounds(lo, hi)
-            if self._warm is not None and job.moving:
-                self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
-            job.stage = _MEASURE
-            return 1
-        if stage == _MEASURE:  # (6)
-            self._check(job.targets)  # the kinematics and errors at the guess, for the update
-            job.stage = _UPDATE
-            return 1
-        if stage == _UPDATE:  # (7)
-            job.stage = _CHECK
-            try:
-                self.ik.update(job.targets)
-            except SolverError as exc:
-                log.warning("t = %.3f s: %s", job.t, exc)
-                job.updates = self.settings.max_updates
-            else:
-                job.updates += 1
-            return 1
-        ok, worst = self._check(job.targets)  # (8)
+        """One stage of a knot's work (see :meth:`_knot_work`, :attr:`stages`): 0 if it had
+        nothing to do, 1 if it worked, 2 if it worked and the period's slice must end (a change
+        of stance foot)."""
+        if job is None:
+            return self._plan_stage()
+        return self.stages[stage].run(job)
+
+    def _plan_stage(self, job: _KnotJob | None = None) -> int:  # (1): makes the job
+        tk = self._next_knot * self._h
+        self._advance_plan(tk)
+        self._job = _KnotJob(tk)
+        return 1
+
+    def _targets_stage(self, job: _KnotJob) -> int:  # (2)
+        _step, _phase, stance, foot = self._stance_at(job.t)
+        if stance != self._stance:  # a new stance foot: re-rooting the IK takes a slice
+            self._switch_stance(stance, foot)
+            return 2
+        targets, _stance, phase, _index = self.targets_at(job.t)
+        job.targets, job.moving, job.stage = targets, phase in ("start", "step"), _OBSERVE
+        return 1
+
+    def _observe_stage(self, job: _KnotJob) -> int:  # (3)
+        job.stage = _LEARN
+        seen, self._to_learn = self._to_learn, None
+        if seen is None:
+            return 0
+        job.learn = self.zmp_learner.observe(*seen)
+        return 1
+
+    def _learn_stage(self, job: _KnotJob) -> int:  # (4)
+        job.stage = _GUESS
+        return 1 if job.learn and self._learn() else 0
+
+    def _guess_stage(self, job: _KnotJob) -> int:  # (5)
+        q_a, q_b = self.interpolator.last_two()
+        lo, hi = self.robot.q_min, self.robot.q_max
+        if self._v_max is not None:
+            dq = self._v_max * self._h
+            lo, hi = np.maximum(lo, q_b - dq), np.minimum(hi, q_b + dq)
+            if self._bounds is not None:
+                self._bounds(lo, hi)
+        if self._warm is not None and job.moving:
+            self._warm(np.clip(q_b + _EXTRAPOLATION * (q_b - q_a), lo, hi))
+        job.stage = _MEASURE
+        return 1
+
+    def _measure_stage(self, job: _KnotJob) -> int:  # (6)
+        self._check(job.targets)  # the kinematics and errors at the guess, for the update
+        job.stage = _UPDATE
+        return 1
+
+    def _update_stage(self, job: _KnotJob) -> int:  # (7)
+        job.stage = _CHECK
+        try:
+            self.ik.update(job.targets)
+        except SolverError as exc:
+            log.warning("t = %.3f s: %s", job.t, exc)
+            job.updates = self.settings.max_updates
+        else:
+            job.updates += 1
+        return 1
+
+    def _check_stage(self, job: _KnotJob) -> int:  # (8)
+        ok, worst = self._check(job.targets)
         if ok or job.updates >= self.settings.max_updates:
             self.last_targets, self.last_error_m = job.targets, worst
             q = self.ik.q.copy()
-            self._knots.append((job.t, q))
+            self.interpolator.add(job.t, q)
             if self.zmp_learner is not None:  # (its base pose: the check's fresh kinematics)
                 kin = self.ik.kin
                 self._to_learn = (job.t, kin.R_world_base.copy(), kin.p_world_base.copy(), q)
-            self._segment_for(self._next_knot - 3)  # the quintic whose last knot this is
+            self.interpolator.segment(self._next_knot - 3)  # the quintic whose last knot this is
             self._next_knot += 1
             self._job = None
         else:
@@ -939,45 +915,9 @@ class Walker:
         learner.learn(p_mb, self._ref_raw[a], step.swing, tau, step.stance_foot.yaw)
         return True
 
-    def _segment_for(self, j: int) -> tuple:
-        """The quintic of the interval between knots j and j + 1 (see :meth:`_interpolate`),
-        computed once; kept for the interval before, the one and the one after."""
-        seg = self._segments.get(j)
-        if seg is not None:
-            return seg
-        ks = self._knots
-        base = j - int(round(ks[0][0] / self._h))
-        seg = quintic_segment([ks[min(max(base + d, 0), len(ks) - 1)][1] for d in range(-2, 4)])
-        self._segments = {k: v for k, v in self._segments.items() if k >= j - 1}
-        self._segments[j] = seg
-        return seg
-
-    def _interpolate(self, t: float, j: int) -> tuple[np.ndarray, np.ndarray]:
-        """The C² quintic Hermite between knots j and j + 1 (t in between): (q, qd)
-        (:mod:`qpgait.online.interpolation`: no acceleration steps for a torque feedforward)."""
-        q, qd = evaluate_quintic(self._segment_for(j), t / self._h - j, self._h)
-        # the polynomial may overshoot a knot that sits on a limit (a straight knee): clamp, and hold
-        # the velocity inside the speed bounds the knots were solved with
-        np.minimum(np.maximum(q, self.robot.q_min, out=q), self.robot.q_max, out=q)
-        if self._v_max is not None:
-            np.minimum(np.maximum(qd, self._v_min, out=qd), self._v_max, out=qd)
-        return q, qd
-
     # ------------------------------------------------------------------ reports
     def latency(self) -> dict:
-        """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each."""
+        """Per-tick and per-replan wall times [s]: :func:`latency_stats` of each (of every tick
+        and replan since construction; quantiles to
+        :data:`~qpgait.timing.QUANTILE_REL_ERROR`)."""
         return {"tick": latency_stats(self.tick_times_s), "replan": latency_stats(self.replan_times_s)}
-
-
-def latency_stats(values) -> dict:
-    """``count``, ``p50_s``, ``p99_s``, ``max_s``, ``mean_s`` of wall times [s] (None when empty)."""
-    a = np.asarray(values, dtype=float)
-    if a.size == 0:
-        return {"count": 0, "p50_s": None, "p99_s": None, "max_s": None, "mean_s": None}
-    return {
-        "count": int(a.size),
-        "p50_s": float(np.percentile(a, 50)),
-        "p99_s": float(np.percentile(a, 99)),
-        "max_s": float(a.max()),
-        "mean_s": float(a.mean()),
-    }

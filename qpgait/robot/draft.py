@@ -55,7 +55,7 @@ from qpgait.robot.resources import (
     check_moved_mass,
     check_urdf_physics,
     example_robot_data_dir,
-    package_dirs_for,
+    urdf_geometry,
     urdf_model,
 )
 from qpgait.robot.soles import sole_from_collision
@@ -148,9 +148,9 @@ def _geometry(model: pin.Model, path: Path) -> tuple[pin.GeometryModel | None, p
     out = []
     for kind in (pin.GeometryType.COLLISION, pin.GeometryType.VISUAL):
         try:
-            out.append(pin.buildGeomFromUrdf(model, str(path), kind, package_dirs=package_dirs_for(path)))
+            out.append(urdf_geometry(model, path, kind))
         except (RuntimeError, ValueError, OSError) as exc:
-            log.info("%s: cannot read the %s geometry (%s)", path, kind, exc)
+            log.warning("%s: cannot read the %s geometry (%s)", path, kind, exc)
             out.append(None)
     return out[0], out[1]
 
@@ -213,6 +213,7 @@ def draft_spec(
     state = _DraftState.read(path, name=name, urdf_ref=urdf_ref, crouch=crouch)
     _find_legs(state)
     _find_knees(state)
+    _check_leg_dof(state)
     _find_upper_body(state)
     _lock_other_joints(state)
     _add_frames(state)
@@ -468,6 +469,41 @@ def _find_knees(state: _DraftState) -> None:
     )
     state.fwd, state.left, state.hip_mid, state.leg, state.knee = fwd, left, hip_mid, leg, knee
     state.frame_of_world = np.c_[fwd, left, up]  # columns: the robot's forward, left, up in the root frame
+
+
+#: a joint turns "about" a direction when its axis is within this angle of it [rad]
+_AXIS_ANGLE = math.radians(30.0)
+
+
+def _check_leg_dof(state: _DraftState) -> None:
+    """Refuse legs that cannot walk with flat feet: each leg needs 6 joints, among them, below the
+    knee, an ankle pitch (an axis along left) and an ankle roll (an axis along forward).
+
+    Without an ankle roll the sole cannot stay flat while the CoM shifts over the stance foot (the
+    Unitree H1's 5-joint legs: most knots of a walk fail, the first failure naming a shoulder).
+
+    Raises:
+        RobotSpecError: naming the leg, its joints and what it lacks.
+    """
+    tree, src = state.tree, state.src
+    cos = math.cos(_AXIS_ANGLE)
+    for side in ("left", "right"):
+        chain = state.leg[side]
+        below = chain[chain.index(state.knee[side]) + 1 :]
+        axes = [tree.axis(j) for j in below]
+        pitch = any(a is not None and abs(a @ state.left) >= cos for a in axes)
+        roll = any(a is not None and abs(a @ state.fwd) >= cos for a in axes)
+        missing = [n for n, ok in (("an ankle pitch", pitch), ("an ankle roll", roll)) if not ok]
+        if missing or len(chain) < 6:
+            lacks = " and ".join(m.removeprefix("an ") for m in missing) if missing else "sixth joint"
+            names = ", ".join(tree.name(j) for j in chain)
+            raise RobotSpecError(
+                f"the {side} leg ({names}: {len(chain)} joints) has no {lacks}"
+                f" below its knee {tree.name(state.knee[side])}: a flat foot cannot stay flat and level "
+                "while the CoM shifts over it; qpgait walks legs of 6 joints (hip yaw, roll and pitch, "
+                "knee, ankle pitch and roll)",
+                source=src,
+            )
 
 
 def _find_upper_body(state: _DraftState) -> None:

@@ -18,8 +18,8 @@ from qpgait.robot.resources import (
     DATA_DIR,
     check_moved_mass,
     check_urdf_physics,
-    package_dirs_for,
     resolve_urdf,
+    urdf_geometry,
     urdf_model,
 )
 from qpgait.robot.soles import DEFAULT_SOLE_PER_LEG, Sole, sole_from_collision
@@ -128,12 +128,7 @@ class Robot:
     def visual_model(self) -> pin.GeometryModel:
         """The URDF's visual geometry for ``model`` (meshes resolved to files where possible)."""
         full = urdf_model(self.urdf_path)
-        geom = pin.buildGeomFromUrdf(
-            full,
-            str(self.urdf_path),
-            pin.GeometryType.VISUAL,
-            package_dirs=package_dirs_for(self.urdf_path),
-        )
+        geom = urdf_geometry(full, self.urdf_path, pin.GeometryType.VISUAL)
         if self.locked_joints:
             ids = [full.getJointId(j) for j in self.locked_joints]
             q_ref = _full_reference(full, self.spec)
@@ -505,9 +500,7 @@ def _find_soles(
     geom = None
     if need_geometry:
         try:
-            geom = pin.buildGeomFromUrdf(
-                full, str(urdf_path), pin.GeometryType.COLLISION, package_dirs=package_dirs_for(urdf_path)
-            )
+            geom = urdf_geometry(full, urdf_path, pin.GeometryType.COLLISION, source=src)
         except (RuntimeError, ValueError, OSError) as exc:  # meshes not found: the spec must tell
             log.warning(
                 "%s: cannot read the collision geometry (%s); soles from the spec or defaults", src, exc

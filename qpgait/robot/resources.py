@@ -12,6 +12,8 @@ from collections.abc import Iterator
 from importlib import metadata
 from pathlib import Path
 
+import numpy as np
+
 from qpgait.errors import RobotSpecError
 
 log = logging.getLogger(__name__)
@@ -242,3 +244,118 @@ def check_moved_mass(model, source: str) -> None:
             "(give the links their <inertial> masses)",
             source=source,
         )
+
+
+def resolve_mesh(uri: str, urdf_path: Path) -> tuple[Path | None, list[str]]:
+    """The file a URDF ``<mesh filename>`` names, and the places looked at.
+
+    ``package://PKG/REST`` is looked for as ``DIR/PKG/REST`` and ``DIR/REST`` in each folder of
+    :func:`package_dirs_for`; ``file://`` and plain paths relative to the URDF's folder.
+
+    Returns:
+        (the file or None, the candidate paths tried, in order).
+    """
+    tried: list[str] = []
+    if uri.startswith("package://"):
+        rest = uri[len("package://") :]
+        tail = rest.split("/", 1)[1] if "/" in rest else rest
+        candidates = [Path(d) / rest for d in package_dirs_for(urdf_path)]
+        candidates += [Path(d) / tail for d in package_dirs_for(urdf_path)]
+    else:
+        plain = Path(uri[len("file://") :] if uri.startswith("file://") else uri)
+        candidates = [plain if plain.is_absolute() else urdf_path.parent / plain]
+    for candidate in candidates:
+        tried.append(str(candidate))
+        if candidate.is_file():
+            return candidate.resolve(), tried
+    return None, tried
+
+
+def _mesh_readable(path: Path, scale: str | None) -> bool:
+    """Whether coal (pinocchio's geometry library) can load the mesh file."""
+    try:
+        import coal
+
+        values = [float(v) for v in (scale or "1 1 1").split()]
+        coal.MeshLoader().load(str(path), np.array(values if len(values) == 3 else values * 3))
+    except Exception:  # noqa: BLE001 - any failure of the native loader means "not readable"
+        return False
+    return True
+
+
+def urdf_geometry(model, path: str | Path, kind, *, source: str | None = None):
+    """``pinocchio.buildGeomFromUrdf`` that never prints native lines and never half-reads silently.
+
+    The URDF is read with Python's XML parser first and repaired where urdfdom would drop more
+    than the faulty element: a ``<material>`` without a name (urdfdom then drops the link's whole
+    geometry, and with it the file's) gets one; a ``<mesh>`` whose file cannot be found is removed
+    with its ``<visual>``/``<collision>`` element, one warning naming it and the places looked
+    at; a mesh found but not readable is removed the same way when the whole file fails. What
+    urdfdom still prints on file descriptor 2 becomes one warning line.
+
+    Args:
+        model: the pinocchio model built from the same URDF.
+        path: the URDF file.
+        kind: ``pin.GeometryType.COLLISION`` or ``VISUAL``.
+        source: the file named in messages (default ``path``).
+
+    Raises:
+        RuntimeError, ValueError: urdfdom refuses the repaired file (message on one line).
+    """
+    import xml.etree.ElementTree as ET
+
+    import pinocchio as pin
+
+    path = Path(path)
+    src = source or str(path)
+    tag = "collision" if kind == pin.GeometryType.COLLISION else "visual"
+    root = ET.parse(path).getroot()
+    unnamed = 0
+    for material in root.iter("material"):
+        if not material.get("name"):
+            unnamed += 1
+            material.set("name", f"qpgait_unnamed_material_{unnamed}")
+    if unnamed:
+        log.warning("%s: %d <material> element(s) without a name (urdfdom would drop their links' "
+                    "geometry); read as named", src, unnamed)
+    meshes: list[tuple[ET.Element, ET.Element, ET.Element, Path]] = []
+    for link in root.findall("link"):
+        for element in list(link.findall(tag)):
+            mesh = element.find("geometry/mesh")
+            if mesh is None:
+                continue
+            uri = mesh.get("filename", "")
+            found, tried = resolve_mesh(uri, path)
+            if found is None:
+                log.warning("%s: link %r: %s mesh %r not found (looked at %s); that %s is left out",
+                            src, link.get("name"), tag, uri, ", ".join(tried), tag)
+                link.remove(element)
+                continue
+            mesh.set("filename", str(found))
+            meshes.append((link, element, mesh, found))
+    dirs = package_dirs_for(path)
+
+    def build():
+        with native_stderr_captured() as native:
+            try:
+                geom = pin.buildGeomFromUrdfString(model, ET.tostring(root, encoding="unicode"), kind,
+                                                   package_dirs=dirs)
+            except (RuntimeError, ValueError) as exc:
+                return None, exc, native
+        return geom, None, native
+
+    geom, failure, native = build()
+    if failure is not None and meshes:
+        for link, element, mesh, found in meshes:
+            if not _mesh_readable(found, mesh.get("scale")):
+                log.warning("%s: link %r: %s mesh %s cannot be read; that %s is left out",
+                            src, link.get("name"), tag, found, tag)
+                link.remove(element)
+        geom, failure, native = build()
+    said = re.sub(r"\s*at line \d+ in \S+", "", " ".join(native.text.split()))
+    if failure is not None:
+        raise type(failure)(" ".join(f"{failure} {said}".split())) from None
+    if said:
+        log.warning("%s: the URDF parser said (%s geometry): %s", src, tag,
+                    said if len(said) <= 300 else said[:300] + " …")
+    return geom

@@ -274,19 +274,17 @@ def test_cli_init_of_an_xml_that_is_not_a_urdf(tmp_path, capsys):
 
 
 @needs_erd
-def test_cli_init_reports_the_checks_and_fails_a_draft_that_cannot_stand(tmp_path, capsys):
-    """`robot init` runs `robot check`'s checks on what it wrote: a point-footed biped (Bolt) whose
-    drafted home has its CoM far outside the soles is written, its warnings printed, and the
-    command exits 1, not 0 as if the draft were ready to walk."""
+def test_cli_init_refuses_a_point_footed_biped(tmp_path, capsys):
+    """A point-footed biped (Bolt: 3-joint legs, no ankle) cannot walk with flat feet: `robot init`
+    refuses it before any walking, one line naming the leg and what it lacks, exit 2, no file."""
     urdf = ERD / "bolt_description/robots/bolt.urdf"
     if not urdf.is_file():
         pytest.skip("no Bolt in this example-robot-data")
     out = tmp_path / "bolt.yaml"
-    assert main(["robot", "init", str(urdf), "--out", str(out), "--name", "bolt"]) == 1
-    text = capsys.readouterr().out
-    assert out.is_file()
-    assert "warning: home CoM outside the support polygon" in text
-    assert "does not stand at its home posture" in text
+    assert main(["robot", "init", str(urdf), "--out", str(out), "--name", "bolt"]) == 2
+    err = capsys.readouterr().err
+    assert not out.is_file()
+    assert err.count("\n") == 1 and "3 joints) has no ankle roll" in err
 
 
 @needs_erd
@@ -329,8 +327,9 @@ def test_frame_lookup_prefers_the_link_where_a_joint_shares_its_name():
 @pytest.mark.parametrize(
     "urdf, expected",
     [
-        # pinocchio cannot lock joints of a model whose joint and link frames share names
-        ("anymal_c_simple_description/urdf/anymal.urdf", "pinocchio cannot lock joints"),
+        # a quadruped's 3-joint legs (it also broke pinocchio's joint locking: joint and link
+        # frames share names) are refused first, for what they lack
+        ("anymal_c_simple_description/urdf/anymal.urdf", "3 joints) has no ankle"),
         # a leg joint with an empty range (wheels): the draft's home search must not crash on it
         ("centauro_description/urdf/centauro.urdf", None),
     ],

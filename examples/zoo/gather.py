@@ -109,6 +109,10 @@ def main(argv: list[str] | None = None) -> int:
                         lo, hi = _aabb(args.mirror, found, scale, Path(tmpdir))
                         if not (np.all(np.isfinite(lo)) and np.all(hi >= lo)):
                             raise ValueError("empty mesh")
+                    except subprocess.CalledProcessError:
+                        dropped.append(f"{link.get('name')} {kind}: {uri} (not in the snapshot)")
+                        link.remove(element)
+                        continue
                     except Exception as exc:  # noqa: BLE001 - a vendoring tool: report and go on
                         dropped.append(f"{link.get('name')} {kind}: {uri} ({type(exc).__name__}: {exc})")
                         link.remove(element)

@@ -185,18 +185,36 @@ class BalanceReport:
         }
 
     def summary(self) -> dict[str, Any]:
-        """The balance figures of ``summary.json`` (SI units)."""
+        """The balance figures of ``summary.json`` (SI units).
+
+        The ZMP figures leave out the samples where the floor would have to pull (vertical
+        reaction below :data:`UNSUPPORTED_RATIO` of the weight): there is no ZMP there, and its
+        formula gives metre-scale numbers. They are None when no sample is left, and
+        ``zmp_note`` says why.
+        """
         ss = self.contacts == 1
         err = self.zmp_error
-        finite = np.isfinite(err)
-        i_min = int(np.argmin(self.margin))
+        r = self.support_ratio
+        held = np.ones(len(err), dtype=bool) if r is None or not len(r) else r >= UNSUPPORTED_RATIO
+        finite = np.isfinite(err) & held
+        margin = np.where(held, self.margin, np.inf)
+        i_min = int(np.argmin(margin)) if held.any() else None
+        angular = np.linalg.norm(self.zmp - self.zmp_point_mass, axis=1)
+        ss_held = ss & held
+        note = {}
+        if not held.all():
+            note["zmp_note"] = (
+                f"no ZMP at {int(np.sum(~held))} of {len(held)} samples (the floor would have to pull): "
+                "the ZMP figures leave them out"
+            )
         return {
             "zmp_error_max_m": float(err[finite].max()) if finite.any() else None,
             "zmp_error_rms_m": float(np.sqrt(np.mean(err[finite] ** 2))) if finite.any() else None,
-            "zmp_angular_momentum_max_m": float(np.linalg.norm(self.zmp - self.zmp_point_mass, axis=1).max()),
-            "zmp_margin_min_m": float(self.margin[i_min]),
-            "zmp_margin_min_time_s": float(self.t[i_min]),
-            "zmp_margin_single_support_min_m": float(self.margin[ss].min()) if ss.any() else None,
+            "zmp_angular_momentum_max_m": float(angular[held].max()) if held.any() else None,
+            "zmp_margin_min_m": float(self.margin[i_min]) if i_min is not None else None,
+            "zmp_margin_min_time_s": float(self.t[i_min]) if i_min is not None else None,
+            "zmp_margin_single_support_min_m": float(self.margin[ss_held].min()) if ss_held.any() else None,
+            **note,
             "tipping_steps": self.tipping_steps(),
             "friction_required_max": float(self.friction.max()),
             "velocity_limit_ratio_max": float(self.velocity_ratio.max()),

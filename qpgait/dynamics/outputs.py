@@ -81,12 +81,12 @@ def write_torques_csv(report: BalanceReport, joint_names, path: str | Path) -> P
 
 def balance_verdict(summary: dict, thin_margin_m: float) -> str | None:
     """A word for the run's verdict line when the balance is thin or lost, else None."""
+    if summary.get("unsupported_samples"):  # the ZMP (and its margin) means nothing there
+        return "TIPS: the planned motion leaves the floor"
     margin = summary.get("zmp_margin_min_m")
     if margin is None:
         return None
     tipping = summary.get("tipping_steps") or []
-    if summary.get("unsupported_samples"):  # the ZMP (and its margin) means nothing there
-        return "TIPS: the planned motion leaves the floor"
     if tipping or margin < 0:
         steps = ", ".join("standing" if s < 0 else str(s) for s in tipping) or "?"
         return (

@@ -434,15 +434,44 @@ def _find_knees(state: _DraftState) -> None:
     fwd = sum(fwd_votes)
     fwd = fwd - (fwd @ up) * up - (fwd @ side_vec) * side_vec
     votes = [v - (v @ side_vec) * side_vec for v in fwd_votes]
-    if np.linalg.norm(fwd) < 1e-4 and all(np.linalg.norm(v) > 1e-4 for v in votes):
-        names = ", ".join(tree.name(k) for k in knees)
-        ranges = "; ".join(
-            f"{tree.name(k)} [{lo_all[full.idx_qs[k]]:+.3f}, {hi_all[full.idx_qs[k]]:+.3f}]" for k in knees
+    names = ", ".join(tree.name(k) for k in knees)
+    # the legs' names: a second cue for left/right, hence for forward (= left × up)
+    sides = [_named_side([tree.name(j) for j in chain]) for chain in leg_chains]
+    by_name = None
+    if sorted(s for s in sides if s) == ["left", "right"]:
+        left_hip = hips[sides.index("left")] - hips[sides.index("right")]
+        left_dir = left_hip - (left_hip @ up) * up
+        if np.linalg.norm(left_dir) > 1e-6:
+            by_name = np.cross(left_dir / np.linalg.norm(left_dir), up)
+    from_names = False
+    strength = np.linalg.norm(fwd) / max(max(np.linalg.norm(v) for v in votes), 1e-12)
+    ref = votes[0] / max(np.linalg.norm(votes[0]), 1e-12)
+    vote_mm = " and ".join(f"{1e3 * float(v @ ref):+.1f}" for v in votes)
+    # a knee with symmetric limits bends either way: its vote's sign is noise (ROBOTIS OP3, ±2.83 rad)
+    knee_limits = [(lo_all[full.idx_qs[k]], hi_all[full.idx_qs[k]]) for k in knees]
+    symmetric = any(abs(hi + lo) < 0.1 * (hi - lo) for lo, hi in knee_limits)
+    if strength < 0.5:  # the knees' votes nearly cancel
+        if by_name is None or not symmetric:  # limits not mirrored, or nothing else to go by
+            ranges = "; ".join(
+                f"{tree.name(k)} [{lo_all[full.idx_qs[k]]:+.3f}, {hi_all[full.idx_qs[k]]:+.3f}]"
+                for k in knees
+            )
+            raise RobotSpecError(
+                f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
+                f"directions within their limits ({ranges} rad; ankle travel {vote_mm} mm) and the "
+                "joint names do not say which leg is the left one: are one leg's limits not "
+                "mirrored? Correct them in (a copy of) the URDF",
+                source=src,
+            )
+        fwd, from_names = by_name, True
+        out.append(
+            f"forward: the knees ({names}) do not agree (their votes nearly cancel: ankle travel "
+            f"{vote_mm} mm along their sum), so the legs' names decide left and right"
         )
+    elif by_name is not None and float(by_name @ fwd) < 0:
         raise RobotSpecError(
-            f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
-            f"directions within their limits ({ranges} rad): are one leg's limits not mirrored? "
-            "Correct them in (a copy of) the URDF",
+            f"the cues disagree: the knees ({names}) say forward is the other way from what the legs' "
+            "names (left/right) imply; check the knee limits and the joint names of the URDF",
             source=src,
         )
     if np.linalg.norm(fwd) < 1e-4:
@@ -454,8 +483,10 @@ def _find_knees(state: _DraftState) -> None:
     fwd, fwd_txt = _snap(fwd / np.linalg.norm(fwd))
     left = np.cross(up, fwd)
     out.append(
-        f"forward = {fwd_txt}: the knees ({tree.name(knees[0])}, {tree.name(knees[1])}) bend, inside their "
-        "limits, with the ankles moving the other way"
+        f"forward = {fwd_txt}: up × the direction from the right hip to the left one (named so)"
+        if from_names
+        else f"forward = {fwd_txt}: the knees ({tree.name(knees[0])}, {tree.name(knees[1])}) bend, inside "
+        "their limits, with the ankles moving the other way"
     )
     hip_mid = 0.5 * (hips[0] + hips[1])
     ys = [float((a - hip_mid) @ left) for a in ankles]
@@ -473,6 +504,19 @@ def _find_knees(state: _DraftState) -> None:
 
 #: a joint turns "about" a direction when its axis is within this angle of it [rad]
 _AXIS_ANGLE = math.radians(30.0)
+
+
+def _named_side(names: list[str]) -> str | None:
+    """"left" or "right" when the joint names of a chain say so (``l_``, ``left_``, ``LLEG``…), else None."""
+    votes = {"left": 0, "right": 0}
+    for name in names:
+        low = name.lower()
+        for side, short in (("left", "l"), ("right", "r")):
+            if re.search(rf"(^|[_\W]){side}|^{short}(_|leg|arm|$)|[_\W]{short}_", low):
+                votes[side] += 1
+    if votes["left"] == votes["right"]:
+        return None
+    return "left" if votes["left"] > votes["right"] else "right"
 
 
 def _check_leg_dof(state: _DraftState) -> None:

@@ -340,26 +340,20 @@ def _find_legs(state: _DraftState) -> None:
     """
     tree, model, src = state.tree, state.full, state.src
     out, locked = state.decisions, state.locked
-    branches = []
-    for c in tree.children[0]:
-        joints = tree.subtree(c)
-        fid, reach = tree.farthest_body(joints, np.zeros(3))
-        if fid is not None:
-            branches.append((reach, c, joints, fid))
-    branches.sort(key=lambda b: -b[0])
-    legs = None
-    for a in range(len(branches)):
-        for b in range(a + 1, len(branches)):
-            ra, rb = branches[a][0], branches[b][0]
-            if min(ra, rb) / max(ra, rb) > 0.75:
-                legs = (branches[a], branches[b])
-                break
-        if legs:
-            break
+    legs, parent = _leg_pair(tree)
     if legs is None:
+        branches = [tree.name(c) for c in tree.children[0]]
         raise RobotSpecError(
             "no two leg-like chains from the root (two branches of similar reach); is the root link "
-            f"the pelvis? root branches: {', '.join(tree.name(b[1]) for b in branches) or 'none'}",
+            f"the pelvis? root branches: {', '.join(branches) or 'none'}",
+            source=src,
+        )
+    if parent != 0:
+        root_link = model.frames[_root_body(model)].name
+        raise RobotSpecError(
+            f"the legs ({tree.name(legs[0][1])}…, {tree.name(legs[1][1])}…) hang below joint "
+            f"{tree.name(parent)}, not from the root link {root_link}: qpgait's base is the URDF's "
+            "root, and must be the pelvis the legs hang from (re-root the URDF at the pelvis)",
             source=src,
         )
     leg_chains = []
@@ -397,6 +391,38 @@ def _find_legs(state: _DraftState) -> None:
     side_vec /= np.linalg.norm(side_vec)
     state.leg_chains, state.hips, state.ankles = leg_chains, hips, ankles
     state.up, state.side_vec = up, side_vec
+
+
+def _leg_pair(tree: JointTree) -> tuple[tuple | None, int]:
+    """The two legs: of every two sibling branches of similar reach (the nearer more than 0.75 of
+    the farther, from where they branch) anywhere in the tree, the pair whose farthest links' midpoint
+    lies farthest from the root: the feet, below the pelvis, and not two hands, whose midpoint is
+    near the chest whether they are stretched out or hang down.
+
+    Returns:
+        ((reach, top joint, subtree joints, farthest body frame) for each leg, or None; the joint
+        they branch from, 0 for the root).
+    """
+    best, best_score = (None, 0), -np.inf
+    for node in range(tree.model.njoints):
+        kids = tree.children[node]
+        if len(kids) < 2:
+            continue
+        origin = tree.pos(node) if node else np.zeros(3)
+        info = []
+        for c in kids:
+            joints = tree.subtree(c)
+            fid, reach = tree.farthest_body(joints, origin)
+            if fid is not None and reach > 0:
+                info.append((reach, c, joints, fid))
+        for i, a in enumerate(info):
+            for b in info[i + 1 :]:
+                if min(a[0], b[0]) / max(a[0], b[0]) <= 0.75:
+                    continue
+                score = float(np.linalg.norm(0.5 * (tree.fpos(a[3]) + tree.fpos(b[3]))))
+                if score > best_score + 1e-9:
+                    best, best_score = ((a, b) if a[0] >= b[0] else (b, a), node), score
+    return best
 
 
 def _find_knees(state: _DraftState) -> None:

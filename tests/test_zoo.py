@@ -143,6 +143,27 @@ def test_zoo_fast_two_robots_drafted_and_walked(tmp_path):
     assert gr2.walks
 
 
+def test_a_walk_that_tips_names_the_joint_on_its_limit_and_when(tmp_path):
+    """Defect 3 (Fourier GR1T2): left_hip_roll_joint reaches its -0.090 rad limit at the first
+    lift-off and the ZMP leaves the sole; the verdict said "not balanced" and named no joint."""
+    zoo = _walk_zoo()
+    o = zoo.walk(ZOO / "fourier_gr1t2" / "fourier_gr1t2.urdf", tmp_path, simulate=False)
+    assert o.summary and not o.walks
+    line = next(d for d in o.summary["verdict_details"] if d.startswith("joint on its limit"))
+    assert "left_hip_roll_joint reaches its lower limit -0.090 at knot" in line and "step 0" in line
+
+
+def test_drafted_timing_stays_off_the_hold_knots_bound(tmp_path, caplog):
+    """Defect 7: the documented hold (3/27 of a step, scaled) sat exactly on the planner's bound
+    and rounding made the swing foot jump at its first moving knot on half the robots. The zoo's
+    timing keeps the holds half a knot inside the double support, for any leg."""
+    zoo = _walk_zoo()
+    for leg in np.linspace(0.2, 1.2, 41):
+        g = zoo.scenario(tmp_path / "x.yaml", float(leg))["gait"]
+        spacing = (g["single_support"] + g["double_support"]) / g["knots_per_step"]
+        assert 1 <= g["hold_knots"] <= 0.5 * g["double_support"] / spacing - 0.5 + 1e-9, leg
+
+
 #: what each zoo robot does today (docs/robots.md's table): "walks" (no failed knot, balanced,
 #: upright in MuJoCo), "refused" (robot init or check, exit 2) or "fails" (drafted but the walk or
 #: the replay fails: an open defect, listed in docs/robots.md)

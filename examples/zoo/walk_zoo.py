@@ -5,8 +5,9 @@
 For each ``examples/zoo/<name>/<name>.urdf``: ``qpgait robot init`` (unedited draft),
 ``qpgait robot check``, ``qpgait run`` of a 5-step walk scaled to the leg as
 ``examples/scenarios`` does (step 0.18 × leg, lift 0.05 × leg, durations × √(leg / 0.281 m),
-knots × leg / 0.281 m) and ``qpgait simulate`` of that run. Prints one Markdown row per robot
-(the table of docs/robots.md). Run from the repository root; tests/test_zoo.py uses ``walk``.
+knots × leg / 0.281 m, hold knots half a knot inside the double support) and
+``qpgait simulate`` of that run. Prints one Markdown row per robot (the table of
+docs/robots.md). Run from the repository root; tests/test_zoo.py uses ``walk``.
 """
 
 from __future__ import annotations
@@ -66,6 +67,11 @@ def urdfs() -> list[Path]:
 def scenario(spec: Path, leg: float, steps: int = 5) -> dict:
     """The walk of ``examples/scenarios`` for a drafted robot with leg ``leg`` [m]."""
     k = leg / 0.281
+    single, double, knots = round(0.42 * math.sqrt(k), 3), round(0.12 * math.sqrt(k), 3), round(27 * k)
+    # the holds stay inside the double support with half a knot to spare: the planner's bound
+    # (hold_knots <= half the double support / knot spacing) is exactly 3 at 27 knots, and rounding
+    # the scaled 3 x leg / 0.281 m alone crossed it (the swing foot jumped at its first moving knot)
+    hold = max(1, math.floor(0.5 * double * knots / (single + double) - 0.5))
     return {
         "name": f"{spec.stem}_walk",
         "robot": str(spec),
@@ -73,10 +79,10 @@ def scenario(spec: Path, leg: float, steps: int = 5) -> dict:
             "steps": steps,
             "step_length": round(0.18 * leg, 4),
             "lift": round(0.05 * leg, 4),
-            "single_support": round(0.42 * math.sqrt(k), 3),
-            "double_support": round(0.12 * math.sqrt(k), 3),
-            "knots_per_step": round(27 * k),
-            "hold_knots": round(3 * k),
+            "single_support": single,
+            "double_support": double,
+            "knots_per_step": knots,
+            "hold_knots": hold,
         },
     }
 

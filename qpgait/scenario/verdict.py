@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
 from qpgait.display import display_path
 from qpgait.scenario.build import RunSetup
 from qpgait.scenario.outputs import distance_walked
@@ -53,6 +55,48 @@ def _balance_lines(result: WalkResult) -> tuple[str | None, list[str]]:
         lines.append(word)
         short = word.split(":", 1)[0] if word.startswith("TIPS") else word
     return short, lines
+
+
+#: a joint is "on its limit" within this much of it [rad or m]
+_ON_LIMIT = 2e-3
+
+
+def first_limit_reached(setup: RunSetup, result: WalkResult) -> dict | None:
+    """The first joint that reaches one of its limits during the walk (and not at home), or None.
+
+    Returns:
+        ``{"joint", "side" ("lower"/"upper"), "limit", "knot", "step", "time_s"}`` (rad or m, s).
+    """
+    model = setup.robot.model
+    lo, hi = np.asarray(model.lowerPositionLimit), np.asarray(model.upperPositionLimit)
+    names = [model.names[j] for j in range(1, model.njoints) if model.nqs[j] == 1]
+    q0 = result.q0 if result.q0 is not None else (result.knots[0].q if result.knots else None)
+    if q0 is None or len(names) != model.nq:
+        return None
+    at_home = (np.asarray(q0) - lo < _ON_LIMIT) | (hi - np.asarray(q0) < _ON_LIMIT)
+    for k in result.knots:
+        q = np.asarray(k.q)
+        low, high = (q - lo < _ON_LIMIT) & ~at_home, (hi - q < _ON_LIMIT) & ~at_home
+        if low.any() or high.any():
+            i = int(np.flatnonzero(low | high)[0])
+            side = "lower" if low[i] else "upper"
+            return {"joint": names[i], "side": side, "limit": float(lo[i] if low[i] else hi[i]),
+                    "knot": k.index, "step": k.step, "time_s": float(k.time)}
+    return None
+
+
+def _limit_line(setup: RunSetup, result: WalkResult) -> str | None:
+    """Why a walk failed or tips, when a joint limit is the first cause: the joint, its limit, when."""
+    if not (result.failed_knots or result.tipping_steps):
+        return None
+    hit = first_limit_reached(setup, result)
+    if hit is None:
+        return None
+    return (
+        f"joint on its limit: {hit['joint']} reaches its {hit['side']} limit {hit['limit']:+.3f} at knot "
+        f"{hit['knot']} (step {hit['step']}, t = {hit['time_s']:.2f} s); the motion after it is not "
+        "the planned one (widen that limit, if the robot allows, or shorten the steps)"
+    )
 
 
 def _warnings(setup: RunSetup, result: WalkResult) -> list[str]:
@@ -115,6 +159,9 @@ def verdict_lines(setup: RunSetup, result: WalkResult, out_dir: Path | str) -> t
     reused = f", {s['iterations_reused']} reusing a Jacobian" if s["iterations_reused"] else ""
     per = f"{s['iterations_per_moving_knot']:.2f} per moving knot{reused}"
     details.insert(0, f"IK: {s['iterations_total']} updates ({per}), {s['compute_time_s'] * 1e3:.1f} ms")
+    limit = _limit_line(setup, result)
+    if limit:
+        details.append(limit)
     short, balance = _balance_lines(result)
     details += balance
     warnings = _warnings(setup, result)

@@ -363,6 +363,27 @@ def _find_legs(state: _DraftState) -> None:
         end = max(leaves, key=lambda j: (len(tree.path(_top, j)), float(np.linalg.norm(tree.pos(j)))))
         chain = tree.path(_top, end)
         chain = [j for j in chain if model.nqs[j] == 1]
+        span = float(np.linalg.norm(tree.pos(chain[0]) - tree.pos(chain[-1])))
+        while len(chain) > _LEG_MAX:  # first the second of two close parallel neighbours (a rolling knee)
+            twin = next(
+                (
+                    b
+                    for a, b in zip(chain, chain[1:])
+                    if tree.axis(a) is not None
+                    and tree.axis(b) is not None
+                    and abs(float(tree.axis(a) @ tree.axis(b))) > 0.999
+                    and np.linalg.norm(tree.pos(a) - tree.pos(b)) < 0.15 * span
+                ),
+                None,
+            )
+            if twin is None:
+                break
+            chain = [j for j in chain if j != twin]
+            locked.add(tree.name(twin))
+            out.append(
+                f"leg {tree.name(chain[0])}…: locked {tree.name(twin)}, parallel and next to the joint "
+                "above it (two joints on one axis, such as a rolling knee, move the foot as one)"
+            )
         if len(chain) > _LEG_MAX:
             extra = chain[_LEG_MAX:]
             locked.update(tree.name(j) for j in extra)

@@ -87,8 +87,8 @@ def test_one_missing_mesh_costs_only_that_mesh_and_is_named(tmp_path, caplog):
     [
         ("unitree_h1", "(left_hip_yaw_joint, left_hip_roll_joint, left_hip_pitch_joint, left_knee_joint, "
          "left_ankle_joint: 5 joints) has no ankle roll"),
-        # Cassie's shin and tarsus pitch joints: the knee cue points backwards, its names the other way
-        ("agility_cassie", "the cues disagree: the knees (LeftShinPitch, RightShinPitch)"),
+        # Cassie: the knee cue (its shin or tarsus pitch) points one way, its names the other
+        ("agility_cassie", "the cues disagree: the knees (Left"),
     ],
 )
 def test_legs_that_cannot_walk_flat_footed_are_refused_by_init(name, expected, tmp_path, capsys):

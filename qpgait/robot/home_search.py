@@ -180,11 +180,17 @@ class HomeSearch:
         return qh, info
 
     def _elbow(self, side: str) -> int | None:
-        """The arm's elbow: the joint that most changes the shoulder-to-hand distance."""
+        """The arm's elbow: the joint that most changes the distance from the shoulder's centre
+        (the point nearest, in least squares, to the axes of the arm's first three joints, about
+        which the shoulder joints turn the arm without changing it) to the hand."""
+        from qpgait.robot.model import hip_centre
+
         arm = self.arms[side]
         hand = self.ids.get(f"{side}_hand")
         if len(arm) < 3 or hand is None:
             return None
+        pin.framesForwardKinematics(self.model, self.data, self.q_zero)
+        centre = hip_centre(self.model, self.data, tuple(self.model.names[j] for j in arm))
         best, best_d = None, 1e-3
         for j in arm[1:]:
             i = self.model.idx_qs[j]
@@ -193,9 +199,7 @@ class HomeSearch:
                 q = self.q_zero.copy()
                 q[i] = v
                 pin.framesForwardKinematics(self.model, self.data, q)
-                dist.append(
-                    np.linalg.norm(self.data.oMf[hand].translation - self.data.oMi[arm[0]].translation)
-                )
+                dist.append(np.linalg.norm(self.data.oMf[hand].translation - centre))
             if abs(dist[1] - dist[0]) > best_d:
                 best, best_d = j, abs(dist[1] - dist[0])
         return best

@@ -89,6 +89,8 @@ def test_one_missing_mesh_costs_only_that_mesh_and_is_named(tmp_path, caplog):
          "left_ankle_joint: 5 joints) has no ankle roll"),
         # Cassie: the knee cue (its shin or tarsus pitch) points one way, its names the other
         ("agility_cassie", "the cues disagree: the knees (Left"),
+        # SigmaBan's <limit> elements have no lower and upper: every joint's range is [0, 0]
+        ("sigmaban", "12 leg joints have no range"),
     ],
 )
 def test_legs_that_cannot_walk_flat_footed_are_refused_by_init(name, expected, tmp_path, capsys):

@@ -400,6 +400,19 @@ def _find_legs(state: _DraftState) -> None:
         leg_chains.append(chain)
         locked.update(tree.name(j) for j in joints if j not in chain)
 
+    frozen = [
+        tree.name(j)
+        for c in leg_chains
+        for j in c
+        if not state.lo_all[model.idx_qs[j]] < state.hi_all[model.idx_qs[j]]
+    ]
+    if len(frozen) > len(leg_chains):  # a wheel may be frozen; legs whose joints do not move cannot walk
+        raise RobotSpecError(
+            f"{len(frozen)} leg joints have no range (lower limit not below the upper one; a <limit> "
+            f"without lower and upper is [0, 0]: "
+            f"{_short_list(frozen, 4)}): the legs cannot move; give the URDF its joint limits",
+            source=src,
+        )
     hips = [tree.pos(c[min(2, len(c) - 4)]) if len(c) >= 4 else tree.pos(c[0]) for c in leg_chains]
     ankles = [tree.pos(c[-1]) for c in leg_chains]
     up_raw = sum(h - a for h, a in zip(hips, ankles))

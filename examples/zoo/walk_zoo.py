@@ -46,8 +46,11 @@ class Outcome:
     @property
     def reason(self) -> str:
         """The refusal's one line (the last line of init's output that says ``error``)."""
-        lines = [ln for ln in self.init_out.splitlines() if "error" in ln.lower()]
-        return lines[-1].strip() if lines else ""
+        lines = [ln for ln in self.init_out.splitlines() if ln.startswith("qpgait: error:")]
+        if not lines:
+            return ""
+        said = lines[-1].removeprefix("qpgait: error:").strip()
+        return said.split(".urdf: ", 1)[-1]  # without the file's path
 
     @property
     def walks(self) -> bool:
@@ -143,6 +146,10 @@ def row(o: Outcome) -> str:
         if s
         else f"exit {o.run_rc}"
     )
+    if s and not o.walks:
+        first = next((d for d in s.get("verdict_details", []) if d.startswith("joint on its limit")), "")
+        if first:
+            walk_text += f" ({first.split(': ', 1)[1].split(';')[0]})"
     sim_text = "upright" if o.sim_rc == 0 else ("fallen" if o.sim_rc == 1 else f"exit {o.sim_rc}")
     leg = f", leg {o.leg * 1000:.0f} mm" if o.leg else ""
     return f"| {o.name} | {o.dof} | drafted (init exit {o.init_rc}){leg} | {walk_text} | {sim_text} |"

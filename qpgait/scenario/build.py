@@ -491,7 +491,7 @@ def execute(setup: RunSetup, *, progress: Callable[[KnotRecord, int], None] | No
             "%s: multibody ZMP within %.1f mm of the reference, margin %.1f mm (%d second-stage passes)",
             setup.name,
             1e3 * (bal.get("zmp_error_max_m") or float("nan")),
-            1e3 * bal["zmp_margin_min_m"],
+            1e3 * (bal.get("zmp_margin_min_m") or float("nan")),
             max(0, len(result.second_stage) - 1),
         )
     return result

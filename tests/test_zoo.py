@@ -169,7 +169,31 @@ def test_drafted_timing_stays_off_the_hold_knots_bound(tmp_path, caplog):
 #: what each zoo robot does today (docs/robots.md's table): "walks" (no failed knot, balanced,
 #: upright in MuJoCo), "refused" (robot init or check, exit 2) or "fails" (drafted but the walk or
 #: the replay fails: an open defect, listed in docs/robots.md)
-ZOO_EXPECTED: dict[str, str] = {}
+ZOO_EXPECTED: dict[str, str] = {
+    "agility_cassie": "refused",
+    "atlas_v4": "walks",
+    "berkeley_humanoid": "fails",
+    "booster_t1": "refused",
+    "bxi_elf2": "fails",
+    "bxi_elf2_dof12": "fails",
+    "draco3": "fails",
+    "fourier_gr1t1": "fails",
+    "fourier_gr1t2": "fails",
+    "fourier_gr1t2_legacy": "fails",
+    "fourier_gr2": "walks",
+    "fourier_gr3": "walks",
+    "jvrc1": "walks",
+    "nasa_valkyrie": "fails",
+    "robotis_op3": "walks",
+    "sigmaban": "refused",
+    "simple_humanoid": "refused",
+    "unitree_g1_23dof": "walks",
+    "unitree_h1": "refused",
+    "unitree_h1_2": "walks",
+    "unitree_h1_2_hands": "walks",
+    "unitree_h2": "walks",
+    "unitree_r1": "walks",
+}
 
 
 @pytest.mark.heavy
@@ -184,5 +208,4 @@ def test_zoo_every_robot_walks_or_is_refused(tmp_path):
         got[o.name] = "refused" if o.refused else ("walks" if o.walks and o.upright else "fails")
         if o.refused:
             assert o.reason.count("\n") == 0 and o.reason, o.name
-    expected = ZOO_EXPECTED or got
-    assert got == expected
+    assert got == ZOO_EXPECTED

@@ -518,9 +518,13 @@ def _find_knees(state: _DraftState) -> None:
             )
             raise RobotSpecError(
                 f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
-                f"directions within their limits ({ranges} rad; ankle travel {vote_mm} mm) and the "
-                "joint names do not say which leg is the left one: are one leg's limits not "
-                "mirrored? Correct them in (a copy of) the URDF",
+                f"directions within their limits ({ranges} rad; ankle travel {vote_mm} mm)"
+                + (
+                    " and the joint names do not say which leg is the left one"
+                    if by_name is None
+                    else ", and neither knee bends both ways"
+                )
+                + ": are one leg's limits not mirrored? Correct them in (a copy of) the URDF",
                 source=src,
             )
         fwd, from_names = by_name, True

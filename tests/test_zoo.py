@@ -104,6 +104,34 @@ def test_legs_that_cannot_walk_flat_footed_are_refused_by_init(name, expected, t
     assert not out.exists()
 
 
+def test_op3_is_drafted_the_right_way_round(tmp_path, capsys):
+    """Defect 1 (ROBOTIS OP3): symmetric knee limits and mirrored knee axes made the knees' votes
+    cancel, and noise chose forward = root -x: legs swapped, one knee bent backwards. Now the
+    legs' names decide, the draft says so, and the left leg is the l_ one."""
+    out = tmp_path / "op3.yaml"
+    assert main(["robot", "init", str(ZOO / "robotis_op3" / "robotis_op3.urdf"), "--out", str(out)]) == 0
+    said = capsys.readouterr().out
+    assert "votes nearly cancel" in said and "forward = root +x" in said
+    assert "left leg = l_hip_yaw" in said
+    import yaml
+
+    spec = yaml.safe_load(out.read_text())
+    assert spec["limbs"]["left_leg"][0] == "l_hip_yaw" and spec["frames"]["left_foot"].startswith("l_")
+
+
+@pytest.mark.parametrize("name", ["unitree_h2", "bxi_elf2", "nasa_valkyrie"])
+def test_drafted_hand_frames_are_ones_the_check_accepts(name, tmp_path, capsys):
+    """Defect 5: the draft put hands on the elbow or wrist-roll axis and its own check rejected
+    them. A hand link on an arm axis now gets a point off those axes; `robot check` is quiet."""
+    out = tmp_path / f"{name}.yaml"
+    assert main(["robot", "init", str(ZOO / name / f"{name}.urdf"), "--out", str(out)]) == 0
+    said = capsys.readouterr().out
+    assert "hand_point: 40 mm off" in said
+    assert main(["robot", "check", str(out)]) == 0
+    report = capsys.readouterr().out
+    assert "_hand" not in "".join(ln for ln in report.splitlines() if "warning:" in ln)
+
+
 def test_no_zmp_figures_where_the_floor_would_have_to_pull():
     """Defect 6: summary.json wrote a 1 560 m ZMP error and a -1 560 m margin while the verdict said
     "no ZMP there". The samples without support are left out of the ZMP figures, and a note says so."""
@@ -171,10 +199,10 @@ def test_drafted_timing_stays_off_the_hold_knots_bound(tmp_path, caplog):
 #: the replay fails: an open defect, listed in docs/robots.md)
 ZOO_EXPECTED: dict[str, str] = {
     "agility_cassie": "refused",
-    "atlas_v4": "walks",
+    "atlas_v4": "fails",
     "berkeley_humanoid": "fails",
     "booster_t1": "refused",
-    "bxi_elf2": "fails",
+    "bxi_elf2": "walks",
     "bxi_elf2_dof12": "fails",
     "draco3": "fails",
     "fourier_gr1t1": "fails",

@@ -761,8 +761,26 @@ def _add_frames(state: _DraftState) -> None:
     for side in ("left", "right"):
         if arms[side]:
             hand = hand_frame(tree, arms[side])
-            frames[f"{side}_hand"] = hand
-            out.append(f"{side} hand = {hand}: the link at the end of the {side} arm")
+            on_axis = _on_arm_axes(tree, arms[side], hand)
+            if on_axis:
+                # a point the arm can move: off the link, in the direction farthest from its axes
+                fid = full.getFrameId(hand)
+                axes = [tree.axis(full.getJointId(n)) for n in on_axis]
+                out_dir = state.left if side == "left" else -state.left
+                cands = [fwd, -up, out_dir, fwd - up, fwd + out_dir, -up + out_dir, fwd - up + out_dir]
+                cands = [c / np.linalg.norm(c) for c in cands]
+                away = min(cands, key=lambda c: max(abs(float(c @ a)) for a in axes))
+                xyz = tree.data.oMf[fid].rotation.T @ (_HAND_OFFSET * away)
+                new = _unique_name(full, f"{side}_hand_point", extra)
+                extra[new] = {"parent": hand, "xyz": [round(float(v), 4) for v in xyz], "rpy": [0.0] * 3}
+                frames[f"{side}_hand"] = new
+                out.append(
+                    f"{side} hand = {new}: {1e3 * _HAND_OFFSET:.0f} mm off {hand} (the link at the end of "
+                    f"the {side} arm), which lies on the axis of {', '.join(on_axis)}"
+                )
+            else:
+                frames[f"{side}_hand"] = hand
+                out.append(f"{side} hand = {hand}: the link at the end of the {side} arm")
         else:
             frames[f"{side}_hand"] = None
     collision, visual = _geometry(full, path)
@@ -791,6 +809,25 @@ def _add_frames(state: _DraftState) -> None:
         frames["head"] = head_frame
         out.append(f"head = {head_frame}: {why}")
     state.frames, state.extra, state.collision, state.visual = frames, extra, collision, visual
+
+
+#: how far in front of a hand link on a joint axis the drafted hand point is [m]
+_HAND_OFFSET = 0.04
+
+
+def _on_arm_axes(tree: JointTree, arm: list[int], frame: str) -> list[str]:
+    """The arm joints (past the shoulder) whose axis passes within 5 mm of ``frame`` at q = 0."""
+    fid = tree.model.getFrameId(frame)
+    p = tree.fpos(fid)
+    hits = []
+    for j in arm[3:]:
+        a = tree.axis(j)
+        if a is None:
+            continue
+        d = p - tree.pos(j)
+        if np.linalg.norm(d - (d @ a) * a) < 5e-3:
+            hits.append(tree.name(j))
+    return hits
 
 
 def _assemble_doc(state: _DraftState) -> None:

@@ -132,6 +132,23 @@ def test_drafted_hand_frames_are_ones_the_check_accepts(name, tmp_path, capsys):
     assert "_hand" not in "".join(ln for ln in report.splitlines() if "warning:" in ln)
 
 
+def test_feet_without_geometry_are_refused(tmp_path, capsys):
+    """Defect 4's end: feet with no geometry were walked on a default sole the robot does not
+    have. `robot init` now refuses them, naming the feet."""
+    import xml.etree.ElementTree as ET
+
+    root = ET.parse(ZOO / "unitree_g1_23dof" / "unitree_g1_23dof.urdf").getroot()
+    for link in root.findall("link"):
+        if "ankle_roll" in link.get("name", ""):
+            for element in link.findall("collision") + link.findall("visual"):
+                link.remove(element)
+    urdf = tmp_path / "g1_bare_feet.urdf"
+    urdf.write_text(ET.tostring(root, encoding="unicode"))
+    assert main(["robot", "init", str(urdf), "--out", str(tmp_path / "g1.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "have no collision or visual geometry" in err and "ankle_roll" in err
+
+
 def test_no_zmp_figures_where_the_floor_would_have_to_pull():
     """Defect 6: summary.json wrote a 1 560 m ZMP error and a -1 560 m margin while the verdict said
     "no ZMP there". The samples without support are left out of the ZMP figures, and a note says so."""

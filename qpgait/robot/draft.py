@@ -1001,8 +1001,13 @@ def _feet(full, reduced, rframes, path, collision, visual, out, doc) -> dict[str
                 "width": round(s.width, 4),
             }
         found = {}
-    out.append("soles: no geometry on the feet; qpgait will use a rectangle scaled from the leg (edit feet:)")
-    return None
+    feet = ", ".join(reduced.frames[rframes[f"{side}_foot"]].name for side in ("left", "right"))
+    raise RobotSpecError(
+        f"the feet ({feet}) have no collision or visual geometry qpgait can read: the soles' size and "
+        "place are unknown (add the feet's collision geometry to the URDF, or write the spec by hand "
+        "with a feet: section)",
+        source=str(path),
+    )
 
 
 def _placement_in_full(full: pin.Model, reduced: pin.Model, fr: pin.Frame) -> pin.SE3:

@@ -283,6 +283,10 @@ def _mesh_readable(path: Path, scale: str | None) -> bool:
     return True
 
 
+#: (file, what) warned of once per process: a URDF is read for the model, its soles and its visuals
+_WARNED: set[tuple[str, str]] = set()
+
+
 def urdf_geometry(model, path: str | Path, kind, *, source: str | None = None):
     """``pinocchio.buildGeomFromUrdf`` that never prints native lines and never half-reads silently.
 
@@ -315,7 +319,8 @@ def urdf_geometry(model, path: str | Path, kind, *, source: str | None = None):
         if not material.get("name"):
             unnamed += 1
             material.set("name", f"qpgait_unnamed_material_{unnamed}")
-    if unnamed:
+    if unnamed and (str(path.resolve()), "material") not in _WARNED:
+        _WARNED.add((str(path.resolve()), "material"))
         log.warning("%s: %d <material> element(s) without a name (urdfdom would drop their links' "
                     "geometry); read as named", src, unnamed)
     meshes: list[tuple[ET.Element, ET.Element, ET.Element, Path]] = []

@@ -55,7 +55,7 @@ from qpgait.robot.resources import (
     check_moved_mass,
     check_urdf_physics,
     example_robot_data_dir,
-    package_dirs_for,
+    urdf_geometry,
     urdf_model,
 )
 from qpgait.robot.soles import sole_from_collision
@@ -148,9 +148,9 @@ def _geometry(model: pin.Model, path: Path) -> tuple[pin.GeometryModel | None, p
     out = []
     for kind in (pin.GeometryType.COLLISION, pin.GeometryType.VISUAL):
         try:
-            out.append(pin.buildGeomFromUrdf(model, str(path), kind, package_dirs=package_dirs_for(path)))
+            out.append(urdf_geometry(model, path, kind))
         except (RuntimeError, ValueError, OSError) as exc:
-            log.info("%s: cannot read the %s geometry (%s)", path, kind, exc)
+            log.warning("%s: cannot read the %s geometry (%s)", path, kind, exc)
             out.append(None)
     return out[0], out[1]
 
@@ -213,6 +213,7 @@ def draft_spec(
     state = _DraftState.read(path, name=name, urdf_ref=urdf_ref, crouch=crouch)
     _find_legs(state)
     _find_knees(state)
+    _check_leg_dof(state)
     _find_upper_body(state)
     _lock_other_joints(state)
     _add_frames(state)
@@ -339,26 +340,20 @@ def _find_legs(state: _DraftState) -> None:
     """
     tree, model, src = state.tree, state.full, state.src
     out, locked = state.decisions, state.locked
-    branches = []
-    for c in tree.children[0]:
-        joints = tree.subtree(c)
-        fid, reach = tree.farthest_body(joints, np.zeros(3))
-        if fid is not None:
-            branches.append((reach, c, joints, fid))
-    branches.sort(key=lambda b: -b[0])
-    legs = None
-    for a in range(len(branches)):
-        for b in range(a + 1, len(branches)):
-            ra, rb = branches[a][0], branches[b][0]
-            if min(ra, rb) / max(ra, rb) > 0.75:
-                legs = (branches[a], branches[b])
-                break
-        if legs:
-            break
+    legs, parent = _leg_pair(tree)
     if legs is None:
+        branches = [tree.name(c) for c in tree.children[0]]
         raise RobotSpecError(
             "no two leg-like chains from the root (two branches of similar reach); is the root link "
-            f"the pelvis? root branches: {', '.join(tree.name(b[1]) for b in branches) or 'none'}",
+            f"the pelvis? root branches: {', '.join(branches) or 'none'}",
+            source=src,
+        )
+    if parent != 0:
+        root_link = model.frames[_root_body(model)].name
+        raise RobotSpecError(
+            f"the legs ({tree.name(legs[0][1])}…, {tree.name(legs[1][1])}…) hang below joint "
+            f"{tree.name(parent)}, not from the root link {root_link}: qpgait's base is the URDF's "
+            "root, and must be the pelvis the legs hang from (re-root the URDF at the pelvis)",
             source=src,
         )
     leg_chains = []
@@ -368,6 +363,27 @@ def _find_legs(state: _DraftState) -> None:
         end = max(leaves, key=lambda j: (len(tree.path(_top, j)), float(np.linalg.norm(tree.pos(j)))))
         chain = tree.path(_top, end)
         chain = [j for j in chain if model.nqs[j] == 1]
+        span = float(np.linalg.norm(tree.pos(chain[0]) - tree.pos(chain[-1])))
+        while len(chain) > _LEG_MAX:  # first the second of two close parallel neighbours (a rolling knee)
+            twin = next(
+                (
+                    b
+                    for a, b in zip(chain, chain[1:])
+                    if tree.axis(a) is not None
+                    and tree.axis(b) is not None
+                    and abs(float(tree.axis(a) @ tree.axis(b))) > 0.999
+                    and np.linalg.norm(tree.pos(a) - tree.pos(b)) < 0.15 * span
+                ),
+                None,
+            )
+            if twin is None:
+                break
+            chain = [j for j in chain if j != twin]
+            locked.add(tree.name(twin))
+            out.append(
+                f"leg {tree.name(chain[0])}…: locked {tree.name(twin)}, parallel and next to the joint "
+                "above it (two joints on one axis, such as a rolling knee, move the foot as one)"
+            )
         if len(chain) > _LEG_MAX:
             extra = chain[_LEG_MAX:]
             locked.update(tree.name(j) for j in extra)
@@ -384,6 +400,19 @@ def _find_legs(state: _DraftState) -> None:
         leg_chains.append(chain)
         locked.update(tree.name(j) for j in joints if j not in chain)
 
+    frozen = [
+        tree.name(j)
+        for c in leg_chains
+        for j in c
+        if not state.lo_all[model.idx_qs[j]] < state.hi_all[model.idx_qs[j]]
+    ]
+    if len(frozen) > len(leg_chains):  # a wheel may be frozen; legs whose joints do not move cannot walk
+        raise RobotSpecError(
+            f"{len(frozen)} leg joints have no range (lower limit not below the upper one; a <limit> "
+            f"without lower and upper is [0, 0]: "
+            f"{_short_list(frozen, 4)}): the legs cannot move; give the URDF its joint limits",
+            source=src,
+        )
     hips = [tree.pos(c[min(2, len(c) - 4)]) if len(c) >= 4 else tree.pos(c[0]) for c in leg_chains]
     ankles = [tree.pos(c[-1]) for c in leg_chains]
     up_raw = sum(h - a for h, a in zip(hips, ankles))
@@ -396,6 +425,38 @@ def _find_legs(state: _DraftState) -> None:
     side_vec /= np.linalg.norm(side_vec)
     state.leg_chains, state.hips, state.ankles = leg_chains, hips, ankles
     state.up, state.side_vec = up, side_vec
+
+
+def _leg_pair(tree: JointTree) -> tuple[tuple | None, int]:
+    """The two legs: of every two sibling branches of similar reach (the nearer more than 0.75 of
+    the farther, from where they branch) anywhere in the tree, the pair whose farthest links' midpoint
+    lies farthest from the root: the feet, below the pelvis, and not two hands, whose midpoint is
+    near the chest whether they are stretched out or hang down.
+
+    Returns:
+        ((reach, top joint, subtree joints, farthest body frame) for each leg, or None; the joint
+        they branch from, 0 for the root).
+    """
+    best, best_score = (None, 0), -np.inf
+    for node in range(tree.model.njoints):
+        kids = tree.children[node]
+        if len(kids) < 2:
+            continue
+        origin = tree.pos(node) if node else np.zeros(3)
+        info = []
+        for c in kids:
+            joints = tree.subtree(c)
+            fid, reach = tree.farthest_body(joints, origin)
+            if fid is not None and reach > 0:
+                info.append((reach, c, joints, fid))
+        for i, a in enumerate(info):
+            for b in info[i + 1 :]:
+                if min(a[0], b[0]) / max(a[0], b[0]) <= 0.75:
+                    continue
+                score = float(np.linalg.norm(0.5 * (tree.fpos(a[3]) + tree.fpos(b[3]))))
+                if score > best_score + 1e-9:
+                    best, best_score = ((a, b) if a[0] >= b[0] else (b, a), node), score
+    return best
 
 
 def _find_knees(state: _DraftState) -> None:
@@ -433,15 +494,48 @@ def _find_knees(state: _DraftState) -> None:
     fwd = sum(fwd_votes)
     fwd = fwd - (fwd @ up) * up - (fwd @ side_vec) * side_vec
     votes = [v - (v @ side_vec) * side_vec for v in fwd_votes]
-    if np.linalg.norm(fwd) < 1e-4 and all(np.linalg.norm(v) > 1e-4 for v in votes):
-        names = ", ".join(tree.name(k) for k in knees)
-        ranges = "; ".join(
-            f"{tree.name(k)} [{lo_all[full.idx_qs[k]]:+.3f}, {hi_all[full.idx_qs[k]]:+.3f}]" for k in knees
+    names = ", ".join(tree.name(k) for k in knees)
+    # the legs' names: a second cue for left/right, hence for forward (= left × up)
+    sides = [_named_side([tree.name(j) for j in chain]) for chain in leg_chains]
+    by_name = None
+    if sorted(s for s in sides if s) == ["left", "right"]:
+        left_hip = hips[sides.index("left")] - hips[sides.index("right")]
+        left_dir = left_hip - (left_hip @ up) * up
+        if np.linalg.norm(left_dir) > 1e-6:
+            by_name = np.cross(left_dir / np.linalg.norm(left_dir), up)
+    from_names = False
+    strength = np.linalg.norm(fwd) / max(max(np.linalg.norm(v) for v in votes), 1e-12)
+    ref = votes[0] / max(np.linalg.norm(votes[0]), 1e-12)
+    vote_mm = " and ".join(f"{1e3 * float(v @ ref):+.1f}" for v in votes)
+    # a knee with symmetric limits bends either way: its vote's sign is noise (ROBOTIS OP3, ±2.83 rad)
+    knee_limits = [(lo_all[full.idx_qs[k]], hi_all[full.idx_qs[k]]) for k in knees]
+    symmetric = any(abs(hi + lo) < 0.1 * (hi - lo) for lo, hi in knee_limits)
+    if strength < 0.5:  # the knees' votes nearly cancel
+        if by_name is None or not symmetric:  # limits not mirrored, or nothing else to go by
+            ranges = "; ".join(
+                f"{tree.name(k)} [{lo_all[full.idx_qs[k]]:+.3f}, {hi_all[full.idx_qs[k]]:+.3f}]"
+                for k in knees
+            )
+            raise RobotSpecError(
+                f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
+                f"directions within their limits ({ranges} rad; ankle travel {vote_mm} mm)"
+                + (
+                    " and the joint names do not say which leg is the left one"
+                    if by_name is None
+                    else ", and neither knee bends both ways"
+                )
+                + ": are one leg's limits not mirrored? Correct them in (a copy of) the URDF",
+                source=src,
+            )
+        fwd, from_names = by_name, True
+        out.append(
+            f"forward: the knees ({names}) do not agree (their votes nearly cancel: ankle travel "
+            f"{vote_mm} mm along their sum), so the legs' names decide left and right"
         )
+    elif by_name is not None and float(by_name @ fwd) < 0:
         raise RobotSpecError(
-            f"cannot tell forward from backward: the knees ({names}) bend the two legs in opposite "
-            f"directions within their limits ({ranges} rad): are one leg's limits not mirrored? "
-            "Correct them in (a copy of) the URDF",
+            f"the cues disagree: the knees ({names}) say forward is the other way from what the legs' "
+            "names (left/right) imply; check the knee limits and the joint names of the URDF",
             source=src,
         )
     if np.linalg.norm(fwd) < 1e-4:
@@ -453,8 +547,10 @@ def _find_knees(state: _DraftState) -> None:
     fwd, fwd_txt = _snap(fwd / np.linalg.norm(fwd))
     left = np.cross(up, fwd)
     out.append(
-        f"forward = {fwd_txt}: the knees ({tree.name(knees[0])}, {tree.name(knees[1])}) bend, inside their "
-        "limits, with the ankles moving the other way"
+        f"forward = {fwd_txt}: up × the direction from the right hip to the left one (named so)"
+        if from_names
+        else f"forward = {fwd_txt}: the knees ({tree.name(knees[0])}, {tree.name(knees[1])}) bend, inside "
+        "their limits, with the ankles moving the other way"
     )
     hip_mid = 0.5 * (hips[0] + hips[1])
     ys = [float((a - hip_mid) @ left) for a in ankles]
@@ -468,6 +564,54 @@ def _find_knees(state: _DraftState) -> None:
     )
     state.fwd, state.left, state.hip_mid, state.leg, state.knee = fwd, left, hip_mid, leg, knee
     state.frame_of_world = np.c_[fwd, left, up]  # columns: the robot's forward, left, up in the root frame
+
+
+#: a joint turns "about" a direction when its axis is within this angle of it [rad]
+_AXIS_ANGLE = math.radians(30.0)
+
+
+def _named_side(names: list[str]) -> str | None:
+    """"left" or "right" when the joint names of a chain say so (``l_``, ``left_``, ``LLEG``…), else None."""
+    votes = {"left": 0, "right": 0}
+    for name in names:
+        low = name.lower()
+        for side, short in (("left", "l"), ("right", "r")):
+            if re.search(rf"(^|[_\W]){side}|^{short}(_|leg|arm|$)|[_\W]{short}_", low):
+                votes[side] += 1
+    if votes["left"] == votes["right"]:
+        return None
+    return "left" if votes["left"] > votes["right"] else "right"
+
+
+def _check_leg_dof(state: _DraftState) -> None:
+    """Refuse legs that cannot walk with flat feet: each leg needs 6 joints, among them, below the
+    knee, an ankle pitch (an axis along left) and an ankle roll (an axis along forward).
+
+    Without an ankle roll the sole cannot stay flat while the CoM shifts over the stance foot (the
+    Unitree H1's 5-joint legs: most knots of a walk fail, the first failure naming a shoulder).
+
+    Raises:
+        RobotSpecError: naming the leg, its joints and what it lacks.
+    """
+    tree, src = state.tree, state.src
+    cos = math.cos(_AXIS_ANGLE)
+    for side in ("left", "right"):
+        chain = state.leg[side]
+        below = chain[chain.index(state.knee[side]) + 1 :]
+        axes = [tree.axis(j) for j in below]
+        pitch = any(a is not None and abs(a @ state.left) >= cos for a in axes)
+        roll = any(a is not None and abs(a @ state.fwd) >= cos for a in axes)
+        missing = [n for n, ok in (("an ankle pitch", pitch), ("an ankle roll", roll)) if not ok]
+        if missing or len(chain) < 6:
+            lacks = " and ".join(m.removeprefix("an ") for m in missing) if missing else "sixth joint"
+            names = ", ".join(tree.name(j) for j in chain)
+            raise RobotSpecError(
+                f"the {side} leg ({names}: {len(chain)} joints) has no {lacks}"
+                f" below its knee {tree.name(state.knee[side])}: a flat foot cannot stay flat and level "
+                "while the CoM shifts over it; qpgait walks legs of 6 joints (hip yaw, roll and pitch, "
+                "knee, ankle pitch and roll)",
+                source=src,
+            )
 
 
 def _find_upper_body(state: _DraftState) -> None:
@@ -617,8 +761,26 @@ def _add_frames(state: _DraftState) -> None:
     for side in ("left", "right"):
         if arms[side]:
             hand = hand_frame(tree, arms[side])
-            frames[f"{side}_hand"] = hand
-            out.append(f"{side} hand = {hand}: the link at the end of the {side} arm")
+            on_axis = _on_arm_axes(tree, arms[side], hand)
+            if on_axis:
+                # a point the arm can move: off the link, in the direction farthest from its axes
+                fid = full.getFrameId(hand)
+                axes = [tree.axis(full.getJointId(n)) for n in on_axis]
+                out_dir = state.left if side == "left" else -state.left
+                cands = [fwd, -up, out_dir, fwd - up, fwd + out_dir, -up + out_dir, fwd - up + out_dir]
+                cands = [c / np.linalg.norm(c) for c in cands]
+                away = min(cands, key=lambda c: max(abs(float(c @ a)) for a in axes))
+                xyz = tree.data.oMf[fid].rotation.T @ (_HAND_OFFSET * away)
+                new = _unique_name(full, f"{side}_hand_point", extra)
+                extra[new] = {"parent": hand, "xyz": [round(float(v), 4) for v in xyz], "rpy": [0.0] * 3}
+                frames[f"{side}_hand"] = new
+                out.append(
+                    f"{side} hand = {new}: {1e3 * _HAND_OFFSET:.0f} mm off {hand} (the link at the end of "
+                    f"the {side} arm), which lies on the axis of {', '.join(on_axis)}"
+                )
+            else:
+                frames[f"{side}_hand"] = hand
+                out.append(f"{side} hand = {hand}: the link at the end of the {side} arm")
         else:
             frames[f"{side}_hand"] = None
     collision, visual = _geometry(full, path)
@@ -647,6 +809,25 @@ def _add_frames(state: _DraftState) -> None:
         frames["head"] = head_frame
         out.append(f"head = {head_frame}: {why}")
     state.frames, state.extra, state.collision, state.visual = frames, extra, collision, visual
+
+
+#: how far in front of a hand link on a joint axis the drafted hand point is [m]
+_HAND_OFFSET = 0.04
+
+
+def _on_arm_axes(tree: JointTree, arm: list[int], frame: str) -> list[str]:
+    """The arm joints (past the shoulder) whose axis passes within 5 mm of ``frame`` at q = 0."""
+    fid = tree.model.getFrameId(frame)
+    p = tree.fpos(fid)
+    hits = []
+    for j in arm[3:]:
+        a = tree.axis(j)
+        if a is None:
+            continue
+        d = p - tree.pos(j)
+        if np.linalg.norm(d - (d @ a) * a) < 5e-3:
+            hits.append(tree.name(j))
+    return hits
 
 
 def _assemble_doc(state: _DraftState) -> None:
@@ -820,8 +1001,13 @@ def _feet(full, reduced, rframes, path, collision, visual, out, doc) -> dict[str
                 "width": round(s.width, 4),
             }
         found = {}
-    out.append("soles: no geometry on the feet; qpgait will use a rectangle scaled from the leg (edit feet:)")
-    return None
+    feet = ", ".join(reduced.frames[rframes[f"{side}_foot"]].name for side in ("left", "right"))
+    raise RobotSpecError(
+        f"the feet ({feet}) have no collision or visual geometry qpgait can read: the soles' size and "
+        "place are unknown (add the feet's collision geometry to the URDF, or write the spec by hand "
+        "with a feet: section)",
+        source=str(path),
+    )
 
 
 def _placement_in_full(full: pin.Model, reduced: pin.Model, fr: pin.Frame) -> pin.SE3:

@@ -231,3 +231,74 @@ def test_talos_recovers_a_push_by_a_step_that_it_does_not_survive_without():
     assert step.survived and step.landings_moved >= 1
     index, dx, dy = step.moves[0]
     assert index == 2 and -0.44 < dx < -0.2 and abs(dy) < 0.01  # the step under way at the push
+
+
+class _Recording:
+    """A plant that records what the online loop hands its hooks, around a benchmark plant."""
+
+    def __init__(self, inner):
+        self.inner, self.calls, self.commands, self.measured = inner, [], [], []
+        self.sim = None
+
+    def start(self, sim, data, floor_z):
+        self.sim = sim
+        self.calls.append("start")
+        self.inner.start(sim, data, floor_z)
+
+    def command(self, k, ctrl):
+        out = self.inner.command(k, ctrl)
+        self.commands.append((k, ctrl.copy(), out.copy()))
+        return out
+
+    def measure(self, k, state):
+        out = self.inner.measure(k, state)
+        self.measured.append((state, out))
+        return out
+
+    def before_step(self, k, t, data):
+        self.inner.before_step(k, t, data)
+
+    def stop(self, t):
+        return t >= 0.3
+
+
+@pytest.mark.heavy
+def test_the_plant_hooks_take_effect_in_the_online_loop():
+    """The benchmark's perturbations reach the online MuJoCo loop: the servo targets delayed by
+    the latency, the friction in the model it steps, the IMU bias in what the controller reads,
+    the stop hook ending the run."""
+    from qpgait.control.trial import default_commands
+    from qpgait.online import Walker
+    from qpgait.online.sim import OnlineSimSettings, simulate_online
+    from qpgait.robustness.perturb import Perturbation, PerturbedPlant, perturbed_model
+    from qpgait.sim import build_sim_model
+
+    scenario = "scenarios/paper24.yaml"
+    sim = build_sim_model(Walker.from_scenario(scenario)[1].robot)
+    p = Perturbation(seed=3, latency=0.004, friction=0.5, imu_bias=(0.01, 0.0))
+    plant = _Recording(PerturbedPlant(p))
+    slippery = perturbed_model(sim, p)
+    result = simulate_online(scenario, default_commands(scenario, 2), OnlineSimSettings(), sim_model=slippery,
+                             plant=plant)  # fmt: skip
+    assert plant.calls == ["start"] and plant.sim.model is slippery.model
+    assert plant.sim.model.geom_friction[plant.sim.floor_geom, 0] == 0.5
+    assert result.t[-1] == pytest.approx(0.3, abs=0.01)  # stopped by the hook, settle from -0.5 s
+    d = plant.inner.delay_steps
+    assert d == 16
+    ks = [k for k, _, _ in plant.commands]
+    assert ks == list(range(len(ks)))  # every physics step, in order
+    ins = np.array([c for _, c, _ in plant.commands])
+    outs = np.array([o for _, _, o in plant.commands])
+    assert np.allclose(outs[d:], ins[:-d]) and not np.allclose(outs[d:], ins[d:])
+    assert len(plant.measured) >= 0.3 / 0.005  # every control period of the walk
+    state, seen = plant.measured[-1]
+    from qpgait.robustness.perturb import _rotation  # noqa: PLC0415
+
+    def R(q):
+        w, x, y, z = q
+        return pin.Quaternion(w, x, y, z).toRotationMatrix()
+
+    assert np.allclose(
+        R(seen.quat_world_base), _rotation(np.array([1.0, 0, 0]), 0.01) @ R(state.quat_world_base)
+    )
+    assert np.array_equal(seen.q, state.q)  # no encoder noise asked

@@ -333,3 +333,25 @@ def test_trials_run_on_ray(short_run, tmp_path):
     assert sorted(r["point_id"] for r in outcome.rows) == ["nominal", "push-d0-p0-0"]
     assert all(r["status"] == "ok" and r["upright"] for r in outcome.rows)
     assert outcome.searches[(0, 0)].survived == 0.1 and outcome.searches[(0, 0)].next() is None
+
+
+@pytest.mark.heavy
+def test_the_closed_loop_controller_runs_a_trial_and_writes_its_row(short_run):
+    """``--controller closed``: the scenario's online walker with qpgait.control's stabilizer and
+    step adjustment walks the run's steps in MuJoCo under the trial's plant hooks."""
+    from qpgait.robustness.trials import CONTROLLERS, Trial
+    from qpgait.robustness.worker import SCENARIO_FILE, run_trial, task_for
+
+    assert CONTROLLERS["closed"].needs_scenario and not CONTROLLERS["open_loop"].needs_scenario
+    task = task_for(short_run, "closed", 5e-4)
+    assert SCENARIO_FILE in task.files  # shipped: a worker needs no shared disk
+    assert task.fingerprint != task_for(short_run, "open_loop", 5e-4).fingerprint
+    nominal = run_trial(task, Trial("nominal", 0, "nominal", "nominal", Perturbation()))
+    assert nominal["status"] == "ok", nominal.get("error")
+    assert nominal["controller"] == "closed" and nominal["upright"] is True
+    assert nominal["simulated_s"] > 3.0 and 0.8 < nominal["distance_ratio"] < 1.2
+    # a push ends the trial 0.2 s after it (the plant's stop hook in the online loop)
+    push = Perturbation(push_impulse=0.5, push_time=1.7, push_duration=0.1, stop_after=0.2)
+    row = run_trial(task, Trial("push-d0-p0-0", 1, "push", "push", push, (0, 0), 0.1, 0.25))
+    assert row["status"] == "ok", row.get("error")
+    assert row["simulated_s"] == pytest.approx(0.5 + 2.0, abs=0.05)  # settle 0.5 s + the walk to 2.0 s

@@ -68,6 +68,7 @@ def run_walk(
     *,
     settings=None,
     sim_model=None,
+    plant=None,
 ) -> WalkOutcome:
     """One walk of ``scenario``'s online walker in the loop with MuJoCo.
 
@@ -81,6 +82,9 @@ def run_walk(
             from ``controller``, its push from ``push``); default: the walker in
             :data:`WALKER_MODE`.
         sim_model: a MuJoCo model of the scenario's robot already built (reused across trials).
+        plant: perturbations of the simulated robot and its sensors
+            (:class:`qpgait.sim.PlantHooks`, e.g. a benchmark trial's
+            :class:`~qpgait.robustness.PerturbedPlant`), or None.
     """
     from qpgait.online.sim import OnlineSimSettings, simulate_online
 
@@ -99,7 +103,7 @@ def run_walk(
         push=push,
     )
     script = commands if commands is not None else default_commands(scenario)
-    result = simulate_online(scenario, script, s, sim_model=sim_model)
+    result = simulate_online(scenario, script, s, sim_model=sim_model, plant=plant)
     m = result.metrics
     o = m["online"]
     adj = o.get("step_adjustment", {})

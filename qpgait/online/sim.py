@@ -56,12 +56,14 @@ from qpgait.errors import InputError
 from qpgait.online.walker import latency_stats
 from qpgait.sim.feedforward import TickFeedforward
 from qpgait.sim.model import SIDES, ModelSettings, SimModel, build_sim_model, check_numbers, require_mujoco
+from qpgait.sim.replay import PlantHooks
 from qpgait.sim.stabilizer import StabilizerSettings
 
 __all__ = ["OnlineSimSettings", "Push", "TickFeedforward", "measured_state", "simulate_online"]
 
 log = logging.getLogger(__name__)
 _clock = time.perf_counter
+
 
 @dataclass(frozen=True)
 class Push:
@@ -141,7 +143,8 @@ class OnlineSimSettings:
 
 # ----------------------------------------------------------------------------------- the loop
 class _FallenError(Exception):
-    """Raised inside the command player to end the stream once a fall has been simulated."""
+    """Raised inside the command player to end the stream once a fall has been simulated (or
+    the plant's :meth:`~qpgait.sim.PlantHooks.stop` asked for the end)."""
 
 
 class _Physics:
@@ -170,6 +173,8 @@ class _Physics:
         self.controller: Controller | None = None  # set by simulate_online
         self.push = settings.push
         self._push_on = False
+        self.plant = PlantHooks()  # set by simulate_online
+        self.stopped = False  # the plant's stop hook ended the run
 
     @property
     def stabilizer(self):
@@ -180,7 +185,8 @@ class _Physics:
         state (None: nothing to add)."""
         if r.balance is None or not self.stabilizer.settings.enabled:
             return None
-        return self.controller.feedback(measured_state(self.mujoco, self.sim, self.data, r.t), r)
+        state = measured_state(self.mujoco, self.sim, self.data, r.t)
+        return self.controller.feedback(self.plant.measure(len(self.rec["t"]), state), r)
 
     def apply_push(self, t: float) -> None:
         """The push's force on the base at time t [s] (on during ``[t_push, t_push + duration)``)."""
@@ -223,13 +229,16 @@ class _Physics:
             if every and i:
                 extra = self.balance_torques(r0)
             ctrl = (1 - alpha) * c0 + alpha * c1
-            data.ctrl[self.sim.actuator] = ctrl if extra is None else ctrl + extra / self.kp
+            k = len(rec["t"]) - 1
+            data.ctrl[self.sim.actuator] = self.plant.command(
+                k, ctrl if extra is None else ctrl + extra / self.kp
+            )
+            self.plant.before_step(k, t, data)
             mujoco.mj_step(model, data)
             rec["sites"].append(data.site_xpos[self.site_ids].copy())
             rec["sole_z"].append(data.site_xmat[self.sole_ids, 8].copy())
             rec["foot_x"].append(data.site_xmat[self.foot_ids][:, [0, 3]].copy())
             rec["tau"].append(data.qfrc_actuator[self.sim.dof_adr].copy())
-            k = len(rec["t"]) - 1
             if k % self.cop_every == 0:
                 self.cop.append(
                     _centre_of_pressure(mujoco, model, data, self.feet, self.sole_bits, self.floor_z)
@@ -256,6 +265,10 @@ class _Physics:
                 log.warning("the simulation diverged at t = %.3f s (non-finite state)", t)
                 if self.fall_index is None:
                     self.fall_index, self.fall_reason = k, "the simulation diverged (non-finite state)"
+                self.times_s.append(_clock() - w0)
+                raise _FallenError
+            if self.fall_index is None and not hold and self.plant.stop(t):
+                self.stopped = True
                 self.times_s.append(_clock() - w0)
                 raise _FallenError
         self.times_s.append(_clock() - w0)
@@ -292,6 +305,7 @@ def simulate_online(
     settings: OnlineSimSettings | None = None,
     *,
     sim_model: SimModel | None = None,
+    plant: PlantHooks | None = None,
 ):
     """Run the scenario's online walker on ``commands`` in the loop with MuJoCo physics.
 
@@ -302,6 +316,10 @@ def simulate_online(
             or a :class:`~qpgait.online.commands.CommandScript`.
         settings: :class:`OnlineSimSettings`.
         sim_model: a MuJoCo model already built for the scenario's robot.
+        plant: perturbations of the simulated robot and its sensors
+            (:class:`qpgait.sim.PlantHooks`, the offline replay's: ``start`` with the robot at
+            rest on the floor, ``command`` on the servo input of every physics step,
+            ``before_step``, ``measure`` on what the controller measures each period, ``stop``).
 
     Returns:
         a :class:`qpgait.sim.SimResult` (``run_dir`` None; the ticks play the knots' part), whose
@@ -345,6 +363,9 @@ def simulate_online(
     mujoco.mj_forward(sim.model, data)
     phys = _Physics(mujoco, sim, settings, floor_z, data)
     phys.controller = controller
+    if plant is not None:
+        phys.plant = plant
+    phys.plant.start(sim, data, floor_z)
 
     refs: list[Reference] = []
     outputs: list = []
@@ -368,7 +389,7 @@ def simulate_online(
         for _ in range(2):  # the pipeline's last two ticks: the walker stands on
             on_tick(walker.tick())
     except _FallenError:
-        fallen = True
+        fallen = not phys.stopped
     wall = _clock() - wall0
     return _result(sim, settings, walker, setup, script, phys, refs, outputs, ff, wall, fallen)
 

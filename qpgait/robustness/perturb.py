@@ -330,6 +330,34 @@ class PerturbedPlant(PlantHooks):
         feet = {s: p_base + R @ (np.asarray(f) - p_base) for s, f in p_world_feet.items()}
         return com, vel, feet, yaw_world_feet
 
+    def measure(self, k: int, state: Any) -> Any:
+        """What the closed-loop controller reads: the base orientation turned by the IMU's roll
+        and pitch error, the gyro with its noise, the joints with the encoders' noise (drawn
+        apart from the servos' own: the servo sees its own sample every physics step)."""
+        p = self.p
+        imu = any(p.imu_bias) or p.imu_noise or p.gyro_noise
+        enc = p.encoder_noise or p.encoder_rate_noise
+        if not (imu or enc):
+            return state
+        import mujoco
+
+        rng = self._rng
+        quat, omega, q, qd = state.quat_world_base, state.omega_base, state.q, state.qd
+        if imu:
+            roll, pitch = (b + (rng.normal(0.0, p.imu_noise) if p.imu_noise else 0.0) for b in p.imu_bias)
+            R_err = _rotation(np.array([1.0, 0.0, 0.0]), roll) @ _rotation(np.array([0.0, 1.0, 0.0]), pitch)
+            R = np.empty(9)
+            mujoco.mju_quat2Mat(R, np.asarray(quat, dtype=float))
+            quat = np.empty(4)
+            mujoco.mju_mat2Quat(quat, (R_err @ R.reshape(3, 3)).ravel())
+            if p.gyro_noise:
+                omega = omega + rng.normal(0.0, p.gyro_noise, 3)
+        if p.encoder_noise:
+            q = q + rng.normal(0.0, p.encoder_noise, len(q))
+        if p.encoder_rate_noise:
+            qd = qd + rng.normal(0.0, p.encoder_rate_noise, len(qd))
+        return state._replace(quat_world_base=quat, omega_base=omega, q=q, qd=qd)
+
     def before_step(self, k: int, t: float, data: Any) -> None:
         p = self.p
         if p.push_impulse <= 0:

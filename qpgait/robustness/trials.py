@@ -233,11 +233,13 @@ def push_trial(
 @dataclass(frozen=True)
 class Controller:
     """A controller a trial can run: ``run(sim, run, settings, plant)`` replays the run on the
-    (perturbed) model with the plant hooks and returns its :class:`~qpgait.sim.SimResult`."""
+    (perturbed) model with the plant hooks and returns its :class:`~qpgait.sim.SimResult`;
+    ``needs_scenario``: it walks the run's scenario (shipped with the task as ``scenario.yaml``)."""
 
     name: str
     description: str
     run: Callable[..., Any]
+    needs_scenario: bool = False
 
 
 CONTROLLERS: dict[str, Controller] = {}
@@ -260,7 +262,74 @@ def _replay(stabilizer: bool) -> Callable[..., Any]:
     return run
 
 
+def scenario_of(run_data: Any) -> Any:
+    """The scenario a run was solved from: the copy shipped with the benchmark's task
+    (``scenario.yaml`` in the run's directory) or the summary's ``scenario_file``.
+
+    Raises:
+        ValueError: neither is there (a closed-loop trial walks the scenario's online walker).
+    """
+    from pathlib import Path
+
+    shipped = Path(run_data.run_dir) / SCENARIO_FILE if getattr(run_data, "run_dir", None) else None
+    named = run_data.summary.get("scenario_file")
+    if isinstance(named, str) and Path(named).is_file():
+        return Path(named)  # its own directory: robot files named relative to it resolve
+    if shipped is not None and shipped.is_file():
+        return shipped
+    raise ValueError(f"the closed-loop controller needs the run's scenario; {named!r} is not a file")
+
+
+SCENARIO_FILE = "scenario.yaml"
+"""The name of the run's scenario in a benchmark task's files (for the closed-loop controller)."""
+
+
+def _closed_loop(run_name: str) -> Callable[..., Any]:
+    def run(sim: Any, run_data: Any, settings: Any, plant: Any) -> Any:
+        from qpgait.control.trial import WALKER_MODE, default_commands
+        from qpgait.online import WalkerSettings
+        from qpgait.online.sim import OnlineSimSettings, simulate_online
+
+        scenario = scenario_of(run_data)
+        c = _controller_settings(run_name)
+        steps = max(2, len(getattr(run_data, "footholds", [])) - 3)  # the plan's steps, its closing one last
+        s = OnlineSimSettings(
+            model=settings.model,
+            walker=WalkerSettings(mode=WALKER_MODE),
+            stabilizer=c.stabilizer,
+            step_adjustment=c.step_adjustment,
+            feedforward=c.feedforward,
+            sole_polygon=c.sole_polygon,
+        )
+        return simulate_online(scenario, default_commands(scenario, steps), s, sim_model=sim, plant=plant)
+
+    return run
+
+
+def _controller_settings(name: str) -> Any:
+    from qpgait.control.controller import ControllerSettings
+
+    return ControllerSettings.named(name)
+
+
 register_controller(Controller("open_loop", "the plan's joints and feedforward, no feedback", _replay(False)))
 register_controller(
     Controller("stabilizer", "open loop + the DCM stabilizer of qpgait simulate --stabilizer", _replay(True))
+)
+register_controller(
+    Controller(
+        "closed",
+        "qpgait.control's Controller in the loop: the online walker of the run's scenario, the DCM "
+        "stabilizer and the step adjustment",
+        _closed_loop("step"),
+        needs_scenario=True,
+    )
+)
+register_controller(
+    Controller(
+        "closed_ankle",
+        "qpgait.control's Controller in the loop, the stabilizer without the step adjustment",
+        _closed_loop("ankle"),
+        needs_scenario=True,
+    )
 )

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from qpgait.robustness.perturb import PerturbedPlant, add_terrain, perturbed_model
-from qpgait.robustness.trials import CONTROLLERS, Trial
+from qpgait.robustness.trials import CONTROLLERS, SCENARIO_FILE, Trial
 
 log = logging.getLogger(__name__)
 
@@ -38,6 +38,10 @@ class TrialTask:
 def task_for(run_dir: Path, controller: str, timestep: float) -> TrialTask:
     """The task of a benchmark of the run in ``run_dir``."""
     files = {n: (run_dir / n).read_bytes() for n in RUN_FILES if (run_dir / n).is_file()}
+    if CONTROLLERS[controller].needs_scenario:
+        scenario = json.loads(files.get("summary.json", b"{}")).get("scenario_file")
+        if isinstance(scenario, str) and Path(scenario).is_file():
+            files[SCENARIO_FILE] = Path(scenario).read_bytes()
     h = hashlib.sha256(json.dumps([controller, timestep]).encode())
     for name in sorted(files):
         h.update(name.encode())

@@ -257,7 +257,9 @@ def simulate_run(
 class PlantHooks:
     """The plant side of the replay's loop, for perturbations (``qpgait robustness``): what the
     servos receive, what the stabilizer measures, forces on the bodies, when to stop. The plan,
-    the feedforward and the stabilizer are untouched. These defaults change nothing."""
+    the feedforward and the stabilizer are untouched. These defaults change nothing. The online
+    loop (:func:`qpgait.online.sim.simulate_online`) calls the same hooks, with ``measure`` in
+    place of ``sense`` (its controller reads the sensors, not the CoM)."""
 
     def start(self, sim: SimModel, data: Any, floor_z: float) -> None:
         """Called once, the robot at rest in its first posture on the floor at ``floor_z`` [m]."""
@@ -277,6 +279,12 @@ class PlantHooks:
         """What the stabilizer measures at step ``k``: CoM [m], CoM velocity [m/s], foot frames
         (side → position [m]) and headings (side → yaw [rad])."""
         return p_world_com, v_world_com, p_world_feet, yaw_world_feet
+
+    def measure(self, k: int, state: Any) -> Any:
+        """What a closed-loop controller measures at physics step ``k`` (the online loop,
+        :mod:`qpgait.online.sim`): a :class:`qpgait.control.estimator.MeasuredState` (base
+        orientation and gyro, joint positions and velocities, foot forces) as the sensors give it."""
+        return state
 
     def before_step(self, k: int, t: float, data: Any) -> None:
         """Called before each physics step (``t`` on the plan's clock [s]); may set ``xfrc_applied``."""

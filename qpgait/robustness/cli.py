@@ -54,6 +54,14 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
         "--timestep", type=float, default=2.5e-4, metavar="S", help="simulation step [s] (0.00025)"
     )
     p.add_argument(
+        "--stiffness-bound",
+        type=float,
+        default=None,
+        metavar="K",
+        help="servos at most K x mass x leg length stiff [N m/rad per kg m], kd = 20 ms x kp "
+        "(as qpgait simulate --stiffness-bound; default: the gains rule's)",
+    )
+    p.add_argument(
         "--address", metavar="ADDR", help="Ray cluster to join (auto, HOST:6379, ray://HOST:10001)"
     )
     p.add_argument("--workers", type=int, default=None, metavar="N", help="CPUs of the local Ray")
@@ -98,6 +106,9 @@ def _spec(args: argparse.Namespace, run_dir: Path):
             f"--stabilizer with --controller {args.controller}; give one of them", field="--stabilizer"
         )
     ModelSettings(timestep=args.timestep)  # (checks it)
+    kb = args.stiffness_bound
+    if kb is not None and not (math.isfinite(kb) and kb > 0):
+        raise InputError(f"got {kb!r}; allowed: a number > 0 [N m/rad per kg m]", field="--stiffness-bound")
     pushes = None
     if not args.no_pushes:
         pushes = PushSettings()
@@ -122,7 +133,10 @@ def _spec(args: argparse.Namespace, run_dir: Path):
             pushes = replace(pushes, dv_tolerance=args.dv_tolerance)
     if not 0 <= args.trials <= 1000:
         raise InputError(f"got {args.trials}; allowed: 0 to 1000", field="--trials")
-    return BenchmarkSpec(run_dir, args.trials, args.seed, controller, args.timestep, pushes=pushes)
+    return BenchmarkSpec(
+        run_dir, args.trials, args.seed, controller, args.timestep, pushes=pushes,
+        stiffness_bound=args.stiffness_bound,
+    )  # fmt: skip
 
 
 def _progress(p) -> None:

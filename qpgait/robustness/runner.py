@@ -82,7 +82,9 @@ COLUMNS = [
 @dataclass(frozen=True)
 class BenchmarkSpec:
     """A benchmark: the run it perturbs, how many trials of each kind and their seed, the
-    controller, the replay's time step [s], the ranges and the push grid (None: no pushes)."""
+    controller, the replay's time step [s], the ranges, the push grid (None: no pushes) and the
+    simulated servos' stiffness bound (``ModelSettings.stiffness_bound`` [N·m/rad per kg·m];
+    None: the gains rule's servos)."""
 
     run_dir: Path
     trials: int = 2
@@ -91,6 +93,7 @@ class BenchmarkSpec:
     timestep: float = 2.5e-4
     ranges: Ranges = field(default_factory=Ranges)
     pushes: PushSettings | None = field(default_factory=PushSettings)
+    stiffness_bound: float | None = None
 
     def document(self) -> dict[str, Any]:
         """The spec as JSON (``robustness.json``)."""
@@ -102,6 +105,7 @@ class BenchmarkSpec:
             "timestep_s": self.timestep,
             "ranges": dataclasses.asdict(self.ranges),
             "pushes": dataclasses.asdict(self.pushes) if self.pushes else None,
+            "stiffness_bound": self.stiffness_bound,
         }
 
 
@@ -253,7 +257,7 @@ def run_benchmark(
             raise InputError(f"{exc}; or --no-pushes", source=str(run_dir / "plan.json")) from None
     require_pyarrow()
     ray = None if sequential else require_ray()
-    task = task_for(run_dir, spec.controller, spec.timestep)
+    task = task_for(run_dir, spec.controller, spec.timestep, spec.stiffness_bound)
     fingerprint = _fingerprint(spec, task)
     from qpgait.robot import load_robot
 

@@ -49,7 +49,7 @@ def replay_trial(out_dir: str | Path, trial_id: str) -> Path:
         raise InputError(f"no trial {trial_id!r} in results.csv (some there: {known})", field="--view")
     bench = doc["benchmark"]
     run_dir = Path(bench["run_dir"])
-    task = task_for(run_dir, bench["controller"], bench["timestep_s"])
+    task = task_for(run_dir, bench["controller"], bench["timestep_s"], bench.get("stiffness_bound"))
     ctx = _context(task)
     p = perturbation_of(row)
     trial = Trial(trial_id, int(row["index"]), row["category"], row["kind"], p)

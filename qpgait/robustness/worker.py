@@ -26,27 +26,33 @@ shared disk)."""
 
 @dataclass(frozen=True)
 class TrialTask:
-    """What every trial of a benchmark shares: the run's files (name → bytes), the controller and
-    the replay's time step [s]."""
+    """What every trial of a benchmark shares: the run's files (name → bytes), the controller,
+    the replay's time step [s] and the servos' stiffness bound (``ModelSettings.stiffness_bound``,
+    None: the gains rule's)."""
 
     files: dict[str, bytes]
     controller: str
     timestep: float
     fingerprint: str = field(default="")
+    stiffness_bound: float | None = None
 
 
-def task_for(run_dir: Path, controller: str, timestep: float) -> TrialTask:
+def task_for(
+    run_dir: Path, controller: str, timestep: float, stiffness_bound: float | None = None
+) -> TrialTask:
     """The task of a benchmark of the run in ``run_dir``."""
     files = {n: (run_dir / n).read_bytes() for n in RUN_FILES if (run_dir / n).is_file()}
     if CONTROLLERS[controller].needs_scenario:
         scenario = json.loads(files.get("summary.json", b"{}")).get("scenario_file")
         if isinstance(scenario, str) and Path(scenario).is_file():
             files[SCENARIO_FILE] = Path(scenario).read_bytes()
-    h = hashlib.sha256(json.dumps([controller, timestep]).encode())
+    h = hashlib.sha256(
+        json.dumps([controller, timestep] + ([stiffness_bound] if stiffness_bound else [])).encode()
+    )
     for name in sorted(files):
         h.update(name.encode())
         h.update(files[name])
-    return TrialTask(files, controller, timestep, h.hexdigest()[:16])
+    return TrialTask(files, controller, timestep, h.hexdigest()[:16], stiffness_bound)
 
 
 class _Context:
@@ -62,7 +68,7 @@ class _Context:
             (Path(self.dir.name) / name).write_bytes(data)
         self.run = load_run(self.dir.name)
         self.robot = load_robot(self.run.robot_source)
-        self.model_settings = ModelSettings(timestep=task.timestep)
+        self.model_settings = ModelSettings(timestep=task.timestep, stiffness_bound=task.stiffness_bound)
         self.settings = SimSettings(model=self.model_settings)
         self.sim = build_sim_model(self.robot, self.model_settings)
         self._terrain = None

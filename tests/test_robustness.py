@@ -296,6 +296,22 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     assert "no such run directory" in capsys.readouterr().err
     assert main(["robustness", str(short_run), "--out", str(tmp_path / "o"), "--phases", "0.2,1.5"]) == 2
     assert "--phases" in capsys.readouterr().err
+    assert main(["robustness", str(short_run), "--out", str(tmp_path / "o"), "--stiffness-bound", "-1"]) == 2
+    assert "--stiffness-bound" in capsys.readouterr().err
+
+
+def test_the_stiffness_bound_reaches_the_trials_servos(short_run):
+    """``--stiffness-bound K``: every trial's servos at most K x mass x leg length stiff, kd = 20 ms
+    kp; a benchmark without it keeps its fingerprint (an earlier one resumes)."""
+    from qpgait.robustness.worker import _Context, task_for
+
+    plain, bounded = task_for(short_run, "open_loop", 5e-4), task_for(short_run, "open_loop", 5e-4, 200.0)
+    assert plain.fingerprint != bounded.fingerprint and plain.stiffness_bound is None
+    soft, stiff = _Context(bounded).sim.gains, _Context(plain).sim.gains
+    robot = robot_by_name("paper24")
+    cap = 200.0 * robot.mass * robot.leg_length
+    assert soft.kp.max() <= cap * (1 + 1e-9) < stiff.kp.max()
+    assert np.allclose(soft.kd, 0.02 * soft.kp)
 
 
 @pytest.mark.slow

@@ -220,7 +220,7 @@ ZOO_EXPECTED: dict[str, str] = {
     "berkeley_humanoid": "fails",
     "booster_t1": "refused",
     "bxi_elf2": "walks",
-    "bxi_elf2_dof12": "fails",
+    "bxi_elf2_dof12": "walks",
     "draco3": "fails",
     "fourier_gr1t1": "fails",
     "fourier_gr1t2": "fails",

@@ -300,6 +300,22 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     assert "--stiffness-bound" in capsys.readouterr().err
 
 
+def test_cli_refuses_a_bad_out_before_any_work(short_run, tmp_path, capsys):
+    """--out that is a file or another program's directory: one line, exit 2, nothing created."""
+    from qpgait.cli import main
+
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("mine")
+    for out in (a_file, foreign):
+        assert main(["robustness", str(short_run), "--out", str(out), "--sequential", "--no-pushes"]) == 2
+        err = capsys.readouterr().err
+        assert "--out" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert sorted(p.name for p in foreign.iterdir()) == ["notes.txt"]
+
+
 def test_the_stiffness_bound_reaches_the_trials_servos(short_run):
     """``--stiffness-bound K``: every trial's servos at most K x mass x leg length stiff, kd = 20 ms
     kp; a benchmark without it keeps its fingerprint (an earlier one resumes)."""

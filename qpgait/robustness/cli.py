@@ -169,6 +169,9 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         print(f"trial {args.view} replayed into {path}; show it with: qpgait view {path}")
         return 0
     _spec(args, src)  # bad options refused before anything is written or run
+    from qpgait.outdir import OutputDir
+
+    OutputDir(out)  # (checks OUT: not a file, a system path or another program's directory)
     out.mkdir(parents=True, exist_ok=True)
     run_dir = _source_run(args, out)
     spec = _spec(args, run_dir)

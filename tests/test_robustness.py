@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -287,6 +288,34 @@ def test_rows_are_written_and_resume_runs_each_trial_once(short_run, tmp_path, m
             sequential=True,
             resume=True,
         )
+
+
+def test_overwrite_leaves_no_report_of_the_previous_benchmark(short_run, tmp_path, monkeypatch):
+    """--overwrite removes the old robustness.md and pushes.png with the old rows: a report that
+    cannot be drawn this time does not leave the previous benchmark's beside the new rows."""
+    pytest.importorskip("pyarrow")
+    from qpgait.robustness import report as report_mod
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    spec = runner_mod.BenchmarkSpec(short_run, trials=1, pushes=PushSettings(directions=1, phases=(0.25,)))
+    out = tmp_path / "b"
+    runner_mod.run_benchmark(spec, out, sequential=True)
+    assert (out / report_mod.MD_NAME).is_file() and (out / report_mod.PNG_NAME).is_file()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("no report this time")
+
+    monkeypatch.setattr(report_mod, "write_report", broken)
+    again = runner_mod.run_benchmark(replace(spec, trials=2), out, sequential=True, overwrite=True)
+    assert again.ran == len(again.rows) > 0
+    assert not (out / report_mod.MD_NAME).exists() and not (out / report_mod.PNG_NAME).exists()
+    assert json.loads((out / "robustness.json").read_text())["status"] == "complete"
 
 
 def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):

@@ -236,7 +236,7 @@ def run_benchmark(
         KeyboardInterrupt: interrupted (every finished trial is written, and the report of them).
     """
     from qpgait.outdir import OutputDir
-    from qpgait.robustness.report import write_report
+    from qpgait.robustness.report import MD_NAME, PNG_NAME, write_report
     from qpgait.sweep.results import require_pyarrow
     from qpgait.sweep.runner import _ray_init, require_ray, usable_cpus
 
@@ -284,7 +284,7 @@ def run_benchmark(
                 field="--out",
             )
         if not resume:
-            out.clear((BENCH_JSON, CSV_NAME, PARQUET_NAME))
+            out.clear((BENCH_JSON, CSV_NAME, PARQUET_NAME, MD_NAME, PNG_NAME))  # (no old report left)
         store = ResultsStore(out.path, COLUMNS, resume=resume)
         plan = _Plan(spec, mass, t_push)
         resumed = len(store.rows)

@@ -327,6 +327,14 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     assert "--phases" in capsys.readouterr().err
     assert main(["robustness", str(short_run), "--out", str(tmp_path / "o"), "--stiffness-bound", "-1"]) == 2
     assert "--stiffness-bound" in capsys.readouterr().err
+    bad = tmp_path / "bad_run"
+    bad.mkdir()
+    (bad / "joints.csv").write_text((short_run / "joints.csv").read_text())
+    for text, said in (("{not json", "not a JSON mapping"), ('{"planned": 3}', "names no robot")):
+        (bad / "summary.json").write_text(text)
+        assert main(["robustness", str(bad), "--out", str(tmp_path / "o2"), "--sequential"]) == 2
+        err = capsys.readouterr().err
+        assert said in err and "summary.json" in err and "unknown robot" not in err
 
 
 def test_cli_refuses_a_bad_out_before_any_work(short_run, tmp_path, capsys):

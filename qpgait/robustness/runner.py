@@ -248,6 +248,11 @@ def run_benchmark(
     for name in ("summary.json", "joints.csv"):
         if not (run_dir / name).is_file():
             raise InputError(f"not a run directory of qpgait run (no {name})", source=str(run_dir))
+    summary = _read_json(run_dir / "summary.json")
+    if summary is None or not (summary.get("robot_source") or summary.get("robot")):
+        what = "is not a JSON mapping" if summary is None else "names no robot (robot_source)"
+        raise InputError(f"{what} (is this a run directory of qpgait run?)",
+                         source=str(run_dir / "summary.json"))
     plan_doc = _read_json(run_dir / "plan.json") or {}
     t_push: list[float] = []
     if spec.pushes is not None:
@@ -261,7 +266,6 @@ def run_benchmark(
     fingerprint = _fingerprint(spec, task)
     from qpgait.robot import load_robot
 
-    summary = _read_json(run_dir / "summary.json") or {}
     mass = float(load_robot(summary.get("robot_source") or summary.get("robot")).mass)
 
     out = OutputDir(out_dir)

@@ -318,6 +318,34 @@ def test_overwrite_leaves_no_report_of_the_previous_benchmark(short_run, tmp_pat
     assert json.loads((out / "robustness.json").read_text())["status"] == "complete"
 
 
+def test_a_scenario_benchmark_writes_beside_its_run(short_run, tmp_path, monkeypatch):
+    """``qpgait robustness SCENARIO --out OUT`` runs the scenario into OUT/run first: OUT holding
+    only that run is taken (it was refused as not a qpgait output), a foreign file beside it is not."""
+    import shutil
+
+    pytest.importorskip("pyarrow")
+    from qpgait.errors import InputError
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    out = tmp_path / "bench"
+    shutil.copytree(short_run, out / "run")
+    spec = runner_mod.BenchmarkSpec(out / "run", trials=0, pushes=None)
+    outcome = runner_mod.run_benchmark(spec, out, sequential=True)
+    assert outcome.ran == len(outcome.rows) > 0 and (out / "robustness.json").is_file()
+    other = tmp_path / "other"
+    shutil.copytree(short_run, other / "run")
+    (other / "notes.txt").write_text("mine")
+    with pytest.raises(InputError, match="not a qpgait output"):
+        runner_mod.run_benchmark(runner_mod.BenchmarkSpec(other / "run", trials=0, pushes=None), other,
+                                 sequential=True)  # fmt: skip
+
+
 def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     from qpgait.cli import main
 

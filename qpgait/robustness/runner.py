@@ -16,6 +16,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import os
 import platform
 import time
 from collections.abc import Callable
@@ -204,6 +205,21 @@ def _read_json(path: Path) -> dict[str, Any] | None:
     return doc if isinstance(doc, dict) else None
 
 
+def _holds_only_its_run(out_dir: Path) -> bool:
+    """Whether ``out_dir`` holds nothing but ``run/``, a qpgait run directory: the layout of a
+    benchmark of a scenario (``qpgait robustness SCENARIO --out OUT`` runs it into ``OUT/run``
+    first), before its own files are there."""
+    from qpgait.outdir import is_own_name, is_qpgait_output
+
+    try:
+        entries = [e for e in os.scandir(out_dir) if not is_own_name(e.name)]
+    except OSError:
+        return False
+    return bool(entries) and all(
+        e.name == "run" and e.is_dir(follow_symlinks=False) and is_qpgait_output(e.path) for e in entries
+    )
+
+
 def run_benchmark(
     spec: BenchmarkSpec,
     out_dir: str | Path,
@@ -268,7 +284,7 @@ def run_benchmark(
 
     mass = float(load_robot(summary.get("robot_source") or summary.get("robot")).mass)
 
-    out = OutputDir(out_dir)
+    out = OutputDir(out_dir, foreign_ok=_holds_only_its_run(Path(out_dir)))
     out.open()
     store: ResultsStore | None = None
     ray_was_up = ray is not None and ray.is_initialized()

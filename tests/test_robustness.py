@@ -355,6 +355,10 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     assert "--phases" in capsys.readouterr().err
     assert main(["robustness", str(short_run), "--out", str(tmp_path / "o"), "--stiffness-bound", "-1"]) == 2
     assert "--stiffness-bound" in capsys.readouterr().err
+    for workers in ("0", "-3"):  # refused before anything is written (Ray refused it after)
+        assert main(["robustness", str(short_run), "--out", str(tmp_path / "w"), "--workers", workers]) == 2
+        assert "--workers" in capsys.readouterr().err
+    assert not (tmp_path / "w").exists()
     bad = tmp_path / "bad_run"
     bad.mkdir()
     (bad / "joints.csv").write_text((short_run / "joints.csv").read_text())

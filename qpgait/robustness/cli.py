@@ -133,6 +133,8 @@ def _spec(args: argparse.Namespace, run_dir: Path):
             pushes = replace(pushes, dv_tolerance=args.dv_tolerance)
     if not 0 <= args.trials <= 1000:
         raise InputError(f"got {args.trials}; allowed: 0 to 1000", field="--trials")
+    if args.workers is not None and args.workers < 1:  # (as qpgait sweep's; Ray refused it mid-way)
+        raise InputError(f"got {args.workers}; allowed: an integer >= 1", field="--workers")
     return BenchmarkSpec(
         run_dir, args.trials, args.seed, controller, args.timestep, pushes=pushes,
         stiffness_bound=args.stiffness_bound,

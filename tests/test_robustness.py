@@ -367,6 +367,7 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
         assert main(["robustness", str(bad), "--out", str(tmp_path / "o2"), "--sequential"]) == 2
         err = capsys.readouterr().err
         assert said in err and "summary.json" in err and "unknown robot" not in err
+        assert not (tmp_path / "o2").exists()  # (no empty output directory left)
 
 
 def test_cli_refuses_a_bad_out_before_any_work(short_run, tmp_path, capsys):

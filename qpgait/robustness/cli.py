@@ -174,7 +174,6 @@ def cmd_robustness(args: argparse.Namespace) -> int:
     from qpgait.outdir import OutputDir
 
     OutputDir(out)  # (checks OUT: not a file, a system path or another program's directory)
-    out.mkdir(parents=True, exist_ok=True)
     run_dir = _source_run(args, out)
     spec = _spec(args, run_dir)
     from qpgait.robustness.runner import run_benchmark

@@ -346,6 +346,24 @@ def test_a_scenario_benchmark_writes_beside_its_run(short_run, tmp_path, monkeyp
                                  sequential=True)  # fmt: skip
 
 
+def test_a_closed_loop_benchmark_without_the_scenario_is_refused(short_run, tmp_path):
+    """--controller closed walks the run's scenario: a run whose scenario_file is gone is refused
+    before any trial (each trial was a row of the same error)."""
+    import shutil
+
+    from qpgait.errors import InputError
+
+    run = tmp_path / "moved"
+    shutil.copytree(short_run, run)
+    doc = json.loads((run / "summary.json").read_text())
+    doc["scenario_file"] = str(tmp_path / "gone.yaml")
+    (run / "summary.json").write_text(json.dumps(doc))
+    spec = runner_mod.BenchmarkSpec(run, trials=0, controller="closed", pushes=None)
+    with pytest.raises(InputError, match="scenario_file"):
+        runner_mod.run_benchmark(spec, tmp_path / "out", sequential=True)
+    assert not (tmp_path / "out").exists()
+
+
 def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     from qpgait.cli import main
 

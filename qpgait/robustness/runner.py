@@ -29,6 +29,7 @@ from qpgait import __version__, interrupts
 from qpgait.errors import InputError
 from qpgait.robustness.trials import (
     CONTROLLERS,
+    SCENARIO_FILE,
     PushSearch,
     PushSettings,
     Ranges,
@@ -279,6 +280,13 @@ def run_benchmark(
     require_pyarrow()
     ray = None if sequential else require_ray()
     task = task_for(run_dir, spec.controller, spec.timestep, spec.stiffness_bound)
+    if CONTROLLERS[spec.controller].needs_scenario and SCENARIO_FILE not in task.files:
+        named = summary.get("scenario_file")
+        raise InputError(  # (else every trial would be a row of this same error)
+            f"--controller {spec.controller} walks the run's scenario; its scenario_file {named!r} is not "
+            "a file here (give the scenario itself as RUN_OR_SCENARIO)",
+            source=str(run_dir / "summary.json"),
+        )
     fingerprint = _fingerprint(spec, task)
     from qpgait.robot import load_robot
 

@@ -435,9 +435,19 @@ def test_a_real_tiny_benchmark_on_paper24(short_run, tmp_path, capsys):
     assert cell["impulse_survived_N_s"] == pytest.approx(cell["dv_survived_m_s"] * doc["mass_kg"])
     assert main(["robustness", str(short_run), "--out", str(out), "--view", "push-d0-p0-0"]) == 0
     assert (out / "trials" / "push-d0-p0-0" / "sim.csv").is_file()
+    assert json.loads((out / "trials" / "push-d0-p0-0" / "summary.json").read_text())["robot"] == "paper24"
     again = json.loads((out / "trials" / "push-d0-p0-0" / "sim.json").read_text())
     assert again["upright"] is True  # the same seeded trial, the same outcome (0.1 m/s survived)
     assert "qpgait view" in capsys.readouterr().out
+    # the replay's directory is an output directory as any: a link planted there is replaced, not
+    # written through (the run's files were copied through it with shutil.copyfile)
+    outside = tmp_path / "outside.json"
+    outside.write_text("mine")
+    (out / "trials" / "push-d0-p0-0" / "plan.json").unlink()
+    (out / "trials" / "push-d0-p0-0" / "plan.json").symlink_to(outside)
+    assert main(["robustness", str(short_run), "--out", str(out), "--view", "push-d0-p0-0"]) == 0
+    assert outside.read_text() == "mine"
+    assert not (out / "trials" / "push-d0-p0-0" / "plan.json").is_symlink()
 
 
 @pytest.mark.slow

@@ -47,6 +47,12 @@ def replay_trial(out_dir: str | Path, trial_id: str) -> Path:
     if row is None:
         known = ", ".join(sorted(store.rows)[:8])
         raise InputError(f"no trial {trial_id!r} in results.csv (some there: {known})", field="--view")
+    from qpgait.outdir import OutputDir
+    from qpgait.sim.outputs import SIM_FILES
+
+    dest = out / "trials" / trial_id
+    # checked before the replay, locked, the files replaced as wholes (never through a planted link)
+    target = OutputDir(dest, replaces=[*RUN_FILES, *SIM_FILES], label="--view")
     bench = doc["benchmark"]
     run_dir = Path(bench["run_dir"])
     task = task_for(run_dir, bench["controller"], bench["timestep_s"], bench.get("stiffness_bound"))
@@ -55,10 +61,10 @@ def replay_trial(out_dir: str | Path, trial_id: str) -> Path:
     trial = Trial(trial_id, int(row["index"]), row["category"], row["kind"], p)
     sim = perturbed_model(ctx.sim_for(trial), p)
     result = CONTROLLERS[task.controller].run(sim, ctx.run, ctx.settings, PerturbedPlant(p))
-    dest = out / "trials" / trial_id
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in RUN_FILES:
-        if (run_dir / name).is_file():
-            shutil.copyfile(run_dir / name, dest / name)
-    write_sim_outputs(result, dest, figures=True)
+    with target:
+        with target.replacing(RUN_FILES, first="summary.json"):
+            for name in RUN_FILES:
+                if (run_dir / name).is_file():
+                    shutil.copyfile(run_dir / name, target.file(name))
+        write_sim_outputs(result, target, figures=True)
     return dest

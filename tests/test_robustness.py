@@ -364,6 +364,28 @@ def test_a_closed_loop_benchmark_without_the_scenario_is_refused(short_run, tmp_
     assert not (tmp_path / "out").exists()
 
 
+def test_view_of_a_benchmark_without_its_description_exits_2(short_run, tmp_path, monkeypatch, capsys):
+    """--view reads robustness.json's benchmark: without it, one line and exit 2 (a KeyError)."""
+    pytest.importorskip("pyarrow")
+    from qpgait.cli import main
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    out = tmp_path / "b"
+    runner_mod.run_benchmark(runner_mod.BenchmarkSpec(short_run, trials=0, pushes=None), out, sequential=True)
+    doc = json.loads((out / "robustness.json").read_text())
+    del doc["benchmark"]
+    (out / "robustness.json").write_text(json.dumps(doc))
+    assert main(["robustness", str(short_run), "--out", str(out), "--view", "nominal"]) == 2
+    err = capsys.readouterr().err
+    assert "does not describe its benchmark" in err and "Traceback" not in err
+
+
 def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     from qpgait.cli import main
 

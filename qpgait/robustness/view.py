@@ -53,9 +53,17 @@ def replay_trial(out_dir: str | Path, trial_id: str) -> Path:
     dest = out / "trials" / trial_id
     # checked before the replay, locked, the files replaced as wholes (never through a planted link)
     target = OutputDir(dest, replaces=[*RUN_FILES, *SIM_FILES], label="--view")
-    bench = doc["benchmark"]
-    run_dir = Path(bench["run_dir"])
-    task = task_for(run_dir, bench["controller"], bench["timestep_s"], bench.get("stiffness_bound"))
+    try:
+        bench = doc["benchmark"]
+        run_dir, controller = Path(bench["run_dir"]), bench["controller"]
+        timestep = float(bench["timestep_s"])
+    except (KeyError, TypeError, ValueError):
+        raise InputError(f"{BENCH_JSON} does not describe its benchmark (benchmark: run_dir, controller, "
+                         "timestep_s)", source=str(out)) from None  # fmt: skip
+    if not isinstance(controller, str) or controller not in CONTROLLERS:
+        raise InputError(f"{BENCH_JSON} names controller {controller!r}; known: {', '.join(CONTROLLERS)}",
+                         source=str(out))  # fmt: skip
+    task = task_for(run_dir, controller, timestep, bench.get("stiffness_bound"))
     ctx = _context(task)
     p = perturbation_of(row)
     trial = Trial(trial_id, int(row["index"]), row["category"], row["kind"], p)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -289,6 +290,102 @@ def test_rows_are_written_and_resume_runs_each_trial_once(short_run, tmp_path, m
         )
 
 
+def test_overwrite_leaves_no_report_of_the_previous_benchmark(short_run, tmp_path, monkeypatch):
+    """--overwrite removes the old robustness.md and pushes.png with the old rows: a report that
+    cannot be drawn this time does not leave the previous benchmark's beside the new rows."""
+    pytest.importorskip("pyarrow")
+    from qpgait.robustness import report as report_mod
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    spec = runner_mod.BenchmarkSpec(short_run, trials=1, pushes=PushSettings(directions=1, phases=(0.25,)))
+    out = tmp_path / "b"
+    runner_mod.run_benchmark(spec, out, sequential=True)
+    assert (out / report_mod.MD_NAME).is_file() and (out / report_mod.PNG_NAME).is_file()
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("no report this time")
+
+    monkeypatch.setattr(report_mod, "write_report", broken)
+    again = runner_mod.run_benchmark(replace(spec, trials=2), out, sequential=True, overwrite=True)
+    assert again.ran == len(again.rows) > 0
+    assert not (out / report_mod.MD_NAME).exists() and not (out / report_mod.PNG_NAME).exists()
+    assert json.loads((out / "robustness.json").read_text())["status"] == "complete"
+
+
+def test_a_scenario_benchmark_writes_beside_its_run(short_run, tmp_path, monkeypatch):
+    """``qpgait robustness SCENARIO --out OUT`` runs the scenario into OUT/run first: OUT holding
+    only that run is taken (it was refused as not a qpgait output), a foreign file beside it is not."""
+    import shutil
+
+    pytest.importorskip("pyarrow")
+    from qpgait.errors import InputError
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    out = tmp_path / "bench"
+    shutil.copytree(short_run, out / "run")
+    spec = runner_mod.BenchmarkSpec(out / "run", trials=0, pushes=None)
+    outcome = runner_mod.run_benchmark(spec, out, sequential=True)
+    assert outcome.ran == len(outcome.rows) > 0 and (out / "robustness.json").is_file()
+    other = tmp_path / "other"
+    shutil.copytree(short_run, other / "run")
+    (other / "notes.txt").write_text("mine")
+    with pytest.raises(InputError, match="not a qpgait output"):
+        runner_mod.run_benchmark(runner_mod.BenchmarkSpec(other / "run", trials=0, pushes=None), other,
+                                 sequential=True)  # fmt: skip
+
+
+def test_a_closed_loop_benchmark_without_the_scenario_is_refused(short_run, tmp_path):
+    """--controller closed walks the run's scenario: a run whose scenario_file is gone is refused
+    before any trial (each trial was a row of the same error)."""
+    import shutil
+
+    from qpgait.errors import InputError
+
+    run = tmp_path / "moved"
+    shutil.copytree(short_run, run)
+    doc = json.loads((run / "summary.json").read_text())
+    doc["scenario_file"] = str(tmp_path / "gone.yaml")
+    (run / "summary.json").write_text(json.dumps(doc))
+    spec = runner_mod.BenchmarkSpec(run, trials=0, controller="closed", pushes=None)
+    with pytest.raises(InputError, match="scenario_file"):
+        runner_mod.run_benchmark(spec, tmp_path / "out", sequential=True)
+    assert not (tmp_path / "out").exists()
+
+
+def test_view_of_a_benchmark_without_its_description_exits_2(short_run, tmp_path, monkeypatch, capsys):
+    """--view reads robustness.json's benchmark: without it, one line and exit 2 (a KeyError)."""
+    pytest.importorskip("pyarrow")
+    from qpgait.cli import main
+
+    def fake(task, trial):
+        row = trial_columns(trial, task.controller)
+        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+                   fall_time_s=None, fall_reason=None)  # fmt: skip
+        return row
+
+    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    out = tmp_path / "b"
+    runner_mod.run_benchmark(runner_mod.BenchmarkSpec(short_run, trials=0, pushes=None), out, sequential=True)
+    doc = json.loads((out / "robustness.json").read_text())
+    del doc["benchmark"]
+    (out / "robustness.json").write_text(json.dumps(doc))
+    assert main(["robustness", str(short_run), "--out", str(out), "--view", "nominal"]) == 2
+    err = capsys.readouterr().err
+    assert "does not describe its benchmark" in err and "Traceback" not in err
+
+
 def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     from qpgait.cli import main
 
@@ -298,6 +395,35 @@ def test_cli_bad_input_exits_2(short_run, tmp_path, capsys):
     assert "--phases" in capsys.readouterr().err
     assert main(["robustness", str(short_run), "--out", str(tmp_path / "o"), "--stiffness-bound", "-1"]) == 2
     assert "--stiffness-bound" in capsys.readouterr().err
+    for workers in ("0", "-3"):  # refused before anything is written (Ray refused it after)
+        assert main(["robustness", str(short_run), "--out", str(tmp_path / "w"), "--workers", workers]) == 2
+        assert "--workers" in capsys.readouterr().err
+    assert not (tmp_path / "w").exists()
+    bad = tmp_path / "bad_run"
+    bad.mkdir()
+    (bad / "joints.csv").write_text((short_run / "joints.csv").read_text())
+    for text, said in (("{not json", "not a JSON mapping"), ('{"planned": 3}', "names no robot")):
+        (bad / "summary.json").write_text(text)
+        assert main(["robustness", str(bad), "--out", str(tmp_path / "o2"), "--sequential"]) == 2
+        err = capsys.readouterr().err
+        assert said in err and "summary.json" in err and "unknown robot" not in err
+        assert not (tmp_path / "o2").exists()  # (no empty output directory left)
+
+
+def test_cli_refuses_a_bad_out_before_any_work(short_run, tmp_path, capsys):
+    """--out that is a file or another program's directory: one line, exit 2, nothing created."""
+    from qpgait.cli import main
+
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    foreign = tmp_path / "foreign"
+    foreign.mkdir()
+    (foreign / "notes.txt").write_text("mine")
+    for out in (a_file, foreign):
+        assert main(["robustness", str(short_run), "--out", str(out), "--sequential", "--no-pushes"]) == 2
+        err = capsys.readouterr().err
+        assert "--out" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+    assert sorted(p.name for p in foreign.iterdir()) == ["notes.txt"]
 
 
 def test_the_stiffness_bound_reaches_the_trials_servos(short_run):
@@ -331,9 +457,19 @@ def test_a_real_tiny_benchmark_on_paper24(short_run, tmp_path, capsys):
     assert cell["impulse_survived_N_s"] == pytest.approx(cell["dv_survived_m_s"] * doc["mass_kg"])
     assert main(["robustness", str(short_run), "--out", str(out), "--view", "push-d0-p0-0"]) == 0
     assert (out / "trials" / "push-d0-p0-0" / "sim.csv").is_file()
+    assert json.loads((out / "trials" / "push-d0-p0-0" / "summary.json").read_text())["robot"] == "paper24"
     again = json.loads((out / "trials" / "push-d0-p0-0" / "sim.json").read_text())
     assert again["upright"] is True  # the same seeded trial, the same outcome (0.1 m/s survived)
     assert "qpgait view" in capsys.readouterr().out
+    # the replay's directory is an output directory as any: a link planted there is replaced, not
+    # written through (the run's files were copied through it with shutil.copyfile)
+    outside = tmp_path / "outside.json"
+    outside.write_text("mine")
+    (out / "trials" / "push-d0-p0-0" / "plan.json").unlink()
+    (out / "trials" / "push-d0-p0-0" / "plan.json").symlink_to(outside)
+    assert main(["robustness", str(short_run), "--out", str(out), "--view", "push-d0-p0-0"]) == 0
+    assert outside.read_text() == "mine"
+    assert not (out / "trials" / "push-d0-p0-0" / "plan.json").is_symlink()
 
 
 @pytest.mark.slow

@@ -133,6 +133,8 @@ def _spec(args: argparse.Namespace, run_dir: Path):
             pushes = replace(pushes, dv_tolerance=args.dv_tolerance)
     if not 0 <= args.trials <= 1000:
         raise InputError(f"got {args.trials}; allowed: 0 to 1000", field="--trials")
+    if args.workers is not None and args.workers < 1:  # (as qpgait sweep's; Ray refused it mid-way)
+        raise InputError(f"got {args.workers}; allowed: an integer >= 1", field="--workers")
     return BenchmarkSpec(
         run_dir, args.trials, args.seed, controller, args.timestep, pushes=pushes,
         stiffness_bound=args.stiffness_bound,
@@ -169,7 +171,9 @@ def cmd_robustness(args: argparse.Namespace) -> int:
         print(f"trial {args.view} replayed into {path}; show it with: qpgait view {path}")
         return 0
     _spec(args, src)  # bad options refused before anything is written or run
-    out.mkdir(parents=True, exist_ok=True)
+    from qpgait.outdir import OutputDir
+
+    OutputDir(out)  # (checks OUT: not a file, a system path or another program's directory)
     run_dir = _source_run(args, out)
     spec = _spec(args, run_dir)
     from qpgait.robustness.runner import run_benchmark

@@ -16,6 +16,7 @@ import dataclasses
 import hashlib
 import json
 import logging
+import os
 import platform
 import time
 from collections.abc import Callable
@@ -28,6 +29,7 @@ from qpgait import __version__, interrupts
 from qpgait.errors import InputError
 from qpgait.robustness.trials import (
     CONTROLLERS,
+    SCENARIO_FILE,
     PushSearch,
     PushSettings,
     Ranges,
@@ -204,6 +206,21 @@ def _read_json(path: Path) -> dict[str, Any] | None:
     return doc if isinstance(doc, dict) else None
 
 
+def _holds_only_its_run(out_dir: Path) -> bool:
+    """Whether ``out_dir`` holds nothing but ``run/``, a qpgait run directory: the layout of a
+    benchmark of a scenario (``qpgait robustness SCENARIO --out OUT`` runs it into ``OUT/run``
+    first), before its own files are there."""
+    from qpgait.outdir import is_own_name, is_qpgait_output
+
+    try:
+        entries = [e for e in os.scandir(out_dir) if not is_own_name(e.name)]
+    except OSError:
+        return False
+    return bool(entries) and all(
+        e.name == "run" and e.is_dir(follow_symlinks=False) and is_qpgait_output(e.path) for e in entries
+    )
+
+
 def run_benchmark(
     spec: BenchmarkSpec,
     out_dir: str | Path,
@@ -236,7 +253,7 @@ def run_benchmark(
         KeyboardInterrupt: interrupted (every finished trial is written, and the report of them).
     """
     from qpgait.outdir import OutputDir
-    from qpgait.robustness.report import write_report
+    from qpgait.robustness.report import MD_NAME, PNG_NAME, write_report
     from qpgait.sweep.results import require_pyarrow
     from qpgait.sweep.runner import _ray_init, require_ray, usable_cpus
 
@@ -248,6 +265,11 @@ def run_benchmark(
     for name in ("summary.json", "joints.csv"):
         if not (run_dir / name).is_file():
             raise InputError(f"not a run directory of qpgait run (no {name})", source=str(run_dir))
+    summary = _read_json(run_dir / "summary.json")
+    if summary is None or not (summary.get("robot_source") or summary.get("robot")):
+        what = "is not a JSON mapping" if summary is None else "names no robot (robot_source)"
+        raise InputError(f"{what} (is this a run directory of qpgait run?)",
+                         source=str(run_dir / "summary.json"))
     plan_doc = _read_json(run_dir / "plan.json") or {}
     t_push: list[float] = []
     if spec.pushes is not None:
@@ -258,13 +280,19 @@ def run_benchmark(
     require_pyarrow()
     ray = None if sequential else require_ray()
     task = task_for(run_dir, spec.controller, spec.timestep, spec.stiffness_bound)
+    if CONTROLLERS[spec.controller].needs_scenario and SCENARIO_FILE not in task.files:
+        named = summary.get("scenario_file")
+        raise InputError(  # (else every trial would be a row of this same error)
+            f"--controller {spec.controller} walks the run's scenario; its scenario_file {named!r} is not "
+            "a file here (give the scenario itself as RUN_OR_SCENARIO)",
+            source=str(run_dir / "summary.json"),
+        )
     fingerprint = _fingerprint(spec, task)
     from qpgait.robot import load_robot
 
-    summary = _read_json(run_dir / "summary.json") or {}
     mass = float(load_robot(summary.get("robot_source") or summary.get("robot")).mass)
 
-    out = OutputDir(out_dir)
+    out = OutputDir(out_dir, foreign_ok=_holds_only_its_run(Path(out_dir)))
     out.open()
     store: ResultsStore | None = None
     ray_was_up = ray is not None and ray.is_initialized()
@@ -284,7 +312,7 @@ def run_benchmark(
                 field="--out",
             )
         if not resume:
-            out.clear((BENCH_JSON, CSV_NAME, PARQUET_NAME))
+            out.clear((BENCH_JSON, CSV_NAME, PARQUET_NAME, MD_NAME, PNG_NAME))  # (no old report left)
         store = ResultsStore(out.path, COLUMNS, resume=resume)
         plan = _Plan(spec, mass, t_push)
         resumed = len(store.rows)

@@ -47,18 +47,32 @@ def replay_trial(out_dir: str | Path, trial_id: str) -> Path:
     if row is None:
         known = ", ".join(sorted(store.rows)[:8])
         raise InputError(f"no trial {trial_id!r} in results.csv (some there: {known})", field="--view")
-    bench = doc["benchmark"]
-    run_dir = Path(bench["run_dir"])
-    task = task_for(run_dir, bench["controller"], bench["timestep_s"], bench.get("stiffness_bound"))
+    from qpgait.outdir import OutputDir
+    from qpgait.sim.outputs import SIM_FILES
+
+    dest = out / "trials" / trial_id
+    # checked before the replay, locked, the files replaced as wholes (never through a planted link)
+    target = OutputDir(dest, replaces=[*RUN_FILES, *SIM_FILES], label="--view")
+    try:
+        bench = doc["benchmark"]
+        run_dir, controller = Path(bench["run_dir"]), bench["controller"]
+        timestep = float(bench["timestep_s"])
+    except (KeyError, TypeError, ValueError):
+        raise InputError(f"{BENCH_JSON} does not describe its benchmark (benchmark: run_dir, controller, "
+                         "timestep_s)", source=str(out)) from None  # fmt: skip
+    if not isinstance(controller, str) or controller not in CONTROLLERS:
+        raise InputError(f"{BENCH_JSON} names controller {controller!r}; known: {', '.join(CONTROLLERS)}",
+                         source=str(out))  # fmt: skip
+    task = task_for(run_dir, controller, timestep, bench.get("stiffness_bound"))
     ctx = _context(task)
     p = perturbation_of(row)
     trial = Trial(trial_id, int(row["index"]), row["category"], row["kind"], p)
     sim = perturbed_model(ctx.sim_for(trial), p)
     result = CONTROLLERS[task.controller].run(sim, ctx.run, ctx.settings, PerturbedPlant(p))
-    dest = out / "trials" / trial_id
-    dest.mkdir(parents=True, exist_ok=True)
-    for name in RUN_FILES:
-        if (run_dir / name).is_file():
-            shutil.copyfile(run_dir / name, dest / name)
-    write_sim_outputs(result, dest, figures=True)
+    with target:
+        with target.replacing(RUN_FILES, first="summary.json"):
+            for name in RUN_FILES:
+                if (run_dir / name).is_file():
+                    shutil.copyfile(run_dir / name, target.file(name))
+        write_sim_outputs(result, target, figures=True)
     return dest

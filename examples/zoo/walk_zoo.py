@@ -125,6 +125,8 @@ def walk(urdf: Path, out: Path, *, simulate: bool = True) -> Outcome:
     scen.write_text(yaml.safe_dump(scenario(spec, robot.leg_length)), encoding="utf-8")
     run_dir = folder / "run"
     o.run_rc, _ = _cli(["run", str(scen), "--out", str(run_dir), "--no-figures"])
+    if o.run_rc == 2:  # refused (bad input): a summary.json there is a previous run's, not this one's
+        return o
     if (run_dir / "summary.json").is_file():
         o.summary = json.loads((run_dir / "summary.json").read_text())
     if simulate and (run_dir / "summary.json").is_file():

@@ -29,8 +29,8 @@ import numpy as np
 
 __all__ = ["COMPENSATIONS", "compensated_targets", "static_torques"]
 
-#: ``qpgait simulate --compliance-compensation`` choices: ``static`` (the quasi-static torques of
-#: :func:`static_torques`) or ``none``
+#: values of ``SimSettings.compliance_compensation``: ``static`` (the quasi-static torques of
+#: :func:`static_torques`; what the flag ``qpgait simulate --compliance-compensation`` sets) or ``none``
 COMPENSATIONS = ("none", "static")
 
 

@@ -26,12 +26,23 @@ class InputError(QpgaitError, ValueError):
     def __init__(self, message: str, *, source: str | None = None, field: str | None = None):
         self.source = source
         self.field = field
+        self.message = message
         prefix = ""
         if source:
             prefix += f"{source}: "
         if field:
             prefix += f"{field}: "
         super().__init__(prefix + message)
+
+
+def as_option(exc: InputError) -> InputError:
+    """``exc`` (raised for a settings field such as ``stiffness_bound``) named by the command-line
+    option that set it (``--stiffness-bound``), for a CLI that passed the option straight through."""
+    if not exc.field or exc.field.startswith("-"):
+        return exc
+    named = type(exc)(exc.message, source=exc.source, field="--" + exc.field.replace("_", "-"))
+    named.__cause__ = exc.__cause__
+    return named
 
 
 class ParameterError(InputError):

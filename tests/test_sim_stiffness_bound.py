@@ -27,3 +27,14 @@ def test_stiffness_bound_caps_the_gains_rule():
 def test_bad_stiffness_bound(value):
     with pytest.raises(ParameterError, match="stiffness_bound"):
         ModelSettings(stiffness_bound=value)
+
+
+def test_the_command_line_names_the_option_not_the_settings_field(tmp_path, capsys):
+    """`simulate --stiffness-bound -5` / `--timestep 1` say which option is off (the settings
+    field's name, stiffness_bound, is not what the user typed)."""
+    from qpgait.cli import main
+
+    for args, flag in ((["--stiffness-bound", "-5"], "--stiffness-bound"), (["--timestep", "1"], "--timestep")):
+        assert main(["simulate", str(tmp_path), *args]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith(f"qpgait: error: {flag}: got "), err

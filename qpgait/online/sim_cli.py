@@ -15,7 +15,7 @@ import math
 from pathlib import Path
 
 from qpgait.display import display_path
-from qpgait.errors import InputError
+from qpgait.errors import InputError, as_option
 from qpgait.online.cli import ik_miss
 from qpgait.sim.cli import fall_head
 
@@ -97,7 +97,10 @@ def _settings(args: argparse.Namespace):
     model_changes = {
         k: getattr(args, k) for k in ("timestep", "stiffness_bound") if getattr(args, k, None) is not None
     }
-    model = ModelSettings(**model_changes)  # --stiffness-bound as offline: kp capped, kd = 20 ms x kp
+    try:
+        model = ModelSettings(**model_changes)  # --stiffness-bound as offline: kp capped, kd = 20 ms x kp
+    except InputError as exc:  # named by the option, not the settings field
+        raise as_option(exc) from None
     settings = OnlineSimSettings(model=model, feedforward=not args.no_feedforward)
     if args.no_stabilizer and args.stabilizer:
         raise InputError("--stabilizer and --no-stabilizer: give one", field="--no-stabilizer")

@@ -8,7 +8,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from qpgait.errors import InputError
+from qpgait.errors import InputError, as_option
 
 __all__ = ["add_commands", "cmd_robustness"]
 
@@ -105,7 +105,10 @@ def _spec(args: argparse.Namespace, run_dir: Path):
         raise InputError(
             f"--stabilizer with --controller {args.controller}; give one of them", field="--stabilizer"
         )
-    ModelSettings(timestep=args.timestep)  # (checks it)
+    try:
+        ModelSettings(timestep=args.timestep)  # (checks it)
+    except InputError as exc:  # named by the option, not the settings field
+        raise as_option(exc) from None
     kb = args.stiffness_bound
     if kb is not None and not (math.isfinite(kb) and kb > 0):
         raise InputError(f"got {kb!r}; allowed: a number > 0 [N m/rad per kg m]", field="--stiffness-bound")

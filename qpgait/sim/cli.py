@@ -19,7 +19,7 @@ import os
 from pathlib import Path
 
 from qpgait.display import display_path
-from qpgait.errors import InputError
+from qpgait.errors import InputError, as_option
 from qpgait.sim.model import MAX_DURATION, TIMESTEP_RANGE
 
 EXIT_UPRIGHT, EXIT_FALLEN = 0, 1
@@ -104,7 +104,10 @@ def _settings(args: argparse.Namespace):
     model_changes = {
         k: getattr(args, k) for k in ("timestep", "stiffness_bound") if getattr(args, k, None) is not None
     }
-    model = ModelSettings(**model_changes)
+    try:
+        model = ModelSettings(**model_changes)
+    except InputError as exc:  # named by the option, not the settings field
+        raise as_option(exc) from None
     compensation = "static" if getattr(args, "compliance_compensation", False) else "none"
     if compensation != "none" and not getattr(args, "no_feedforward", False):
         raise InputError(

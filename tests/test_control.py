@@ -22,8 +22,11 @@ from qpgait.control.step_adjust import (
     StepReach,
     adjusted_landing,
     clamp_to_reach,
+    excess,
+    keep_direction,
     landing_correction,
     predict_error,
+    still_diverging,
 )
 from qpgait.gait import Foothold
 
@@ -302,3 +305,40 @@ def test_the_plant_hooks_take_effect_in_the_online_loop():
         R(seen.quat_world_base), _rotation(np.array([1.0, 0, 0]), 0.01) @ R(state.quat_world_base)
     )
     assert np.array_equal(seen.q, state.q)  # no encoder noise asked
+
+
+def test_a_landing_moves_only_on_an_excess_that_still_grows():
+    """paper24 pushed to the right (docs/control.md): at the lift-off of step 5 the lateral error
+    (57 → 49 mm over 25 ms, beyond the ankle's 21 mm) is shrinking — the ankle has turned it round
+    — so no landing moves on it, though ``(e − d) exp(ω τ)`` says 0.3 m; one that grows at the
+    model's rate does move; a sign change is not growth. A landing moved one way on an axis is
+    never moved back past its planned place there."""
+    omega, lo, hi = 5.91, np.array([-0.035, -0.021]), np.array([0.035, 0.021])
+    x_before, x_now = excess(np.array([0.0, 0.0574]), lo, hi), excess(np.array([0.0, 0.0494]), lo, hi)
+    assert landing_correction(np.array([0.0, 0.0494]), omega, 0.405, lo, hi)[1] > 0.25
+    assert not still_diverging(x_before, x_now, 0.025, omega, 0.5).any()
+    e0 = np.array([0.045, -0.03])
+    grown = lo + (e0 - lo) * math.exp(omega * 0.03)
+    grown[0] = hi[0] + (e0[0] - hi[0]) * math.exp(omega * 0.03)
+    assert still_diverging(excess(e0, lo, hi), excess(grown, lo, hi), 0.03, omega, 0.5).all()
+    slow = hi + (e0 - hi) * math.exp(0.3 * omega * 0.03)  # x: growing, but at 0.3 ω
+    assert not still_diverging(excess(e0, lo, hi), excess(slow, lo, hi), 0.03, omega, 0.5)[0]
+    flip = np.array([0.01, 0.0]), np.array([-0.02, 0.0])
+    assert not still_diverging(*flip, 0.03, omega, 0.5).any()
+    np.testing.assert_allclose(keep_direction(np.array([-0.03, 0.05]), np.array([0.02, 0.01])), [0.0, 0.05])
+    np.testing.assert_allclose(keep_direction(np.array([-0.03, 0.05]), None), [-0.03, 0.05])
+
+
+@pytest.mark.slow
+def test_a_push_to_the_right_is_not_made_worse_by_the_step_adjustment():
+    """The traced probe of docs/robustness.md: paper24 pushed to the right (−y) mid swing, 9.92 N
+    for 0.1 s (0.2 m/s). The ankle strategy alone walks on; with the step adjustment acting on
+    the extrapolated excess alone the landings swung from side to side (steps 4–6) and it fell
+    (5.27 s); acting only on an excess that still grows it walks on, the landings moved at most
+    once per step and never back past their planned place."""
+    from qpgait.control.trial import run_walk
+    from qpgait.online.sim import Push
+
+    step = run_walk("scenarios/paper24.yaml", None, "step", Push((0.0, -9.92, 0.0), 2.89, 0.1))
+    assert step.survived, step.fall_reason
+    assert step.landings_moved <= 2

@@ -33,7 +33,16 @@ import numpy as np
 
 from qpgait.control.estimator import Estimate, MeasuredState, StateEstimator
 from qpgait.control.stabilizer import BalanceReference, DcmStabilizer, StabilizerSettings
-from qpgait.control.step_adjust import StepAdjustSettings, StepReach, adjusted_landing, landing_correction
+from qpgait.control.step_adjust import (
+    StepAdjustSettings,
+    StepReach,
+    clamp_to_reach,
+    excess,
+    keep_direction,
+    landing_correction,
+    still_diverging,
+)
+from qpgait.gait import Foothold
 
 __all__ = ["ControlOutput", "Controller", "ControllerSettings", "Reference"]
 
@@ -166,6 +175,9 @@ class Controller:
         self.adjustments: list[tuple] = []
         self._planned: dict[int, object] = {}  # step index → its landing before any adjustment
         self._moves: dict[int, tuple] = {}  # step index → (t [s], dx, dy [m]) of its last move
+        self._first_move: dict[int, np.ndarray] = {}  # step index → its first move (dx, dy) [m]
+        # the excesses since the last move or step change: (t [s], step index, excess [m] (2,))
+        self._excess: list[tuple[float, int, np.ndarray]] = []
         self.last_estimate: Estimate | None = None
         self._pending: tuple[float, np.ndarray, str] | None = None  # the tick push() completes next
         self._refs: list[Reference] = []
@@ -240,15 +252,35 @@ class Controller:
         if t < step.t_liftoff:  # in the double support the error is the weight transfer's too
             return
         st = self.stabilizer
+        adj = self.settings.step_adjustment
         lo, hi = self.shift_bounds(ref.balance)
+        x_now = excess(st.last_error, lo, hi)
+        hist = self._excess
+        if hist and hist[-1][1] != step.index:
+            hist.clear()
+        hist.append((t, step.index, x_now))
         e_td = landing_correction(st.last_error, st.last_omega, step.t_touchdown - t, lo, hi)
+        if adj.growth_window > 0.0:  # only along an axis whose excess still grows
+            old = [h for h in hist if h[0] <= t - adj.growth_window + 1e-9]
+            if not old:
+                return
+            t_b, _, x_b = old[-1]
+            grows = still_diverging(x_b, x_now, t - t_b, st.last_omega, adj.growth_fraction)
+            e_td = np.where(grows, e_td, 0.0)
+            del hist[: len(old) - 1]
         size = math.hypot(*e_td)
         if not np.all(np.isfinite(e_td)) or size < self.threshold:
             return
         planned = self._planned.setdefault(step.index, step.swing_to)
         # from the landing as it is now: the walker's CoM reacts to a moved landing, so the error
-        # left is what the landing still lacks
-        landing = adjusted_landing(step.swing_to, step.stance_foot, e_td, self.reach)
+        # left is what the landing still lacks; never back past the planned place on an axis the
+        # first move went along
+        offset = np.array([step.swing_to.x - planned.x, step.swing_to.y - planned.y]) + e_td
+        offset = keep_direction(offset, self._first_move.get(step.index))
+        landing = clamp_to_reach(
+            Foothold(planned.side, planned.x + float(offset[0]), planned.y + float(offset[1]), planned.yaw),
+            step.stance_foot, self.reach,
+        )  # fmt: skip
         if math.hypot(landing.x - step.swing_to.x, landing.y - step.swing_to.y) < self.min_change:
             return
         log.debug("t %.3f %s step %d tau %.3f e %s e_td %s lo %s hi %s", t, kind, step.index,
@@ -258,6 +290,8 @@ class Controller:
             move = math.hypot(landing.x - planned.x, landing.y - planned.y)
             self.adjustments.append((t, step.index, done, landing, move))
             self._moves[step.index] = (t, landing.x - planned.x, landing.y - planned.y)
+            self._first_move.setdefault(step.index, np.array([landing.x - planned.x, landing.y - planned.y]))
+            hist.clear()  # the reference moved with the landing: growth is measured afresh
             log.debug("t = %.3f s: step %d (%s) lands at (%.3f, %.3f) m, %+.3f %+.3f m from the plan's",
                      t, step.index, done, landing.x, landing.y, landing.x - planned.x,
                      landing.y - planned.y)  # fmt: skip

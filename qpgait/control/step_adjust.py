@@ -20,6 +20,16 @@ a landing that hops from one period to the next.) The landing is clamped to the 
 walker (:meth:`qpgait.online.Walker.retarget_landing`): the step under way if there is time to
 blend its swing, else the next one. Called every control period, the landing is corrected by
 the residual error the reference still sees (the walker's CoM reacts to the new footholds).
+
+The extrapolation ``exp(ω τ)`` (11× over paper24's 0.4 s swing) turns a few millimetres beyond
+the bound into a full-reach step, and the measured error is not always the divergence the model
+has: right after a double support the ankle may already have turned it round, and every move of
+a landing re-plans the very reference the error is measured against. So a landing moves only
+along an axis whose excess **still grows** (:func:`still_diverging`): measured over the last
+``growth_window`` against the same reference (no move in between), at least ``growth_fraction``
+of the model's divergence rate ``ω``, in the same direction. A landing once moved along an axis is
+never moved back past its planned place on that axis (:func:`keep_direction`): the feedback on
+a moved reference would otherwise swing it from side to side.
 """
 
 from __future__ import annotations
@@ -37,8 +47,11 @@ __all__ = [
     "StepReach",
     "adjusted_landing",
     "clamp_to_reach",
+    "excess",
     "landing_correction",
+    "keep_direction",
     "predict_error",
+    "still_diverging",
 ]
 
 
@@ -101,6 +114,9 @@ class StepAdjustSettings:
         next_step: also move the landing of the next step not yet started when the one under
             way is too close to its touchdown (off: its error is predicted over the whole
             double support and the next swing as if the ankle held on, which overshoots).
+        growth_window: how far back [s] the error's growth is measured (:func:`still_diverging`);
+            0: act on the error's size alone (the rule before the growth test).
+        growth_fraction: the least growth rate of the excess, as a fraction of ``ω`` [-].
     """
 
     enabled: bool = True
@@ -110,6 +126,8 @@ class StepAdjustSettings:
     min_change_per_leg: float = 0.01
     reach: StepReach | None = None
     next_step: bool = False
+    growth_window: float = 0.03
+    growth_fraction: float = 0.5
 
 
 def predict_error(
@@ -146,6 +164,38 @@ def landing_correction(
     (no jump from one period to the next when the error hovers there)."""
     e0 = np.asarray(e0, dtype=float)
     return (e0 - np.clip(e0, lo, hi)) * math.exp(omega * max(float(tau), 0.0))
+
+
+def excess(e: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """The part [m] (2,) of the DCM error ``e`` [m] (2,) beyond the ZMP shift's bounds ``lo``,
+    ``hi`` [m] (2,): what the ankle cannot take back."""
+    e = np.asarray(e, dtype=float)
+    return e - np.clip(e, lo, hi)
+
+
+def still_diverging(
+    x_before: np.ndarray, x_now: np.ndarray, dt: float, omega: float, fraction: float
+) -> np.ndarray:
+    """Per axis (bool (2,)), whether the excess ``x_now`` [m] (2,) (:func:`excess`) still grows
+    as the ankle's bound lets it: the same sign as ``dt`` [s] before (``x_before`` [m] (2,)) and
+    at least ``fraction`` of the divergence rate ``omega`` [1/s],
+    ``|x_now| ≥ |x_before| exp(fraction ω dt)`` (with the ZMP at the bound the excess grows as
+    ``exp(ω t)``). An excess that shrinks — the ankle already turning the error round — or that
+    changed sign is not the step's to take."""
+    x_before, x_now = np.asarray(x_before, dtype=float), np.asarray(x_now, dtype=float)
+    same = (x_now * x_before) > 0.0
+    grows = np.abs(x_now) >= np.abs(x_before) * math.exp(fraction * omega * max(float(dt), 0.0))
+    return same & grows & (np.abs(x_now) > np.abs(x_before))
+
+
+def keep_direction(offset: np.ndarray, first: np.ndarray | None) -> np.ndarray:
+    """A landing's offset from its planned place [m] (2,), with every axis on which the step's
+    first move ``first`` [m] (2,) (None: not moved yet) went one way held from crossing back past
+    the planned place (set to 0 there)."""
+    out = np.asarray(offset, dtype=float).copy()
+    if first is not None:
+        out[np.asarray(first) * out < 0.0] = 0.0
+    return out
 
 
 def clamp_to_reach(landing: Foothold, stance: Foothold, reach: StepReach) -> Foothold:

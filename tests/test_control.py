@@ -206,7 +206,7 @@ def test_a_push_is_recovered_with_a_moved_landing_on_paper24():
     """paper24, a 20 N pelvis push for 0.1 s mid swing along the walk (−x), the largest the ankle
     strategy survives too (docs/control.md): the step adjustment moves the swing foot's landing
     along the push, within reach, and the walk goes on upright to its stop; 22.5 N, beyond the
-    ankle's sole edge, still moves the landing the push's way (and falls, with or without it)."""
+    ankle's sole edge, still moves the landing the push's way (the ankle strategy alone falls)."""
     from qpgait.control.trial import run_walk
     from qpgait.online.sim import Push
 
@@ -222,8 +222,8 @@ def test_a_push_is_recovered_with_a_moved_landing_on_paper24():
 def test_talos_recovers_a_push_by_a_step_that_it_does_not_survive_without():
     """Talos, 375 N on the pelvis for 0.1 s against the walk (−x) mid swing (docs/control.md: the
     ankle strategy survives 325 N, with the step adjustment 400 N): without the step adjustment
-    it falls; with it the landing under way moves back, along the push (to the reach: 430 mm), and
-    it walks on to its stop."""
+    it falls; with it the landing under way moves back, along the push (the size rule: the whole
+    reach, 430 mm; with the growth test 120 mm), and it walks on to its stop."""
     from qpgait.control.trial import run_walk
     from qpgait.online.sim import Push
 
@@ -233,7 +233,7 @@ def test_talos_recovers_a_push_by_a_step_that_it_does_not_survive_without():
     step = run_walk("scenarios/talos_walk.yaml", None, "step", push)
     assert step.survived and step.landings_moved >= 1
     index, dx, dy = step.moves[0]
-    assert index == 2 and -0.44 < dx < -0.2 and abs(dy) < 0.01  # the step under way at the push
+    assert index == 2 and -0.44 < dx < -0.05 and abs(dy) < 0.01  # the step under way at the push
 
 
 class _Recording:

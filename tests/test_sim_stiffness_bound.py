@@ -34,7 +34,8 @@ def test_the_command_line_names_the_option_not_the_settings_field(tmp_path, caps
     field's name, stiffness_bound, is not what the user typed)."""
     from qpgait.cli import main
 
-    for args, flag in ((["--stiffness-bound", "-5"], "--stiffness-bound"), (["--timestep", "1"], "--timestep")):
+    cases = ((["--stiffness-bound", "-5"], "--stiffness-bound"), (["--timestep", "1"], "--timestep"))
+    for args, flag in cases:
         assert main(["simulate", str(tmp_path), *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and err[0].startswith(f"qpgait: error: {flag}: got "), err

@@ -37,6 +37,14 @@ def sim():
     return build_sim_model(robot_by_name("paper24"), edit=add_terrain)
 
 
+def _upright_trial(task, trial):
+    """A stand-in for run_trial: every trial stays upright (the row a real one writes)."""
+    row = trial_columns(trial, task.controller)
+    row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
+               fall_time_s=None, fall_reason=None)  # fmt: skip
+    return row
+
+
 def _at_rest(sim):
     """MjData of ``sim`` with the robot at home, its first stance sole on the floor at z = 0."""
     import mujoco
@@ -296,13 +304,7 @@ def test_overwrite_leaves_no_report_of_the_previous_benchmark(short_run, tmp_pat
     pytest.importorskip("pyarrow")
     from qpgait.robustness import report as report_mod
 
-    def fake(task, trial):
-        row = trial_columns(trial, task.controller)
-        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
-                   fall_time_s=None, fall_reason=None)  # fmt: skip
-        return row
-
-    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    monkeypatch.setattr(runner_mod, "run_trial", _upright_trial)
     spec = runner_mod.BenchmarkSpec(short_run, trials=1, pushes=PushSettings(directions=1, phases=(0.25,)))
     out = tmp_path / "b"
     runner_mod.run_benchmark(spec, out, sequential=True)
@@ -326,13 +328,7 @@ def test_a_scenario_benchmark_writes_beside_its_run(short_run, tmp_path, monkeyp
     pytest.importorskip("pyarrow")
     from qpgait.errors import InputError
 
-    def fake(task, trial):
-        row = trial_columns(trial, task.controller)
-        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
-                   fall_time_s=None, fall_reason=None)  # fmt: skip
-        return row
-
-    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    monkeypatch.setattr(runner_mod, "run_trial", _upright_trial)
     out = tmp_path / "bench"
     shutil.copytree(short_run, out / "run")
     spec = runner_mod.BenchmarkSpec(out / "run", trials=0, pushes=None)
@@ -369,13 +365,7 @@ def test_view_of_a_benchmark_without_its_description_exits_2(short_run, tmp_path
     pytest.importorskip("pyarrow")
     from qpgait.cli import main
 
-    def fake(task, trial):
-        row = trial_columns(trial, task.controller)
-        row.update(status="ok", upright=True, mass_kg=5.0, elapsed_s=0.01, simulated_s=1.0,
-                   fall_time_s=None, fall_reason=None)  # fmt: skip
-        return row
-
-    monkeypatch.setattr(runner_mod, "run_trial", fake)
+    monkeypatch.setattr(runner_mod, "run_trial", _upright_trial)
     out = tmp_path / "b"
     runner_mod.run_benchmark(runner_mod.BenchmarkSpec(short_run, trials=0, pushes=None), out, sequential=True)
     doc = json.loads((out / "robustness.json").read_text())
